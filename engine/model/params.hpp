@@ -1,0 +1,68 @@
+#pragma once
+// Scenario parameters of MODEL.md section 1, in SI/linear units. The job-file
+// layer (engine/sweep) converts dB/dBm keys; everything here is linear.
+#include <array>
+#include <vector>
+
+namespace isac::model {
+
+struct Vec3 {
+  double x = 0, y = 0, z = 0;
+};
+
+struct Point2 {
+  double x = 0, y = 0;
+};
+
+// Rotary-wing propulsion constants of MODEL.md section 5.
+struct EnergyConstants {
+  double c0 = 798.6;                // induced power at hover (W)
+  double c1 = 88.6;                 // blade profile power at hover (W)
+  double c2 = 11.5;                 // climb/descent power per m/s (W s/m)
+  double rotor_tip_speed = 120.0;   // U_tip (m/s)
+  double fuselage_drag_ratio = 0.6; // psi0
+  double rotor_solidity = 0.005;    // r~
+  double air_density = 1.226;       // rho (kg/m^3)
+  double rotor_disc_area = 0.503;   // G (m^2)
+  double hover_velocity = 4.3;      // a0 (m/s)
+};
+
+struct ScenarioParams {
+  int uavs = 3;
+  int antennas = 3;
+  std::vector<int> users_per_uav{3, 4, 5};
+  std::vector<int> targets_per_uav{2, 3, 4};
+  double area_size = 500.0;
+  Vec3 start{0, 250, 150};
+  Vec3 end{500, 250, 150};
+  double horizon = 50.0;
+  int slots = 50;
+  double speed_min = 10.0;
+  double speed_max = 20.0;
+  double heading_max = 5.0 * 3.14159265358979323846 / 12.0;
+  double altitude_min = 150.0;
+  double altitude_max = 200.0;
+  double speed_max_3d = 20.0;
+  double separation_min = 5.0;
+  double alpha0 = 1e-7;          // -70 dB
+  double noise_power = 1e-14;    // -110 dBm in W
+  double p_max = 1.0;            // 30 dBm in W
+  double los_c = 11.95;
+  double los_d = 0.136;
+  double kappa = 1.0;
+  double rcs = 0.0199526231496888;  // -17 dBsm in m^2
+  double crb_threshold = 1e-6;   // rad^2
+  double energy_budget = 44e3;   // J per UAV
+  EnergyConstants energy;
+  int replay_size = 1600;
+  int batch_size = 32;
+  std::vector<Point2> cluster_centres{{125, 125}, {250, 400}, {375, 125}};
+  double user_radius = 50.0;
+  double target_radius = 100.0;
+
+  double slot_duration() const { return horizon / slots; }
+  int total_users() const;
+  int total_targets() const;
+};
+
+}  // namespace isac::model

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs, from Debian's archive only, every package the build, the tests and
+# the plotting need. Idempotent: does nothing when all are present.
+set -euo pipefail
+
+packages=(
+  build-essential cmake
+  libeigen3-dev libsuitesparse-dev libhdf5-dev
+  libcli11-dev catch2 libtomlplusplus-dev nlohmann-json3-dev
+  coinor-csdp
+  python3-matplotlib python3-h5py python3-numpy
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo_cmd=()
+[ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+"${sudo_cmd[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

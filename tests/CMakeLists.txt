@@ -1,0 +1,46 @@
+find_package(Catch2 2 REQUIRED CONFIG)
+include(Catch)
+
+add_library(isac_catch_main OBJECT catch_main.cpp)
+target_link_libraries(isac_catch_main PUBLIC Catch2::Catch2)
+
+# One test program per source folder: tests/<dir>/*.cpp -> build/tests/test_<name>.
+# Files named *_slow.cpp go into test_<name>_slow, labelled "slow", which the
+# sanitizer preset skips. Tests find data through ISAC_DATA_DIR and the CLI
+# through ISAC_BINARY.
+function(isac_test_program target label)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE isac_catch_main ${ISAC_TEST_LIBS})
+  target_compile_definitions(${target} PRIVATE
+    ISAC_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    ISAC_BINARY="$<TARGET_FILE:isac>"
+    ISAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${target} isac)
+  catch_discover_tests(${target} TEST_PREFIX "${target}: "
+    PROPERTIES LABELS "${label}")
+endfunction()
+
+function(isac_test name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  set(fast ${srcs})
+  set(slow ${srcs})
+  list(FILTER fast EXCLUDE REGEX "_slow\\.cpp$")
+  list(FILTER slow INCLUDE REGEX "_slow\\.cpp$")
+  set(ISAC_TEST_LIBS ${ARGN})
+  if(fast)
+    isac_test_program(test_${name} ${name} ${fast})
+  endif()
+  if(slow)
+    isac_test_program(test_${name}_slow slow ${slow})
+  endif()
+endfunction()
+
+isac_test(model engine/model isac_model)
+isac_test(scenario engine/scenario isac_scenario)
+isac_test(trajectory engine/trajectory isac_trajectory)
+isac_test(algorithms engine/algorithms isac_algorithms)
+isac_test(sweep engine/sweep isac_sweep)
+isac_test(io engine/io isac_io)
+isac_test(cli engine/cli isac_io)
+isac_test(conic solvers/conic isac_conic)
+isac_test(rl rl isac_rl)
