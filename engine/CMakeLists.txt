@@ -4,7 +4,7 @@ isac_library(isac_model model Eigen3::Eigen)
 isac_library(isac_scenario scenario isac_model)
 isac_library(isac_trajectory trajectory isac_model isac_rl)
 isac_library(isac_algorithms algorithms isac_model isac_scenario isac_trajectory isac_conic)
-isac_library(isac_sweep sweep isac_algorithms tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)
+isac_library(isac_sweep sweep isac_algorithms tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 isac_library(isac_io io isac_sweep hdf5::hdf5 nlohmann_json::nlohmann_json)
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
