@@ -7,10 +7,10 @@
 namespace isac::algorithms {
 
 enum class JobStatus : std::int32_t {
-  ok = 0,          // every constraint met
-  crb_unmet = 1,   // some (slot, target) CRB could not be met within P_max; best effort
-  violated = 2,    // some other constraint of (8c)-(8h) is violated
-  failed = 3,      // the algorithm could not produce a result (numerical failure)
+  ok = 0,         // every constraint met
+  crb_unmet = 1,  // some (slot, target) CRB could not be met within P_max; best effort
+  violated = 2,   // some other constraint of (8c)-(8h) is violated
+  failed = 3,     // the algorithm could not produce a result (numerical failure)
 };
 
 const char* to_string(JobStatus s);
@@ -34,13 +34,13 @@ struct JobResult {
   double worst_crb_margin = 0;          // min over (n, k) of (Gamma - CRB) / Gamma
   ConstraintViolations violations;
   JobStatus status = JobStatus::ok;
-  double wall_time_s = 0;               // not a result: excluded from determinism checks
+  double wall_time_s = 0;  // not a result: excluded from determinism checks
 
-  std::vector<double> energy_per_uav;   // [U] total energy (J), flight + comm/sensing
-  std::vector<double> trajectory;       // [U][N+1][3]
-  std::vector<double> slot_rates;       // [N] sum rate of each slot (bit/Hz)
-  std::vector<double> slot_crbs;        // [N][K_total] (rad^2)
-  std::vector<double> history;          // objective per iteration, length <= history capacity
+  std::vector<double> energy_per_uav;  // [U] total energy (J), flight + comm/sensing
+  std::vector<double> trajectory;      // [U][N+1][3]
+  std::vector<double> slot_rates;      // [N] sum rate of each slot (bit/Hz)
+  std::vector<double> slot_crbs;       // [N][K_total] (rad^2)
+  std::vector<double> history;         // objective per iteration, length <= history capacity
 };
 
 }  // namespace isac::algorithms

@@ -16,15 +16,15 @@ struct Point2 {
 
 // Rotary-wing propulsion constants of MODEL.md section 5.
 struct EnergyConstants {
-  double c0 = 798.6;                // induced power at hover (W)
-  double c1 = 88.6;                 // blade profile power at hover (W)
-  double c2 = 11.5;                 // climb/descent power per m/s (W s/m)
-  double rotor_tip_speed = 120.0;   // U_tip (m/s)
-  double fuselage_drag_ratio = 0.6; // psi0
-  double rotor_solidity = 0.005;    // r~
-  double air_density = 1.226;       // rho (kg/m^3)
-  double rotor_disc_area = 0.503;   // G (m^2)
-  double hover_velocity = 4.3;      // a0 (m/s)
+  double c0 = 798.6;                 // induced power at hover (W)
+  double c1 = 88.6;                  // blade profile power at hover (W)
+  double c2 = 11.5;                  // climb/descent power per m/s (W s/m)
+  double rotor_tip_speed = 120.0;    // U_tip (m/s)
+  double fuselage_drag_ratio = 0.6;  // psi0
+  double rotor_solidity = 0.005;     // r~
+  double air_density = 1.226;        // rho (kg/m^3)
+  double rotor_disc_area = 0.503;    // G (m^2)
+  double hover_velocity = 4.3;       // a0 (m/s)
 };
 
 struct ScenarioParams {
@@ -44,15 +44,15 @@ struct ScenarioParams {
   double altitude_max = 200.0;
   double speed_max_3d = 20.0;
   double separation_min = 5.0;
-  double alpha0 = 1e-7;          // -70 dB
-  double noise_power = 1e-14;    // -110 dBm in W
-  double p_max = 1.0;            // 30 dBm in W
+  double alpha0 = 1e-7;        // -70 dB
+  double noise_power = 1e-14;  // -110 dBm in W
+  double p_max = 1.0;          // 30 dBm in W
   double los_c = 11.95;
   double los_d = 0.136;
   double kappa = 1.0;
   double rcs = 0.0199526231496888;  // -17 dBsm in m^2
-  double crb_threshold = 1e-6;   // rad^2
-  double energy_budget = 44e3;   // J per UAV
+  double crb_threshold = 1e-6;      // rad^2
+  double energy_budget = 44e3;      // J per UAV
   EnergyConstants energy;
   int replay_size = 1600;
   int batch_size = 32;

@@ -1,0 +1,25 @@
+#include "engine/algorithms/fixed.hpp"
+
+#include "engine/algorithms/solution_metrics.hpp"
+#include "engine/model/fixed_beams.hpp"
+#include "engine/trajectory/straight_line.hpp"
+
+namespace isac::algorithms {
+
+JobResult run_fixed(const model::ScenarioParams& p, const scenario::Realization& r) {
+  const model::Trajectory trajectory = trajectory::straight_line(p);
+  const model::LinkConstants k = model::link_constants(p);
+  const model::FixedBeamSettings settings{p.p_max, p.noise_power, p.crb_threshold};
+  std::vector<model::SlotBeams> beams;
+  beams.reserve(p.slots);
+  for (int n = 0; n < p.slots; ++n) {
+    const model::SlotChannels ch =
+        model::slot_channels(trajectory.at(n + 1), r.nodes, r.slots[n], k);
+    beams.push_back(model::fixed_beams(ch, r.nodes, p.uavs, settings));
+  }
+  JobResult out = score_solution(p, r, trajectory, beams);
+  out.history = {out.sum_rate};
+  return out;
+}
+
+}  // namespace isac::algorithms

@@ -1,0 +1,45 @@
+#include "engine/algorithms/registry.hpp"
+
+#include <array>
+#include <stdexcept>
+
+#include "engine/algorithms/fixed.hpp"
+
+namespace isac::algorithms {
+
+namespace {
+
+struct Entry {
+  std::string_view name;
+  int (*history_capacity)(const model::ScenarioParams&);
+  JobResult (*run)(const model::ScenarioParams&, const scenario::Realization&);
+};
+
+constexpr std::array kAlgorithms{
+    Entry{"fixed", [](const model::ScenarioParams&) { return 1; }, run_fixed},
+};
+
+const Entry& find(std::string_view name) {
+  for (const Entry& e : kAlgorithms)
+    if (e.name == name) return e;
+  throw std::invalid_argument("unknown algorithm '" + std::string(name) + "'");
+}
+
+}  // namespace
+
+std::vector<std::string> algorithm_names() {
+  std::vector<std::string> names;
+  for (const Entry& e : kAlgorithms) names.emplace_back(e.name);
+  return names;
+}
+
+int history_capacity(std::string_view algorithm, const model::ScenarioParams& p) {
+  return find(algorithm).history_capacity(p);
+}
+
+JobResult run_algorithm(std::string_view algorithm, const model::ScenarioParams& p,
+                        const scenario::Realization& r) {
+  return find(algorithm).run(p, r);
+}
+
+}  // namespace isac::algorithms

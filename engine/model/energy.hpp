@@ -1,0 +1,18 @@
+#pragma once
+// Rotary-wing flight energy of MODEL.md section 5.
+#include <vector>
+
+#include "engine/model/params.hpp"
+
+namespace isac::model {
+
+// Propulsion power (W) at horizontal speed v and climb/descent rate |a_c|.
+double flight_power(double horizontal_speed, double vertical_speed, const EnergyConstants& c);
+
+// Energy (J) of the slot flown from `from` to `to` in tau seconds.
+double slot_flight_energy(const Vec3& from, const Vec3& to, double tau, const EnergyConstants& c);
+
+// Energy of a whole path o[0..N] (sum over n = 1..N).
+double path_flight_energy(const std::vector<Vec3>& path, double tau, const EnergyConstants& c);
+
+}  // namespace isac::model

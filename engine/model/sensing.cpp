@@ -1,0 +1,51 @@
+#include "engine/model/sensing.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace isac::model {
+
+CMatrix echo_response(double elevation, const CMatrix& phi, double kappa, const LosConstants& k) {
+  const double p = los_probability(elevation, k);
+  const CVector a = steering_vector(elevation, static_cast<int>(phi.rows()));
+  return std::sqrt(p) * (a * a.adjoint()) + std::sqrt(kappa * (1.0 - p)) * phi;
+}
+
+CMatrix echo_derivative(double elevation, const CMatrix& phi, double kappa, const LosConstants& k) {
+  const int m = static_cast<int>(phi.rows());
+  const double p = los_probability(elevation, k);
+  const double slope = k.d * 180.0 / std::numbers::pi;  // dP/dtheta = p (1 - p) slope
+  const double d_sqrt_los = 0.5 * std::sqrt(p) * (1.0 - p) * slope;
+  const double d_sqrt_nlos = -0.5 * std::sqrt(kappa) * p * std::sqrt(1.0 - p) * slope;
+  const CVector a = steering_vector(elevation, m);
+  const CVector da = steering_vector_derivative(elevation, m);
+  return std::sqrt(p) * (da * a.adjoint() + a * da.adjoint()) + d_sqrt_los * (a * a.adjoint()) +
+         d_sqrt_nlos * phi;
+}
+
+double reflection_coefficient(double rcs, double distance) {
+  return rcs / (2.0 * distance);
+}
+
+TargetSensing target_sensing(const LinkGeometry& link, const CMatrix& phi, double rcs, double kappa,
+                             const LosConstants& k) {
+  const CMatrix da = echo_derivative(link.elevation, phi, kappa, k);
+  TargetSensing t;
+  t.fisher_gain = da.adjoint() * da;
+  t.beta = reflection_coefficient(rcs, link.distance);
+  t.elevation = link.elevation;
+  return t;
+}
+
+double crb(const TargetSensing& t, const CMatrix& covariance, double noise_power) {
+  const double trace = (t.fisher_gain * covariance).trace().real();
+  if (!(trace > 0.0)) return std::numeric_limits<double>::infinity();
+  return noise_power / (2.0 * t.beta * t.beta * trace);
+}
+
+double required_fisher_trace(const TargetSensing& t, double noise_power, double threshold) {
+  return noise_power / (2.0 * threshold * t.beta * t.beta);
+}
+
+}  // namespace isac::model

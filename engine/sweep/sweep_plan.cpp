@@ -1,0 +1,28 @@
+#include "engine/sweep/sweep_plan.hpp"
+
+#include "engine/algorithms/registry.hpp"
+
+namespace isac::sweep {
+
+JobSpec SweepPlan::job(std::size_t index) const {
+  JobSpec j;
+  j.index = index;
+  j.algorithm = static_cast<int>(index % algorithms.size());
+  const std::size_t rest = index / algorithms.size();
+  j.realization = static_cast<int>(rest % realizations);
+  j.point = rest / realizations;
+  return j;
+}
+
+JobShapes SweepPlan::shapes(std::size_t index) const {
+  const JobSpec j = job(index);
+  const model::ScenarioParams& p = points[j.point].params;
+  JobShapes s;
+  s.uavs = p.uavs;
+  s.slots = p.slots;
+  s.targets = p.total_targets();
+  s.history_capacity = algorithms::history_capacity(algorithms[j.algorithm], p);
+  return s;
+}
+
+}  // namespace isac::sweep
