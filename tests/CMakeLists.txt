@@ -15,7 +15,6 @@ function(isac_test_program target label)
     ISAC_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     ISAC_BINARY="$<TARGET_FILE:isac>"
     ISAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(${target} isac)
   catch_discover_tests(${target} TEST_PREFIX "${target}: "
     PROPERTIES LABELS "${label}")
 endfunction()
