@@ -1,0 +1,131 @@
+#include <catch2/catch.hpp>
+#include <cstring>
+#include <map>
+#include <stdexcept>
+
+#include "engine/sweep/scheduler.hpp"
+
+using namespace isac;
+
+namespace {
+
+sweep::SweepPlan small_plan() {
+  sweep::SweepPlan plan;
+  plan.seed = 9;
+  plan.realizations = 6;
+  plan.algorithms = {"fixed"};
+  plan.swept_keys = {"crb_threshold"};
+  for (double gamma : {5e-7, 1e-6, 1e-5}) {
+    sweep::ParameterPoint pt;
+    pt.params.slots = 10;
+    pt.params.horizon = 10;
+    pt.params.start = {0, 250, 150};
+    pt.params.end = {100, 250, 150};
+    pt.params.crb_threshold = gamma;
+    pt.swept_values = {std::to_string(gamma)};
+    plan.points.push_back(pt);
+  }
+  return plan;
+}
+
+struct MemorySink : sweep::ResultSink {
+  std::map<std::size_t, algorithms::JobResult> rows;
+  std::size_t batches = 0;
+  void write(std::span<const sweep::CompletedJob> batch) override {
+    ++batches;
+    for (const auto& j : batch) {
+      REQUIRE(rows.count(j.index) == 0);
+      rows[j.index] = j.result;
+    }
+  }
+};
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+void require_identical(const algorithms::JobResult& a, const algorithms::JobResult& b) {
+  CHECK(std::memcmp(&a.sum_rate, &b.sum_rate, sizeof(double)) == 0);
+  CHECK(a.crb_satisfaction == b.crb_satisfaction);
+  CHECK(a.status == b.status);
+  CHECK(same_bits(a.trajectory, b.trajectory));
+  CHECK(same_bits(a.slot_rates, b.slot_rates));
+  CHECK(same_bits(a.slot_crbs, b.slot_crbs));
+  CHECK(same_bits(a.energy_per_uav, b.energy_per_uav));
+  CHECK(same_bits(a.history, b.history));
+}
+
+}  // namespace
+
+TEST_CASE("job order is (point, realization, algorithm), algorithm fastest") {
+  sweep::SweepPlan plan = small_plan();
+  plan.algorithms = {"fixed", "fixed"};
+  REQUIRE(plan.job_count() == 36);
+  const sweep::JobSpec j = plan.job(2 * 12 + 3 * 2 + 1);
+  CHECK(j.point == 2);
+  CHECK(j.realization == 3);
+  CHECK(j.algorithm == 1);
+  const sweep::JobShapes s = plan.shapes(5);
+  CHECK(s.uavs == 3);
+  CHECK(s.slots == 10);
+  CHECK(s.targets == 9);
+  CHECK(s.history_capacity == 1);
+}
+
+TEST_CASE("results are bit-identical for 1 and 2 threads and for any subset") {
+  const sweep::SweepPlan plan = small_plan();
+  MemorySink one, two, part;
+  sweep::SchedulerOptions opt;
+  opt.batch_size = 4;
+  opt.threads = 1;
+  sweep::run_sweep(plan, {}, one, opt, nullptr);
+  opt.threads = 2;
+  sweep::run_sweep(plan, {}, two, opt, nullptr);
+  REQUIRE(one.rows.size() == plan.job_count());
+  REQUIRE(two.rows.size() == plan.job_count());
+  CHECK(one.batches > 1);
+
+  std::vector<bool> done(plan.job_count(), false);
+  for (std::size_t i = 0; i < done.size(); i += 3) done[i] = true;
+  const sweep::SweepStats st = sweep::run_sweep(plan, done, part, opt, nullptr);
+  CHECK(st.skipped == 6);
+  CHECK(part.rows.size() == plan.job_count() - 6);
+  for (const auto& [i, r] : one.rows) {
+    require_identical(r, two.rows.at(i));
+    if (!done[i]) require_identical(r, part.rows.at(i));
+  }
+  // Common random numbers: the same realization gives the same channel and
+  // trajectory under each threshold, so only the beams (and rates) differ.
+  CHECK(one.rows.at(0).trajectory == one.rows.at(6).trajectory);
+  CHECK(one.rows.at(0).sum_rate != one.rows.at(6).sum_rate);
+}
+
+TEST_CASE("a stop request ends the sweep early and keeps what was written") {
+  const sweep::SweepPlan plan = small_plan();
+  MemorySink sink;
+  std::atomic<bool> stop{true};
+  sweep::SchedulerOptions opt;
+  opt.stop = &stop;
+  const sweep::SweepStats st = sweep::run_sweep(plan, {}, sink, opt, nullptr);
+  CHECK(st.interrupted);
+  CHECK(sink.rows.empty());
+}
+
+TEST_CASE("a failing sink stops the sweep and its error reaches the caller") {
+  struct FailingSink : sweep::ResultSink {
+    void write(std::span<const sweep::CompletedJob>) override {
+      throw std::runtime_error("disk full");
+    }
+  } sink;
+  const sweep::SweepPlan plan = small_plan();
+  sweep::SchedulerOptions opt;
+  opt.threads = 2;
+  opt.batch_size = 2;
+  CHECK_THROWS_WITH(sweep::run_sweep(plan, {}, sink, opt, nullptr), "disk full");
+}
+
+TEST_CASE("durations print compactly") {
+  CHECK(sweep::format_duration(12.2) == "12s");
+  CHECK(sweep::format_duration(185) == "3m05s");
+  CHECK(sweep::format_duration(3720) == "1h02m");
+}
