@@ -43,3 +43,13 @@ isac_test(io engine/io isac_io)
 isac_test(cli engine/cli isac_io)
 isac_test(conic solvers/conic isac_conic)
 isac_test(rl rl isac_rl)
+
+# `isac eval` against the independent Python reading of MODEL.md
+# (tests/reference/model_reference.py), with Debian's interpreter.
+find_program(ISAC_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(ISAC_SYSTEM_PYTHON)
+  add_test(NAME "eval: agrees with the independent Python reference"
+           COMMAND ${ISAC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_eval.py
+                   $<TARGET_FILE:isac> --cases 60 --seed 20261213)
+  set_tests_properties("eval: agrees with the independent Python reference" PROPERTIES LABELS eval)
+endif()

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   CLI::App app{"isac: multi-UAV integrated sensing and communication engine"};
   app.set_version_flag("--version", std::string("isac ") + ISAC_VERSION);
   app.require_subcommand(1);
+  isac::cli::add_eval_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
