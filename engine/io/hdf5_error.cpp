@@ -1,0 +1,42 @@
+#include "engine/io/hdf5_error.hpp"
+
+namespace isac::io {
+
+namespace {
+
+std::string message(const std::string& file, const std::string& what) {
+  std::string detail = hdf5_error_detail();
+  std::string text = file;
+  text.append(": ").append(what).append(" failed");
+  // Appending piecewise also sidesteps GCC 12's false -Wrestrict on string +.
+  if (!detail.empty()) text.append(" (").append(detail).append(")");
+  return text;
+}
+
+herr_t keep_first(unsigned depth, const H5E_error2_t* error, void* out) {
+  // The walk goes from the innermost call outwards; the innermost frame names
+  // the actual cause (e.g. "unable to open file"), the outer ones only repeat it.
+  if (depth == 0 && error->desc != nullptr) *static_cast<std::string*>(out) = error->desc;
+  return 0;
+}
+
+}  // namespace
+
+Hdf5Error::Hdf5Error(const std::string& file, const std::string& what)
+    : std::runtime_error(message(file, what)) {}
+
+void silence_hdf5_errors() {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+
+std::string hdf5_error_detail() {
+  std::string detail;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, keep_first, &detail);
+  return detail;
+}
+
+void check_hdf5(herr_t status, const std::string& file, const std::string& what) {
+  if (status < 0) throw Hdf5Error(file, what);
+}
+
+}  // namespace isac::io

@@ -1,0 +1,322 @@
+#include "engine/io/results_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+#include <stdexcept>
+#include <system_error>
+
+#include "engine/io/hdf5_datasets.hpp"
+#include "engine/io/results_error.hpp"
+#include "engine/io/results_layout.hpp"
+#include "engine/io/results_manifest.hpp"
+
+namespace isac::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void check_creatable(const std::string& path, bool force) {
+  std::error_code ec;
+  const fs::path target(path);
+  if (fs::is_directory(target, ec)) throw ResultsFileError(path, "is a directory");
+  if (fs::exists(target, ec) && !force) {
+    throw ResultsFileError(path, "exists; use --force to overwrite or --resume to continue");
+  }
+  const fs::path parent = target.parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec)) {
+    throw ResultsFileError(path,
+                           "cannot be created: directory " + parent.string() + " does not exist");
+  }
+}
+
+FileHandle open_for_writing(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw ResultsFileError(path, "does not exist; nothing to resume");
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw ResultsFileError(path, "is not an HDF5 file");
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (id < 0) {
+    // Typically another sweep holds the file's lock, or it is read-only.
+    throw ResultsFileError(path, "cannot be opened for writing (" + hdf5_error_detail() + ")");
+  }
+  return FileHandle(id, path, "H5Fopen");
+}
+
+void require_same_plan(const ResultsManifest& stored, const ResultsManifest& planned,
+                       const std::string& path) {
+  if (stored.job_file_hash != planned.job_file_hash ||
+      stored.job_file_text != planned.job_file_text) {
+    throw ResultsFileError(path, "was made from a different job file (" + stored.job_file_path +
+                                     "); use --force to start over");
+  }
+  if (stored.seed != planned.seed) {
+    throw ResultsFileError(path, "was made with seed " + std::to_string(stored.seed) + ", not " +
+                                     std::to_string(planned.seed) + "; use --force to start over");
+  }
+  if (stored.algorithms != planned.algorithms || stored.job_point != planned.job_point ||
+      stored.job_realization != planned.job_realization ||
+      stored.job_algorithm != planned.job_algorithm) {
+    throw ResultsFileError(path, "has a job table that differs from this engine's expansion of " +
+                                     planned.job_file_path + "; use --force to start over");
+  }
+}
+
+bool has_nan(const std::vector<double>& values) {
+  return std::any_of(values.begin(), values.end(), [](double v) { return std::isnan(v); });
+}
+
+}  // namespace
+
+ResultsFile::ResultsFile(std::string path, FileHandle file, std::vector<sweep::JobShapes> shapes)
+    : path_(std::move(path)), file_(std::move(file)), shapes_(std::move(shapes)) {}
+
+std::vector<sweep::JobShapes> ResultsFile::plan_shapes(const sweep::SweepPlan& plan) {
+  std::vector<sweep::JobShapes> shapes(plan.job_count());
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    shapes[i] = plan.shapes(i);
+    const sweep::JobShapes& s = shapes[i];
+    if (s.uavs < 0 || s.slots < 0 || s.targets < 0 || s.history_capacity < 0) {
+      throw std::logic_error("SweepPlan::shapes(" + std::to_string(i) + ") is negative");
+    }
+  }
+  return shapes;
+}
+
+std::vector<std::int64_t> ResultsFile::offsets_of(std::size_t field) const {
+  const layout::ArrayField& f = layout::array_fields()[field];
+  std::vector<std::int64_t> offsets(shapes_.size() + 1, 0);
+  for (std::size_t i = 0; i < shapes_.size(); ++i) {
+    offsets[i + 1] = offsets[i] + layout::element_count(f.shape(shapes_[i]));
+  }
+  return offsets;
+}
+
+ResultsFile ResultsFile::create(const std::string& path, const sweep::SweepPlan& plan,
+                                const std::string& engine_version, bool force) {
+  silence_hdf5_errors();
+  check_creatable(path, force);
+  const ResultsManifest manifest = manifest_from_plan(plan, engine_version);
+  const std::string temporary = path + ".tmp";
+  try {
+    {
+      const hid_t id = H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+      if (id < 0) {
+        throw ResultsFileError(path, "cannot be created (" + hdf5_error_detail() + ")");
+      }
+      ResultsFile building(temporary, FileHandle(id, temporary, "H5Fcreate"), plan_shapes(plan));
+      write_manifest(building.file_.get(), manifest, temporary);
+      building.create_datasets();
+      building.close();
+    }
+    fs::rename(temporary, path);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw;
+  }
+  ResultsFile file(path, open_for_writing(path), plan_shapes(plan));
+  file.open_datasets();
+  return file;
+}
+
+ResultsFile ResultsFile::resume(const std::string& path, const sweep::SweepPlan& plan) {
+  silence_hdf5_errors();
+  FileHandle handle = open_for_writing(path);
+  const ResultsManifest stored = read_manifest(handle.get(), path);
+  require_same_plan(stored, manifest_from_plan(plan, stored.engine_version), path);
+  ResultsFile file(path, std::move(handle), plan_shapes(plan));
+  try {
+    file.open_datasets();
+    for (std::size_t f = 0; f < file.arrays_.size(); ++f) {
+      const char* name = layout::array_fields()[f].name;
+      const auto stored_offsets =
+          read_all<std::int64_t>(file.file_.get(), layout::offset_path(name), path);
+      if (stored_offsets != file.arrays_[f].offsets) {
+        throw ResultsFileError(path, std::string("has ") + name +
+                                         " shapes that differ from this plan's; use --force "
+                                         "to start over");
+      }
+    }
+    file.done_ = read_all<std::uint8_t>(file.file_.get(), layout::kDone, path);
+  } catch (const Hdf5Error& e) {
+    throw ResultsFileError(path, std::string("is damaged: ") + e.what());
+  }
+  if (file.done_.size() != file.shapes_.size()) {
+    throw ResultsFileError(
+        path, "is damaged: " + std::string(layout::kDone) + " does not have one row per job");
+  }
+  return file;
+}
+
+void ResultsFile::create_datasets() {
+  const hid_t id = file_.get();
+  const hsize_t jobs = shapes_.size();
+  create_group(id, layout::kResultsGroup, path_);
+  for (const layout::ScalarField& f : layout::scalar_fields()) {
+    create_row_dataset<double>(id, layout::result_path(f.name), {jobs}, path_);
+  }
+  create_row_dataset<std::int32_t>(id, layout::kStatus, {jobs}, path_);
+  create_row_dataset<std::int32_t>(id, layout::kHistoryLength, {jobs}, path_);
+  create_row_dataset<std::uint8_t>(id, layout::kDone, {jobs}, path_);
+  create_row_dataset<double>(id, layout::kWallTime, {jobs}, path_);
+  for (std::size_t f = 0; f < layout::array_fields().size(); ++f) {
+    const layout::ArrayField& field = layout::array_fields()[f];
+    const std::vector<std::int64_t> offsets = offsets_of(f);
+    create_row_dataset<double>(id, layout::result_path(field.name),
+                               {static_cast<hsize_t>(offsets.back())}, path_);
+    write_row_table(id, layout::offset_path(field.name), {jobs + 1}, offsets, path_);
+    const auto rank = static_cast<std::size_t>(field.rank);
+    std::vector<std::int64_t> shape_rows;
+    shape_rows.reserve(shapes_.size() * rank);
+    for (const sweep::JobShapes& s : shapes_) {
+      const layout::ArrayShape shape = field.shape(s);
+      shape_rows.insert(shape_rows.end(), shape.begin(), shape.begin() + field.rank);
+    }
+    write_row_table(id, layout::shape_path(field.name), {jobs, rank}, shape_rows, path_);
+  }
+}
+
+void ResultsFile::open_datasets() {
+  const hid_t id = file_.get();
+  scalars_.clear();
+  for (const layout::ScalarField& f : layout::scalar_fields()) {
+    scalars_.push_back(open_dataset(id, layout::result_path(f.name), path_));
+  }
+  status_ = open_dataset(id, layout::kStatus, path_);
+  history_length_ = open_dataset(id, layout::kHistoryLength, path_);
+  wall_time_ = open_dataset(id, layout::kWallTime, path_);
+  done_dataset_ = open_dataset(id, layout::kDone, path_);
+  arrays_.clear();
+  for (std::size_t f = 0; f < layout::array_fields().size(); ++f) {
+    arrays_.push_back({open_dataset(id, layout::result_path(layout::array_fields()[f].name), path_),
+                       offsets_of(f)});
+  }
+  done_.assign(shapes_.size(), 0);
+}
+
+std::size_t ResultsFile::done_count() const {
+  return static_cast<std::size_t>(std::count(done_.begin(), done_.end(), std::uint8_t{1}));
+}
+
+void ResultsFile::check(const JobRecord& record) const {
+  const auto& [index, result] = record;
+  const std::string job = path_ + ": job " + std::to_string(index);
+  if (index >= shapes_.size()) {
+    throw std::logic_error(job + " is out of range (" + std::to_string(shapes_.size()) + " jobs)");
+  }
+  if (done_[index] != 0) throw std::logic_error(job + " is already done");
+  const auto status = static_cast<std::int32_t>(result.status);
+  if (status < static_cast<std::int32_t>(algorithms::JobStatus::ok) ||
+      status > static_cast<std::int32_t>(algorithms::JobStatus::failed)) {
+    throw std::logic_error(job + " has unknown status " + std::to_string(status));
+  }
+  for (const layout::ScalarField& f : layout::scalar_fields()) {
+    if (std::isnan(f.get(result))) throw std::logic_error(job + ": " + f.name + " is NaN");
+  }
+  if (std::isnan(result.wall_time_s)) throw std::logic_error(job + ": wall_time_s is NaN");
+  for (const layout::ArrayField& f : layout::array_fields()) {
+    const std::vector<double>& values = f.get(result);
+    const auto expected = static_cast<std::size_t>(layout::element_count(f.shape(shapes_[index])));
+    const bool fits = f.up_to_capacity ? values.size() <= expected : values.size() == expected;
+    if (!fits) {
+      throw std::logic_error(job + ": " + f.name + " has " + std::to_string(values.size()) +
+                             " values, expected " + (f.up_to_capacity ? "at most " : "") +
+                             std::to_string(expected));
+    }
+    if (has_nan(values)) throw std::logic_error(job + ": " + f.name + " contains NaN");
+  }
+}
+
+void ResultsFile::write(std::span<const JobRecord> batch) {
+  if (!file_.valid()) throw std::logic_error(path_ + ": write after close");
+  std::vector<const JobRecord*> sorted;
+  sorted.reserve(batch.size());
+  for (const JobRecord& record : batch) {
+    check(record);
+    sorted.push_back(&record);
+  }
+  std::sort(sorted.begin(), sorted.end(),
+            [](const JobRecord* a, const JobRecord* b) { return a->first < b->first; });
+  for (std::size_t k = 1; k < sorted.size(); ++k) {
+    if (sorted[k]->first == sorted[k - 1]->first) {
+      throw std::logic_error(path_ + ": job " + std::to_string(sorted[k]->first) +
+                             " appears twice in one batch");
+    }
+  }
+  // Runs of consecutive job indices: one hyperslab per dataset per run.
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  for (std::size_t begin = 0; begin < sorted.size();) {
+    std::size_t end = begin + 1;
+    while (end < sorted.size() && sorted[end]->first == sorted[end - 1]->first + 1) ++end;
+    runs.emplace_back(begin, end);
+    begin = end;
+  }
+  for (const auto& [begin, end] : runs) write_run(sorted, begin, end);
+  flush();
+  for (const auto& [begin, end] : runs) write_done(sorted[begin]->first, end - begin);
+  flush();
+  for (const JobRecord* record : sorted) done_[record->first] = 1;
+}
+
+void ResultsFile::write_run(const std::vector<const JobRecord*>& sorted, std::size_t begin,
+                            std::size_t end) {
+  const std::size_t first = sorted[begin]->first;
+  const std::size_t count = end - begin;
+  std::vector<double> column(count);
+  for (std::size_t f = 0; f < scalars_.size(); ++f) {
+    const layout::ScalarField& field = layout::scalar_fields()[f];
+    for (std::size_t k = 0; k < count; ++k) column[k] = field.get(sorted[begin + k]->second);
+    write_rows(scalars_[f], first, count, column.data(), layout::result_path(field.name), path_);
+  }
+  for (std::size_t k = 0; k < count; ++k) column[k] = sorted[begin + k]->second.wall_time_s;
+  write_rows(wall_time_, first, count, column.data(), layout::kWallTime, path_);
+
+  std::vector<std::int32_t> status(count), history_length(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const algorithms::JobResult& r = sorted[begin + k]->second;
+    status[k] = static_cast<std::int32_t>(r.status);
+    history_length[k] = static_cast<std::int32_t>(r.history.size());
+  }
+  write_rows(status_, first, count, status.data(), layout::kStatus, path_);
+  write_rows(history_length_, first, count, history_length.data(), layout::kHistoryLength, path_);
+
+  std::vector<double> block;
+  for (std::size_t f = 0; f < arrays_.size(); ++f) {
+    const layout::ArrayField& field = layout::array_fields()[f];
+    const std::vector<std::int64_t>& offsets = arrays_[f].offsets;
+    const std::int64_t base = offsets[first];
+    // Zero-filled, so the unused tail of a capacity-sized block is always 0.
+    block.assign(static_cast<std::size_t>(offsets[first + count] - base), 0.0);
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::vector<double>& values = field.get(sorted[begin + k]->second);
+      std::copy(values.begin(), values.end(), block.begin() + (offsets[first + k] - base));
+    }
+    write_rows(arrays_[f].data, static_cast<hsize_t>(base), block.size(), block.data(),
+               layout::result_path(field.name), path_);
+  }
+}
+
+void ResultsFile::write_done(std::size_t first, std::size_t count) {
+  const std::vector<std::uint8_t> ones(count, 1);
+  write_rows(done_dataset_, first, count, ones.data(), layout::kDone, path_);
+}
+
+void ResultsFile::flush() {
+  check_hdf5(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), path_, "H5Fflush");
+}
+
+void ResultsFile::close() {
+  if (!file_.valid()) return;
+  flush();
+  scalars_.clear();
+  arrays_.clear();
+  status_ = DatasetHandle();
+  history_length_ = DatasetHandle();
+  wall_time_ = DatasetHandle();
+  done_dataset_ = DatasetHandle();
+  file_.close(path_, "H5Fclose");
+}
+
+}  // namespace isac::io

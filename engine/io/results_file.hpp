@@ -1,0 +1,85 @@
+#pragma once
+// The writer of a results file (layout: docs/results-format.md).
+//
+// Every dataset is created at its full size when the file is made, so writing
+// a job touches raw data only. A batch's rows are written and flushed before
+// their `done` flags are set and flushed, so a done flag on disk always means
+// the row is on disk: a writer killed at any point leaves a file that resume()
+// accepts and completes to the same contents as an uninterrupted run.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/algorithms/job_result.hpp"
+#include "engine/io/hdf5_handle.hpp"
+#include "engine/sweep/sweep_plan.hpp"
+
+namespace isac::io {
+
+using JobRecord = std::pair<std::size_t, algorithms::JobResult>;
+
+class ResultsFile {
+ public:
+  // Makes a new file for `plan` (written as path + ".tmp", then renamed, so
+  // `path` never holds a half-made file). Throws ResultsFileError if `path`
+  // exists and !force, or cannot be created.
+  static ResultsFile create(const std::string& path, const sweep::SweepPlan& plan,
+                            const std::string& engine_version, bool force);
+
+  // Reopens a file made from the same job file (same hash, text and seed) to
+  // write the jobs that are not done yet. Throws ResultsFileError if the file
+  // is missing, not HDF5, not a results file, or made from another job file.
+  static ResultsFile resume(const std::string& path, const sweep::SweepPlan& plan);
+
+  ResultsFile(ResultsFile&&) noexcept = default;
+  ResultsFile& operator=(ResultsFile&&) noexcept = default;
+  ~ResultsFile() = default;
+
+  const std::string& path() const { return path_; }
+  std::size_t job_count() const { return done_.size(); }
+  // done()[i] == 1 when job i's results are in the file.
+  const std::vector<std::uint8_t>& done() const { return done_; }
+  std::size_t done_count() const;
+
+  // Writes results of any jobs, in any order. The whole batch is checked first
+  // and nothing is written if any record is wrong: an index out of range, a
+  // job repeated or already done, an array whose size differs from
+  // plan.shapes(i), an unknown status or a NaN are bugs upstream and throw
+  // std::logic_error.
+  void write(std::span<const JobRecord> batch);
+
+  // Flushes and closes, reporting a failure (the destructor closes silently).
+  void close();
+
+ private:
+  struct ArrayStore {
+    DatasetHandle data;
+    std::vector<std::int64_t> offsets;  // job_count + 1 entries
+  };
+
+  ResultsFile(std::string path, FileHandle file, std::vector<sweep::JobShapes> shapes);
+  static std::vector<sweep::JobShapes> plan_shapes(const sweep::SweepPlan& plan);
+  std::vector<std::int64_t> offsets_of(std::size_t field) const;
+  void create_datasets();
+  void open_datasets();
+  void check(const JobRecord& record) const;
+  void write_run(const std::vector<const JobRecord*>& sorted, std::size_t begin, std::size_t end);
+  void write_done(std::size_t first, std::size_t count);
+  void flush();
+
+  std::string path_;
+  FileHandle file_;
+  std::vector<sweep::JobShapes> shapes_;
+  std::vector<DatasetHandle> scalars_;  // parallel to layout::scalar_fields()
+  DatasetHandle status_;
+  DatasetHandle history_length_;
+  DatasetHandle wall_time_;
+  DatasetHandle done_dataset_;
+  std::vector<ArrayStore> arrays_;  // parallel to layout::array_fields()
+  std::vector<std::uint8_t> done_;
+};
+
+}  // namespace isac::io

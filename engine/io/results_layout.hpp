@@ -1,0 +1,78 @@
+#pragma once
+// The names and shapes of a results file (docs/results-format.md is the
+// description for readers). Writer and reader both go through these tables so
+// the two cannot disagree.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/algorithms/job_result.hpp"
+#include "engine/sweep/sweep_plan.hpp"
+
+namespace isac::io::layout {
+
+inline constexpr const char* kFormatName = "isac-results";
+inline constexpr std::int64_t kFormatVersion = 1;
+
+// Root attributes.
+inline constexpr const char* kFormatAttr = "format";
+inline constexpr const char* kFormatVersionAttr = "format_version";
+inline constexpr const char* kEngineVersionAttr = "engine_version";
+inline constexpr const char* kJobFilePathAttr = "job_file_path";
+inline constexpr const char* kJobFileHashAttr = "job_file_hash";
+inline constexpr const char* kSeedAttr = "seed";
+inline constexpr const char* kRealizationsAttr = "realizations";
+inline constexpr const char* kJobCountAttr = "job_count";
+
+// Manifest datasets.
+inline constexpr const char* kJobFileText = "/job_file_text";
+inline constexpr const char* kAlgorithms = "/algorithms";
+inline constexpr const char* kSweptKeys = "/swept_keys";
+inline constexpr const char* kPointsGroup = "/points";
+inline constexpr const char* kPointJson = "/point_json";
+inline constexpr const char* kJobPoint = "/jobs/point";
+inline constexpr const char* kJobRealization = "/jobs/realization";
+inline constexpr const char* kJobAlgorithm = "/jobs/algorithm";
+
+// Per-job results.
+inline constexpr const char* kResultsGroup = "/results";
+inline constexpr const char* kStatus = "/results/status";
+inline constexpr const char* kDone = "/results/done";
+inline constexpr const char* kHistoryLength = "/results/history_length";
+// Not reproducible, hence its own group that determinism checks skip.
+inline constexpr const char* kWallTime = "/timing/wall_time_s";
+
+std::string point_column(const std::string& key);  // "/points/<key>"
+std::string result_path(const char* name);         // "/results/<name>"
+std::string offset_path(const char* name);         // "/results/<name>_offset"
+std::string shape_path(const char* name);          // "/results/<name>_shape"
+
+// One float64 per job.
+struct ScalarField {
+  const char* name;
+  double (*get)(const algorithms::JobResult&);
+  void (*set)(algorithms::JobResult&, double);
+};
+const std::array<ScalarField, 10>& scalar_fields();
+
+// Up to three dimensions; unused trailing entries are 1.
+using ArrayShape = std::array<std::int64_t, 3>;
+
+// One array per job, stored flat: job i owns data[offset[i]:offset[i+1]], which
+// reshapes to the first `rank` entries of its shape row.
+struct ArrayField {
+  const char* name;
+  int rank;
+  ArrayShape (*shape)(const sweep::JobShapes&);
+  const std::vector<double>& (*get)(const algorithms::JobResult&);
+  std::vector<double>& (*ref)(algorithms::JobResult&);
+  // The stored block is the capacity; the job's data may be shorter (history,
+  // whose valid length is kHistoryLength) and the rest is zero.
+  bool up_to_capacity;
+};
+const std::array<ArrayField, 5>& array_fields();
+
+std::int64_t element_count(const ArrayShape& shape);
+
+}  // namespace isac::io::layout

@@ -1,0 +1,196 @@
+#include "engine/io/results_summary.hpp"
+
+#include <cstdio>
+#include <map>
+
+#include "engine/io/results_layout.hpp"
+
+namespace isac::io {
+
+namespace {
+
+std::string format_number(double v, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+  return buffer;
+}
+
+std::string swept_text(const SweptColumn& column, std::size_t point) {
+  return column.numeric ? format_number(column.numbers[point], 6) : column.texts[point];
+}
+
+nlohmann::json swept_json(const SweptColumn& column, std::size_t point) {
+  if (column.numeric) return column.numbers[point];
+  // TOML arrays of numbers and quoted strings are also valid JSON.
+  nlohmann::json parsed = nlohmann::json::parse(column.texts[point], nullptr, false);
+  return parsed.is_discarded() ? nlohmann::json(column.texts[point]) : parsed;
+}
+
+std::string interval_text(const MeanInterval& m) {
+  if (!m.has_mean()) return "-";
+  std::string text = format_number(m.mean, 6);
+  if (m.has_interval()) text += " ± " + format_number(m.half_width, 3);
+  return text;
+}
+
+nlohmann::json interval_json(const MeanInterval& m) {
+  nlohmann::json j;
+  j["mean"] = m.has_mean() ? nlohmann::json(m.mean) : nlohmann::json(nullptr);
+  if (m.has_interval()) {
+    j["ci95_half_width"] = m.half_width;
+    j["ci95_low"] = m.mean - m.half_width;
+    j["ci95_high"] = m.mean + m.half_width;
+  } else {
+    j["ci95_half_width"] = nullptr;
+    j["ci95_low"] = nullptr;
+    j["ci95_high"] = nullptr;
+  }
+  return j;
+}
+
+// Display width in terminal columns: counts UTF-8 code points (for "±").
+std::size_t display_width(const std::string& s) {
+  std::size_t w = 0;
+  for (unsigned char c : s) w += (c & 0xC0) != 0x80;
+  return w;
+}
+
+}  // namespace
+
+ResultsSummary summarize(const ResultsReader& reader) {
+  ResultsSummary out;
+  out.manifest = reader.manifest();
+  const ResultsManifest& m = out.manifest;
+  const std::vector<std::uint8_t> done = reader.done();
+  const std::vector<double> sum_rate = reader.scalar("sum_rate");
+  const std::vector<double> crb = reader.scalar("crb_satisfaction");
+  const std::vector<algorithms::JobStatus> status = reader.status();
+  const FlatArray energy = reader.array_all("energy_per_uav");
+
+  const std::size_t algorithms = m.algorithms.size();
+  out.jobs = m.job_count();
+  struct Samples {
+    std::size_t jobs = 0;
+    std::vector<double> sum_rate, crb, energy;
+    std::size_t not_ok = 0;
+  };
+  std::vector<Samples> groups(m.point_count() * algorithms);
+  for (std::size_t i = 0; i < out.jobs; ++i) {
+    Samples& g = groups[static_cast<std::size_t>(m.job_point[i]) * algorithms +
+                        static_cast<std::size_t>(m.job_algorithm[i])];
+    ++g.jobs;
+    if (done[i] == 0) continue;
+    ++out.done;
+    g.sum_rate.push_back(sum_rate[i]);
+    g.crb.push_back(crb[i]);
+    const std::int64_t begin = energy.offsets[i], end = energy.offsets[i + 1];
+    double total = 0;
+    for (std::int64_t k = begin; k < end; ++k) total += energy.values[static_cast<std::size_t>(k)];
+    // A point with no UAVs has no energy to average; 0 keeps the column finite.
+    g.energy.push_back(end > begin ? total / static_cast<double>(end - begin) : 0.0);
+    g.not_ok += status[i] != algorithms::JobStatus::ok;
+  }
+
+  std::map<std::size_t, double> t_by_n;  // the quantile costs O(n); compute once per n
+  const auto t_for = [&](std::size_t n) {
+    if (n < 2) return 0.0;
+    auto it = t_by_n.find(n);
+    if (it == t_by_n.end()) {
+      it = t_by_n.emplace(n, student_t_quantile(0.975, static_cast<int>(n) - 1)).first;
+    }
+    return it->second;
+  };
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const Samples& s = groups[g];
+    SummaryRow row;
+    row.point = g / algorithms;
+    row.algorithm = static_cast<int>(g % algorithms);
+    row.jobs = s.jobs;
+    row.n = s.sum_rate.size();
+    const double t = t_for(row.n);
+    row.sum_rate = mean_interval_with_t(s.sum_rate, t);
+    row.crb_satisfaction = mean_interval_with_t(s.crb, t);
+    row.energy_per_uav = mean_interval_with_t(s.energy, t);
+    row.not_ok = s.not_ok;
+    out.rows.push_back(row);
+  }
+  return out;
+}
+
+std::string format_summary_table(const ResultsSummary& summary, const std::string& path) {
+  const ResultsManifest& m = summary.manifest;
+  std::vector<std::string> header;
+  for (const SweptColumn& c : m.swept) header.push_back(c.key);
+  const std::size_t keys = header.size();
+  for (const char* h : {"algorithm", "n", "sum_rate (bit/Hz)", "crb_satisfaction",
+                        "energy_per_uav (J)", "not_ok"}) {
+    header.emplace_back(h);
+  }
+  std::vector<std::vector<std::string>> cells{header};
+  for (const SummaryRow& r : summary.rows) {
+    std::vector<std::string> line;
+    for (const SweptColumn& c : m.swept) line.push_back(swept_text(c, r.point));
+    line.push_back(m.algorithms[static_cast<std::size_t>(r.algorithm)]);
+    // "3/5" while a sweep is unfinished, "5" when every realization is done.
+    std::string count = std::to_string(r.n);
+    if (r.n < r.jobs) count.append("/").append(std::to_string(r.jobs));
+    line.push_back(count);
+    line.push_back(interval_text(r.sum_rate));
+    line.push_back(interval_text(r.crb_satisfaction));
+    line.push_back(interval_text(r.energy_per_uav));
+    line.push_back(std::to_string(r.not_ok));
+    cells.push_back(std::move(line));
+  }
+  std::vector<std::size_t> width(header.size(), 0);
+  for (const auto& line : cells) {
+    for (std::size_t c = 0; c < line.size(); ++c) {
+      width[c] = std::max(width[c], display_width(line[c]));
+    }
+  }
+  std::string out = path + ": " + std::to_string(summary.done) + " of " +
+                    std::to_string(summary.jobs) +
+                    " jobs done; means with 95% Student-t intervals over realizations\n";
+  for (const auto& line : cells) {
+    std::string text;
+    for (std::size_t c = 0; c < line.size(); ++c) {
+      const std::string pad(width[c] - display_width(line[c]), ' ');
+      // Swept values and algorithm names read left to right; numbers align right.
+      const bool left = c <= keys;
+      text += left ? line[c] + pad : pad + line[c];
+      if (c + 1 < line.size()) text += "  ";
+    }
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    out += text + "\n";
+  }
+  return out;
+}
+
+nlohmann::json summary_to_json(const ResultsSummary& summary, const std::string& path) {
+  const ResultsManifest& m = summary.manifest;
+  nlohmann::json j;
+  j["file"] = path;
+  j["job_file"] = m.job_file_path;
+  j["jobs"] = summary.jobs;
+  j["done"] = summary.done;
+  j["swept_keys"] = nlohmann::json::array();
+  for (const SweptColumn& c : m.swept) j["swept_keys"].push_back(c.key);
+  j["rows"] = nlohmann::json::array();
+  for (const SummaryRow& r : summary.rows) {
+    nlohmann::json row;
+    row["point"] = r.point;
+    nlohmann::json values = nlohmann::json::object();
+    for (const SweptColumn& c : m.swept) values[c.key] = swept_json(c, r.point);
+    row["values"] = values;
+    row["algorithm"] = m.algorithms[static_cast<std::size_t>(r.algorithm)];
+    row["jobs"] = r.jobs;
+    row["n"] = r.n;
+    row["sum_rate"] = interval_json(r.sum_rate);
+    row["crb_satisfaction"] = interval_json(r.crb_satisfaction);
+    row["energy_per_uav"] = interval_json(r.energy_per_uav);
+    row["not_ok"] = r.not_ok;
+    j["rows"].push_back(row);
+  }
+  return j;
+}
+
+}  // namespace isac::io

@@ -1,0 +1,43 @@
+#pragma once
+// `isac summary`: per (parameter point, algorithm), over the done jobs (the
+// realizations), the mean and 95% Student-t interval of the sum rate, the CRB
+// satisfaction and the energy per UAV, and how many jobs were not `ok`.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/io/results_reader.hpp"
+#include "engine/io/results_statistics.hpp"
+
+namespace isac::io {
+
+struct SummaryRow {
+  std::size_t point = 0;
+  int algorithm = 0;
+  std::size_t jobs = 0;  // planned jobs of this (point, algorithm)
+  std::size_t n = 0;     // of which done
+  MeanInterval sum_rate;
+  MeanInterval crb_satisfaction;
+  MeanInterval energy_per_uav;  // per job: mean over its UAVs of energy_per_uav (J)
+  std::size_t not_ok = 0;       // done jobs whose status is not ok
+};
+
+struct ResultsSummary {
+  ResultsManifest manifest;
+  std::size_t jobs = 0;
+  std::size_t done = 0;
+  std::vector<SummaryRow> rows;  // point-major, then algorithm order
+};
+
+ResultsSummary summarize(const ResultsReader& reader);
+
+// An aligned plain-text table, one row per (point, algorithm).
+std::string format_summary_table(const ResultsSummary& summary, const std::string& path);
+
+// The same numbers for machines; swept values are JSON numbers for numeric
+// keys and the parsed TOML/JSON value (or its text) otherwise.
+nlohmann::json summary_to_json(const ResultsSummary& summary, const std::string& path);
+
+}  // namespace isac::io
