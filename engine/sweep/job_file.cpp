@@ -22,6 +22,10 @@ std::string join_lines(const std::vector<std::string>& lines) {
   return s;
 }
 
+std::string plural(std::size_t n, const std::string& noun) {
+  return n == 1 ? noun : noun + "s";
+}
+
 std::string num(double x) {
   return to_toml_text(ParamValue::of_real(x));
 }
@@ -302,11 +306,12 @@ void JobFileReader::check_size() {
     std::string at = line_of("realizations") > 0 && run_.realizations > 1 ? "realizations"
                      : largest                                            ? largest_name
                                                                           : "algorithms";
-    problems_.push_back({line_of(at), at,
-                         "the sweep expands to " + count(points) + " points x " +
-                             std::to_string(run_.realizations) + " realizations x " +
-                             std::to_string(algorithms) + " algorithms = " + count(jobs) +
-                             " jobs, more than the " + std::to_string(kMaxJobs) + " allowed"});
+    problems_.push_back(
+        {line_of(at), at,
+         "the sweep expands to " + count(points) + plural(points, " point") + " x " +
+             std::to_string(run_.realizations) + plural(run_.realizations, " realization") + " x " +
+             std::to_string(algorithms) + plural(algorithms, " algorithm") + " = " + count(jobs) +
+             " jobs, more than the " + std::to_string(kMaxJobs) + " allowed"});
   }
 }
 
@@ -320,9 +325,9 @@ std::vector<Contradiction> contradictions(const model::ScenarioParams& p) {
   std::vector<Contradiction> out;
   const auto count_lengths = [&](const std::string& key, std::size_t size) {
     if (size != static_cast<std::size_t>(p.uavs))
-      out.push_back({"length",
+      out.push_back({"length " + key,
                      {key, "uavs"},
-                     "has " + std::to_string(size) + (size == 1 ? " entry" : " entries") +
+                     key + " has " + std::to_string(size) + (size == 1 ? " entry" : " entries") +
                          " but uavs = " + std::to_string(p.uavs) + " (one per UAV)"});
   };
   count_lengths("users_per_uav", p.users_per_uav.size());
@@ -345,8 +350,9 @@ std::vector<Contradiction> contradictions(const model::ScenarioParams& p) {
       if (o.z < p.altitude_min || o.z > p.altitude_max)
         out.push_back({std::string(key) + " altitude",
                        {key, "altitude_min", "altitude_max"},
-                       "altitude " + num(o.z) + " is outside [altitude_min, altitude_max] = [" +
-                           num(p.altitude_min) + ", " + num(p.altitude_max) + "]"});
+                       std::string(key) + " altitude " + num(o.z) +
+                           " is outside [altitude_min, altitude_max] = [" + num(p.altitude_min) +
+                           ", " + num(p.altitude_max) + "]"});
     }
   }
 
@@ -508,11 +514,11 @@ void JobFileReader::expand(SweepPlan& plan) {
   }
   for (std::size_t m = 0; m < merged_.size(); ++m) {
     Problem p = merged_[m].second;
-    if (points_ > 1) {
+    if (points_ > 1 && merged_counts_[m] == points_) {
+      p.message += " (at all " + std::to_string(points_) + " points)";
+    } else if (points_ > 1) {
       p.message += " (at " + std::to_string(merged_counts_[m]) + " of " + std::to_string(points_) +
-                   " points";
-      if (!merged_first_point_[m].empty()) p.message += ", first where " + merged_first_point_[m];
-      p.message += ")";
+                   " points, first where " + merged_first_point_[m] + ")";
     }
     problems_.push_back(std::move(p));
   }

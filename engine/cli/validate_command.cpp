@@ -1,0 +1,57 @@
+// `isac validate JOB.toml...`: checks job files without running anything.
+// Prints one summary line per valid file; for an invalid one, every problem on
+// its own line (FILE:LINE: key: message), then fails with exit code 2.
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/algorithms/registry.hpp"
+#include "engine/cli/commands.hpp"
+#include "engine/sweep/job_file.hpp"
+#include "engine/sweep/param_keys.hpp"
+
+namespace isac::cli {
+
+namespace {
+
+std::string counted(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+}  // namespace
+
+void add_validate_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("validate", "Check job files and count the jobs they expand to");
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto keys = std::make_shared<bool>(false);
+  cmd->add_option("files", *files, "Job files (TOML)");
+  cmd->add_flag("--keys", *keys, "Print the table of every scenario key (Markdown) and exit");
+  cmd->callback([files, keys] {
+    if (*keys) {
+      std::cout << sweep::key_table_markdown();
+      return;
+    }
+    if (files->empty()) throw std::invalid_argument("validate: give at least one job file");
+    const std::vector<std::string> known = algorithms::algorithm_names();
+    std::size_t invalid = 0;
+    for (const std::string& file : *files) {
+      try {
+        const sweep::SweepPlan plan = sweep::load_job_file(file, known);
+        std::cout << file << ": valid: " << counted(plan.points.size(), "point") << " x "
+                  << counted(static_cast<std::size_t>(plan.realizations), "realization") << " x "
+                  << counted(plan.algorithms.size(), "algorithm") << " = "
+                  << counted(plan.job_count(), "job") << "\n";
+      } catch (const sweep::JobFileError& e) {
+        ++invalid;
+        for (const std::string& line : e.problems()) std::cerr << line << "\n";
+      }
+    }
+    if (invalid > 0)
+      throw std::invalid_argument(counted(invalid, "job file") + " of " +
+                                  std::to_string(files->size()) + " invalid");
+  });
+}
+
+}  // namespace isac::cli
