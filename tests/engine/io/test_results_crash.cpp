@@ -109,7 +109,10 @@ TEST_CASE("a writer killed with SIGKILL mid-way leaves a resumable file", "[io]"
   TempDir dir;
   const sweep::SweepPlan plan = make_plan(150);  // 900 jobs
   const std::string whole = uninterrupted(dir, plan);
-  const std::string path = dir.file("killed.h5");
+  // The delay moves the kill around inside the next batch (rows written,
+  // flushed, flags set) rather than always landing at the same step.
+  const int delay_us = GENERATE(0, 30, 100, 300, 1000);
+  const std::string path = dir.file("killed_" + std::to_string(delay_us) + ".h5");
   {
     ResultsFile file = ResultsFile::create(path, plan, "test", false);
     file.write(make_records(plan, range(0, 10)));
@@ -119,11 +122,13 @@ TEST_CASE("a writer killed with SIGKILL mid-way leaves a resumable file", "[io]"
   // Let it finish some batches, then kill it while it keeps writing.
   char tick = 0;
   for (int seen = 0; seen < 20; ++seen) REQUIRE(read(child.progress, &tick, 1) == 1);
+  usleep(static_cast<useconds_t>(delay_us));
   kill(child.pid, SIGKILL);
   const int status = wait_for(child);
   REQUIRE((WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) == 0)));
 
   const std::size_t done = check_and_complete(path, whole, plan);
+  INFO("killed after " << delay_us << " us with " << done << " jobs done");
   REQUIRE(done >= 10 + 20 * 3);
 }
 

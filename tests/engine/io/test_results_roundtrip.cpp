@@ -96,7 +96,7 @@ TEST_CASE("out-of-order and scattered writes land in their own rows", "[io]") {
   {
     ResultsFile file = ResultsFile::create(path, plan, "test", false);
     // Reverse order within a batch, then every third job, then a gap-filled block.
-    std::vector<std::size_t> first = {9, 8, 7, 3, 2, 20};
+    std::vector<std::size_t> first = {9, 8, 7, 3, 2, 22};
     std::vector<std::size_t> second;
     for (std::size_t i = 11; i < n; i += 3) second.push_back(i);
     file.write(make_records(plan, first));
