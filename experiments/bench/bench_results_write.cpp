@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "engine/io/results_file.hpp"
 #include "engine/sweep/sweep_plan.hpp"
 
@@ -87,10 +89,14 @@ int main(int argc, char** argv) {
   std::vector<isac::io::JobRecord> records(batch, {0, make_result(shapes)});
   const double rss_before = status_mib("VmRSS");
 
+  // Each timed phase starts with no dirty pages, so none pays for another's
+  // writeback.
+  sync();
   auto t0 = Clock::now();
   isac::io::ResultsFile file = isac::io::ResultsFile::create(path, plan, "bench", true);
   const double create_s = seconds_since(t0);
 
+  sync();
   t0 = Clock::now();
   for (std::size_t first = 0; first < job_count; first += batch) {
     const std::size_t n = std::min(batch, job_count - first);
@@ -112,6 +118,8 @@ int main(int argc, char** argv) {
   // like the data-then-done-flag sequence.
   const std::size_t job_bytes = payload_bytes(records[0].second);
   std::vector<char> buffer(job_bytes * batch, 1);
+  std::filesystem::remove(path);
+  sync();
   t0 = Clock::now();
   std::FILE* raw = std::fopen(raw_path.c_str(), "wb");
   if (raw == nullptr) return 1;
@@ -133,11 +141,11 @@ int main(int argc, char** argv) {
   std::printf("write: %.3f s = %.0f jobs/s (%.1f MiB/s); close %.3f s\n", write_s,
               static_cast<double>(job_count) / write_s,
               static_cast<double>(job_bytes * job_count) / write_s / (1024.0 * 1024.0), close_s);
-  std::printf("peer fwrite+fflush of the same bytes: %.3f s = %.0f jobs/s; HDF5/peer time %.2f\n",
-              raw_s, static_cast<double>(job_count) / raw_s, write_s / raw_s);
+  std::printf(
+      "peer fwrite+fflush of the same bytes: %.3f s = %.0f jobs/s; HDF5 write / peer time %.2f\n",
+      raw_s, static_cast<double>(job_count) / raw_s, write_s / raw_s);
   std::printf("RSS: %.1f MiB before create, %.1f MiB after close, peak %.1f MiB\n", rss_before,
               rss_after, rss_peak);
-  std::filesystem::remove(path);
   std::filesystem::remove(raw_path);
   return 0;
 }
