@@ -14,6 +14,12 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("isac ") + ISAC_VERSION);
   app.require_subcommand(1);
   isac::cli::add_eval_command(app);
+  isac::cli::add_rl_command(app);
+  isac::cli::add_sdp_command(app);
+  isac::cli::add_run_command(app);
+  isac::cli::add_summary_command(app);
+  isac::cli::add_export_command(app);
+  isac::cli::add_validate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -22,6 +28,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {  // a command's own exit code (e.g. 130)
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     std::cerr << "isac: error: " << e.what() << " (see isac --help)\n";
     return 2;
