@@ -1,0 +1,79 @@
+// `isac sdp FILE [--eps E] [--max-iters N] [--json]`: solves an SDPA sparse
+// file with the project's conic solver.
+#include <cmath>
+#include <iostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/cli/commands.hpp"
+#include "solvers/conic/sdpa_format.hpp"
+#include "solvers/conic/solver.hpp"
+
+namespace isac::cli {
+
+namespace {
+
+struct SdpOptions {
+  std::string file;
+  double eps = 1e-7;
+  int max_iters = 100000;
+  bool json = false;
+};
+
+// The optimal value of (P) = (D) in the SDPA convention; +inf for an
+// infeasible (P), -inf for an unbounded one (printed as null in JSON).
+double sdpa_objective(const conic::Summary& s) {
+  if (s.status == conic::Status::infeasible) return INFINITY;
+  if (s.status == conic::Status::unbounded) return -INFINITY;
+  return 0.5 * (s.primal_objective + s.dual_objective);
+}
+
+nlohmann::json number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
+
+void run_sdp(const SdpOptions& options) {
+  if (!(options.eps > 0.0) || !std::isfinite(options.eps))
+    throw std::invalid_argument("--eps must be a positive number");
+  if (options.max_iters < 1) throw std::invalid_argument("--max-iters must be >= 1");
+  const conic::SdpaProblem sdpa = conic::read_sdpa(options.file);
+  conic::Settings settings;
+  settings.eps_abs = options.eps;
+  settings.eps_rel = options.eps;
+  settings.max_iters = options.max_iters;
+  conic::Solver solver;
+  solver.setup(conic::to_conic(sdpa), settings);
+  const conic::Summary& s = solver.solve();
+  if (options.json) {
+    const nlohmann::json out = {
+        {"status", conic::to_string(s.status)},
+        {"objective", number(sdpa_objective(s))},
+        {"primal_objective", number(s.primal_objective)},
+        {"dual_objective", number(s.dual_objective)},
+        {"iterations", s.iterations},
+        {"setup_ms", s.setup_ms},
+        {"solve_ms", s.solve_ms},
+        {"primal_residual", number(s.primal_residual)},
+        {"dual_residual", number(s.dual_residual)},
+        {"gap", number(s.gap)},
+    };
+    std::cout << out.dump() << "\n";
+  } else {
+    std::cout << options.file << ": " << s.brief() << "\n";
+  }
+}
+
+}  // namespace
+
+void add_sdp_command(CLI::App& app) {
+  auto options = std::make_shared<SdpOptions>();
+  CLI::App* cmd = app.add_subcommand("sdp", "solve an SDPA sparse (.dat-s) problem");
+  cmd->add_option("FILE", options->file, "the .dat-s file")->required();
+  cmd->add_option("--eps", options->eps, "absolute and relative tolerance (default 1e-7)");
+  cmd->add_option("--max-iters", options->max_iters, "iteration limit (default 100000)");
+  cmd->add_flag("--json", options->json, "print one JSON object");
+  cmd->callback([options] { run_sdp(*options); });
+}
+
+}  // namespace isac::cli

@@ -1,0 +1,83 @@
+#include "solvers/conic/anderson.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+namespace isac::conic {
+
+AndersonAccelerator::AndersonAccelerator(int dim, int memory, double regularization, int type)
+    : memory_(memory),
+      type_(type),
+      regularization_(regularization),
+      prev_f_(dim),
+      prev_g_(dim),
+      g_(dim),
+      delta_f_(dim, memory),
+      delta_g_(dim, memory),
+      delta_x_(dim, type == 1 ? memory : 0),
+      gram_(memory, memory) {}
+
+void AndersonAccelerator::reset() {
+  count_ = 0;
+  has_previous_ = false;
+}
+
+bool AndersonAccelerator::step(const Eigen::VectorXd& x, const Eigen::VectorXd& fx,
+                               Eigen::VectorXd& next) {
+  g_ = x - fx;
+  if (memory_ == 0) {
+    next = fx;
+    return false;
+  }
+  if (has_previous_) {
+    const int col = count_ % memory_;
+    delta_f_.col(col) = fx - prev_f_;
+    delta_g_.col(col) = g_ - prev_g_;
+    if (type_ == 1) delta_x_.col(col) = delta_f_.col(col) + delta_g_.col(col);
+    ++count_;
+    const int used = std::min(count_, memory_);
+    const Eigen::MatrixXd& l = left();
+    for (int k = 0; k < used; ++k) {
+      gram_(k, col) = l.col(k).dot(delta_g_.col(col));
+      gram_(col, k) = l.col(col).dot(delta_g_.col(k));
+    }
+  }
+  prev_f_ = fx;
+  prev_g_ = g_;
+  has_previous_ = true;
+  const int used = std::min(count_, memory_);
+  if (used == 0) {
+    next = fx;
+    return false;
+  }
+  Eigen::MatrixXd system = gram_.topLeftCorner(used, used);
+  const double trace = system.trace();
+  if (trace == 0.0 || !std::isfinite(trace)) {
+    next = fx;
+    return false;
+  }
+  system.diagonal().array() += regularization_ * std::abs(trace);
+  const Eigen::VectorXd rhs = left().leftCols(used).transpose() * g_;
+  Eigen::VectorXd gamma;
+  if (type_ == 1) {
+    gamma = system.partialPivLu().solve(rhs);
+  } else {
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(system);
+    if (ldlt.info() != Eigen::Success) {
+      next = fx;
+      return false;
+    }
+    gamma = ldlt.solve(rhs);
+  }
+  if (!gamma.allFinite()) {
+    next = fx;
+    return false;
+  }
+  next = fx - delta_f_.leftCols(used) * gamma;
+  return true;
+}
+
+}  // namespace isac::conic

@@ -1,0 +1,156 @@
+#include "solvers/conic/cones.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+
+#include "solvers/conic/psd_vector.hpp"
+
+namespace isac::conic {
+
+int ConeSpec::dim() const {
+  int rows = zero + nonneg;
+  for (int q : soc) rows += q;
+  for (int n : psd) rows += psd_rows(n);
+  return rows;
+}
+
+void ConeSpec::validate() const {
+  if (zero < 0) throw std::invalid_argument("cone.zero must be >= 0, got " + std::to_string(zero));
+  if (nonneg < 0)
+    throw std::invalid_argument("cone.nonneg must be >= 0, got " + std::to_string(nonneg));
+  for (std::size_t i = 0; i < soc.size(); ++i)
+    if (soc[i] < 1)
+      throw std::invalid_argument("cone.soc[" + std::to_string(i) + "] must be >= 1, got " +
+                                  std::to_string(soc[i]));
+  for (std::size_t i = 0; i < psd.size(); ++i)
+    if (psd[i] < 1)
+      throw std::invalid_argument("cone.psd[" + std::to_string(i) + "] must be >= 1, got " +
+                                  std::to_string(psd[i]));
+}
+
+ConeWorkspace::ConeWorkspace(const ConeSpec& cone) {
+  int largest = 0;
+  for (int n : cone.psd) largest = std::max(largest, n);
+  matrix_.resize(largest, largest);
+  scratch_.resize(largest, largest);
+  factor_.resize(largest, largest);
+  values_.resize(largest);
+}
+
+void project_soc(Eigen::Ref<Eigen::VectorXd> z) {
+  const double t = z[0];
+  const double norm_x = z.tail(z.size() - 1).norm();
+  if (norm_x <= t) return;
+  if (norm_x <= -t) {
+    z.setZero();
+    return;
+  }
+  const double half = 0.5 * (t + norm_x);
+  z[0] = half;
+  z.tail(z.size() - 1) *= half / norm_x;
+}
+
+namespace {
+
+// The 2x2 case in closed form: with eigenvalues lo < 0 < hi, the projection is
+// hi * v v' and X - lo I = (hi - lo) v v'.
+void project_psd2(Eigen::Ref<Eigen::VectorXd> z) {
+  const double a = z[0];
+  const double b = z[1] / kSqrt2;
+  const double c = z[2];
+  const double mean = 0.5 * (a + c);
+  const double radius = std::hypot(0.5 * (a - c), b);
+  const double hi = mean + radius;
+  const double lo = mean - radius;
+  if (lo >= 0.0) return;
+  if (hi <= 0.0) {
+    z.setZero();
+    return;
+  }
+  const double factor = hi / (hi - lo);
+  z[0] = factor * (a - lo);
+  z[1] = factor * b * kSqrt2;
+  z[2] = factor * (c - lo);
+}
+
+}  // namespace
+
+void project_psd(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work) {
+  if (n == 1) {
+    z[0] = std::max(z[0], 0.0);
+    return;
+  }
+  if (n == 2) {
+    project_psd2(z);
+    return;
+  }
+  auto m = work.matrix().topLeftCorner(n, n);
+  svec_to_matrix(z, n, m);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m);
+  const Eigen::VectorXd& lambda = eig.eigenvalues();  // ascending
+  int negatives = 0;
+  while (negatives < n && lambda[negatives] < 0.0) ++negatives;
+  if (negatives == 0) return;
+  if (negatives == n) {
+    z.setZero();
+    return;
+  }
+  const Eigen::MatrixXd& v = eig.eigenvectors();
+  auto out = work.scratch().topLeftCorner(n, n);
+  auto factor = work.factor().topLeftCorner(n, std::min(negatives, n - negatives));
+  // Rebuild from the smaller eigenspace, X+ = X - X- when few eigenvalues are
+  // negative, as a symmetric rank-k update (only the lower triangle is read).
+  const int positives = n - negatives;
+  if (negatives <= positives) {
+    factor = v.leftCols(negatives) * (-lambda.head(negatives)).cwiseSqrt().asDiagonal();
+    out.triangularView<Eigen::Lower>() = m;
+    out.selfadjointView<Eigen::Lower>().rankUpdate(factor, 1.0);
+  } else {
+    out.triangularView<Eigen::Lower>().setZero();
+    factor = v.rightCols(positives) * lambda.tail(positives).cwiseSqrt().asDiagonal();
+    out.selfadjointView<Eigen::Lower>().rankUpdate(factor, 1.0);
+  }
+  matrix_to_svec(out, n, z);
+}
+
+namespace {
+
+template <class Zero>
+void project_all(const ConeSpec& cone, Eigen::Ref<Eigen::VectorXd> z, ConeWorkspace& work,
+                 Zero zero_rows) {
+  int row = 0;
+  zero_rows(z.segment(0, cone.zero));
+  row += cone.zero;
+  for (int i = 0; i < cone.nonneg; ++i, ++row) z[row] = std::max(z[row], 0.0);
+  for (int q : cone.soc) {
+    project_soc(z.segment(row, q));
+    row += q;
+  }
+  for (int n : cone.psd) {
+    const int rows = psd_rows(n);
+    project_psd(z.segment(row, rows), n, work);
+    row += rows;
+  }
+}
+
+}  // namespace
+
+void project_dual_cone(const ConeSpec& cone, Eigen::Ref<Eigen::VectorXd> z, ConeWorkspace& work) {
+  project_all(cone, z, work, [](auto) {});
+}
+
+void project_cone(const ConeSpec& cone, Eigen::Ref<Eigen::VectorXd> z, ConeWorkspace& work) {
+  project_all(cone, z, work, [](auto seg) { seg.setZero(); });
+}
+
+bool in_cone(const ConeSpec& cone, const Eigen::Ref<const Eigen::VectorXd>& s, double tol) {
+  Eigen::VectorXd p = s;
+  ConeWorkspace work(cone);
+  project_cone(cone, p, work);
+  return (p - s).lpNorm<Eigen::Infinity>() <= tol;
+}
+
+}  // namespace isac::conic

@@ -1,0 +1,62 @@
+#pragma once
+// The cone K of min c'x s.t. Ax + s = b, s in K, as a product of a zero cone,
+// a nonnegative orthant, second-order cones and PSD cones, in that row order.
+// A PSD block of order n occupies n(n+1)/2 rows holding the lower triangle
+// column by column, off-diagonal entries scaled by sqrt(2) so that the
+// Euclidean inner product of two such vectors equals the trace inner product.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace isac::conic {
+
+struct ConeSpec {
+  int zero = 0;          // rows fixed to s = 0 (equalities)
+  int nonneg = 0;        // rows with s >= 0
+  std::vector<int> soc;  // each entry q: rows (t, x) with ||x|| <= t, q = 1 + dim x
+  std::vector<int> psd;  // each entry n: an n x n symmetric PSD block
+
+  // Number of rows the cone occupies.
+  int dim() const;
+  // Throws std::invalid_argument naming the bad field if a size is not positive.
+  void validate() const;
+};
+
+// Rows of a PSD block of order n.
+constexpr int psd_rows(int n) {
+  return n * (n + 1) / 2;
+}
+
+// Scratch space for the PSD projections, sized once for the largest block.
+class ConeWorkspace {
+ public:
+  explicit ConeWorkspace(const ConeSpec& cone);
+  Eigen::MatrixXd& matrix() { return matrix_; }
+  Eigen::MatrixXd& scratch() { return scratch_; }
+  Eigen::MatrixXd& factor() { return factor_; }
+  Eigen::VectorXd& values() { return values_; }
+
+ private:
+  Eigen::MatrixXd matrix_;
+  Eigen::MatrixXd scratch_;
+  Eigen::MatrixXd factor_;
+  Eigen::VectorXd values_;
+};
+
+// Euclidean projection of z onto the dual cone K* (in place). K* equals K
+// except for the zero cone, whose dual is the whole space.
+void project_dual_cone(const ConeSpec& cone, Eigen::Ref<Eigen::VectorXd> z, ConeWorkspace& work);
+
+// Euclidean projection of z onto K itself (in place); used by tests and by the
+// infeasibility certificates.
+void project_cone(const ConeSpec& cone, Eigen::Ref<Eigen::VectorXd> z, ConeWorkspace& work);
+
+// Single-cone projections, exposed for testing against brute force.
+void project_soc(Eigen::Ref<Eigen::VectorXd> z);
+void project_psd(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work);
+
+// Distance-free membership test with tolerance, used by certificate checks.
+bool in_cone(const ConeSpec& cone, const Eigen::Ref<const Eigen::VectorXd>& s, double tol);
+
+}  // namespace isac::conic

@@ -1,0 +1,22 @@
+#pragma once
+// Packing of symmetric matrices into the scaled lower-triangle vectors the PSD
+// cone rows hold (see cones.hpp).
+#include <Eigen/Core>
+
+namespace isac::conic {
+
+inline constexpr double kSqrt2 = 1.41421356237309504880;
+
+// Index of entry (i, j), i >= j, of an order-n block inside its rows.
+constexpr int svec_index(int n, int i, int j) {
+  return j * n - j * (j - 1) / 2 + (i - j);
+}
+
+// Fills the full symmetric matrix m (n x n) from the packed vector v.
+void svec_to_matrix(const Eigen::Ref<const Eigen::VectorXd>& v, int n,
+                    Eigen::Ref<Eigen::MatrixXd> m);
+// Packs the lower triangle of the symmetric matrix m into v.
+void matrix_to_svec(const Eigen::Ref<const Eigen::MatrixXd>& m, int n,
+                    Eigen::Ref<Eigen::VectorXd> v);
+
+}  // namespace isac::conic

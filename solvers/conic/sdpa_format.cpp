@@ -1,0 +1,261 @@
+#include "solvers/conic/sdpa_format.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "solvers/conic/psd_vector.hpp"
+
+namespace isac::conic {
+
+namespace {
+
+class LineReader {
+ public:
+  LineReader(std::istream& in, std::string name) : in_(in), name_(std::move(name)) {}
+
+  // The next line that is not blank or a comment; false at end of file.
+  bool next(std::string& line) {
+    while (std::getline(in_, line)) {
+      ++number_;
+      for (char& ch : line)
+        if (ch == ',' || ch == '(' || ch == ')' || ch == '{' || ch == '}' || ch == '\r') ch = ' ';
+      const auto first = line.find_first_not_of(" \t");
+      if (first == std::string::npos) continue;
+      if (line[first] == '"' || line[first] == '*') continue;
+      return true;
+    }
+    return false;
+  }
+
+  [[noreturn]] void fail(const std::string& reason) const {
+    throw SdpaError(name_ + ":" + std::to_string(number_) + ": " + reason);
+  }
+
+ private:
+  std::istream& in_;
+  std::string name_;
+  int number_ = 0;
+};
+
+bool parse_double(const std::string& token, double& value) {
+  std::string text = token;
+  for (char& ch : text)
+    if (ch == 'D' || ch == 'd') ch = 'e';
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0' && std::isfinite(value);
+}
+
+bool parse_int(const std::string& token, long& value) {
+  char* end = nullptr;
+  value = std::strtol(token.c_str(), &end, 10);
+  return end != token.c_str() && *end == '\0';
+}
+
+std::vector<std::string> tokens(const std::string& line) {
+  std::istringstream stream(line);
+  std::vector<std::string> out;
+  std::string token;
+  while (stream >> token) out.push_back(token);
+  return out;
+}
+
+// Integer tokens at the start of a header line, stopping at the first word
+// such as "=mDIM" that SDPLIB appends as a comment.
+std::vector<long> leading_ints(const std::string& line) {
+  std::vector<long> out;
+  for (const std::string& token : tokens(line)) {
+    long v = 0;
+    if (!parse_int(token, v)) break;
+    out.push_back(v);
+  }
+  return out;
+}
+
+}  // namespace
+
+SdpaProblem parse_sdpa(std::istream& in, const std::string& name) {
+  LineReader reader(in, name);
+  std::string line;
+  SdpaProblem p;
+  if (!reader.next(line)) reader.fail("missing the number of constraint matrices m");
+  const std::vector<long> m_line = leading_ints(line);
+  if (m_line.empty() || m_line[0] < 1 || m_line[0] > 10000000)
+    reader.fail("expected the number of constraint matrices m >= 1");
+  p.m = static_cast<int>(m_line[0]);
+
+  if (!reader.next(line)) reader.fail("missing the number of blocks");
+  const std::vector<long> nb_line = leading_ints(line);
+  if (nb_line.empty() || nb_line[0] < 1 || nb_line[0] > 10000000)
+    reader.fail("expected the number of blocks >= 1");
+  const int nblocks = static_cast<int>(nb_line[0]);
+
+  while (static_cast<int>(p.blocks.size()) < nblocks) {
+    if (!reader.next(line)) reader.fail("missing block sizes");
+    for (const long size : leading_ints(line)) {
+      if (static_cast<int>(p.blocks.size()) == nblocks) break;
+      if (size == 0 || std::abs(size) > 100000) reader.fail("block size must be a nonzero integer");
+      p.blocks.push_back(static_cast<int>(size));
+    }
+    if (leading_ints(line).empty()) reader.fail("expected block sizes");
+  }
+
+  p.c.resize(p.m);
+  int filled = 0;
+  while (filled < p.m) {
+    if (!reader.next(line)) reader.fail("missing entries of the objective vector c");
+    const auto words = tokens(line);
+    for (const std::string& word : words) {
+      if (filled == p.m) break;
+      double v = 0.0;
+      if (!parse_double(word, v))
+        reader.fail("bad number '" + word + "' in the objective vector c");
+      p.c[filled++] = v;
+    }
+  }
+
+  std::map<std::tuple<int, int, int, int>, std::size_t> seen;
+  while (reader.next(line)) {
+    const auto words = tokens(line);
+    if (words.size() < 5) reader.fail("expected 'matrix block row col value'");
+    long matrix = 0, block = 0, row = 0, col = 0;
+    double value = 0.0;
+    if (!parse_int(words[0], matrix) || !parse_int(words[1], block) || !parse_int(words[2], row) ||
+        !parse_int(words[3], col))
+      reader.fail("expected integers for 'matrix block row col'");
+    if (!parse_double(words[4], value)) reader.fail("bad value '" + words[4] + "'");
+    if (matrix < 0 || matrix > p.m)
+      reader.fail("matrix number " + std::to_string(matrix) + " outside 0.." + std::to_string(p.m));
+    if (block < 1 || block > nblocks)
+      reader.fail("block number " + std::to_string(block) + " outside 1.." +
+                  std::to_string(nblocks));
+    const int size = std::abs(p.blocks[block - 1]);
+    if (row < 1 || row > size || col < 1 || col > size)
+      reader.fail("index (" + std::to_string(row) + ", " + std::to_string(col) +
+                  ") outside block " + std::to_string(block) + " of size " + std::to_string(size));
+    if (p.blocks[block - 1] < 0 && row != col)
+      reader.fail("off-diagonal entry in diagonal block " + std::to_string(block));
+    SdpaEntry e{static_cast<int>(matrix), static_cast<int>(block - 1),
+                static_cast<int>(std::min(row, col) - 1), static_cast<int>(std::max(row, col) - 1),
+                value};
+    const auto key = std::make_tuple(e.matrix, e.block, e.row, e.col);
+    const auto found = seen.find(key);
+    if (found != seen.end()) reader.fail("duplicate entry for the same matrix position");
+    seen.emplace(key, p.entries.size());
+    p.entries.push_back(e);
+  }
+  return p;
+}
+
+SdpaProblem read_sdpa(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SdpaError(path + ":0: cannot open file");
+  return parse_sdpa(in, path);
+}
+
+void write_sdpa(const SdpaProblem& p, std::ostream& out) {
+  out << "\"written by isac::conic\n";
+  out << p.m << "\n" << p.blocks.size() << "\n";
+  for (std::size_t i = 0; i < p.blocks.size(); ++i) out << (i ? " " : "") << p.blocks[i];
+  out << "\n";
+  out << std::setprecision(17);
+  for (int i = 0; i < p.m; ++i) out << (i ? " " : "") << p.c[i];
+  out << "\n";
+  for (const SdpaEntry& e : p.entries)
+    out << e.matrix << " " << e.block + 1 << " " << e.row + 1 << " " << e.col + 1 << " " << e.value
+        << "\n";
+}
+
+void write_sdpa(const SdpaProblem& p, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  write_sdpa(p, out);
+  if (!out) throw std::runtime_error("write failed for " + path);
+}
+
+ConicProblem to_conic(const SdpaProblem& sdpa) {
+  ConicProblem prob;
+  std::vector<int> offset(sdpa.blocks.size());
+  int rows = 0;
+  for (std::size_t k = 0; k < sdpa.blocks.size(); ++k)
+    if (sdpa.blocks[k] < 0) {
+      offset[k] = rows;
+      rows += -sdpa.blocks[k];
+    }
+  prob.cone.nonneg = rows;
+  for (std::size_t k = 0; k < sdpa.blocks.size(); ++k)
+    if (sdpa.blocks[k] > 0) {
+      offset[k] = rows;
+      rows += psd_rows(sdpa.blocks[k]);
+      prob.cone.psd.push_back(sdpa.blocks[k]);
+    }
+  prob.b = Eigen::VectorXd::Zero(rows);
+  prob.c = sdpa.c;
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(sdpa.entries.size());
+  for (const SdpaEntry& e : sdpa.entries) {
+    const int size = sdpa.blocks[e.block];
+    int row = 0;
+    double weight = 1.0;
+    if (size < 0) {
+      row = offset[e.block] + e.row;
+    } else {
+      row = offset[e.block] + svec_index(size, e.col, e.row);
+      if (e.row != e.col) weight = kSqrt2;
+    }
+    if (e.matrix == 0)
+      prob.b[row] -= weight * e.value;
+    else
+      triplets.emplace_back(row, e.matrix - 1, -weight * e.value);
+  }
+  prob.a.resize(rows, sdpa.m);
+  prob.a.setFromTriplets(triplets.begin(), triplets.end());
+  prob.a.makeCompressed();
+  return prob;
+}
+
+SdpaProblem to_sdpa(const ConicProblem& prob) {
+  if (prob.cone.zero != 0 || !prob.cone.soc.empty())
+    throw std::invalid_argument("to_sdpa: only nonnegative and PSD cones have an SDPA form");
+  SdpaProblem sdpa;
+  sdpa.m = prob.variables();
+  sdpa.c = prob.c;
+  if (prob.cone.nonneg > 0) sdpa.blocks.push_back(-prob.cone.nonneg);
+  for (int n : prob.cone.psd) sdpa.blocks.push_back(n);
+  // Row -> (block, i, j) of the SDPA layout.
+  struct Place {
+    int block, i, j;
+  };
+  std::vector<Place> places;
+  places.reserve(prob.constraints());
+  int block = 0;
+  if (prob.cone.nonneg > 0) {
+    for (int i = 0; i < prob.cone.nonneg; ++i) places.push_back({0, i, i});
+    block = 1;
+  }
+  for (int n : prob.cone.psd) {
+    for (int j = 0; j < n; ++j)
+      for (int i = j; i < n; ++i) places.push_back({block, j, i});
+    ++block;
+  }
+  auto weight = [&](const Place& p) { return p.i == p.j ? 1.0 : 1.0 / kSqrt2; };
+  for (int r = 0; r < prob.constraints(); ++r)
+    if (prob.b[r] != 0.0)
+      sdpa.entries.push_back(
+          {0, places[r].block, places[r].i, places[r].j, -prob.b[r] * weight(places[r])});
+  for (int j = 0; j < prob.a.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(prob.a, j); it; ++it)
+      if (it.value() != 0.0) {
+        const Place& p = places[it.row()];
+        sdpa.entries.push_back({j + 1, p.block, p.i, p.j, -it.value() * weight(p)});
+      }
+  return sdpa;
+}
+
+}  // namespace isac::conic

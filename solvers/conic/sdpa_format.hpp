@@ -1,0 +1,53 @@
+#pragma once
+// The SDPA sparse format (.dat-s): the problem
+//   (P) min c'x  s.t.  sum_i F_i x_i - F_0 = X psd
+//   (D) max tr(F_0 Y)  s.t.  tr(F_i Y) = c_i, Y psd
+// over a block-diagonal space; a negative block size is a diagonal (LP) block.
+#include <iosfwd>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "solvers/conic/problem.hpp"
+
+namespace isac::conic {
+
+// A malformed file: what() is one line "FILE:LINE: reason".
+class SdpaError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+struct SdpaEntry {
+  int matrix = 0;  // 0 for F_0, i for F_i
+  int block = 0;   // 0-based
+  int row = 0;     // 0-based, row <= col
+  int col = 0;
+  double value = 0.0;
+};
+
+struct SdpaProblem {
+  int m = 0;                // number of constraint matrices F_1..F_m
+  std::vector<int> blocks;  // block sizes, negative for diagonal blocks
+  Eigen::VectorXd c;        // size m
+  std::vector<SdpaEntry> entries;
+};
+
+SdpaProblem read_sdpa(const std::string& path);
+SdpaProblem parse_sdpa(std::istream& in, const std::string& name);
+// Full precision (round-trips exactly). Throws std::runtime_error on I/O failure.
+void write_sdpa(const SdpaProblem& problem, const std::string& path);
+void write_sdpa(const SdpaProblem& problem, std::ostream& out);
+
+// The cone program min c'x s.t. Ax + s = b, s in K with s = vec(sum F_i x_i - F_0):
+// the diagonal blocks become nonnegative rows (first, in file order), the
+// others PSD blocks. Its primal objective is that of (P), its dual that of (D).
+ConicProblem to_conic(const SdpaProblem& sdpa);
+// The inverse of to_conic for problems with only nonnegative and PSD rows
+// (std::invalid_argument otherwise): each nonnegative row becomes a 1x1
+// diagonal entry of one LP block.
+SdpaProblem to_sdpa(const ConicProblem& problem);
+
+}  // namespace isac::conic

@@ -1,0 +1,29 @@
+#pragma once
+// Every tuning knob of the solver, with its default, in one place.
+namespace isac::conic {
+
+struct Settings {
+  double eps_abs = 1e-6;     // absolute tolerance on residuals and gap (inf-norms)
+  double eps_rel = 1e-6;     // relative tolerance, scaled by the data and iterate norms
+  double eps_infeas = 1e-7;  // certificate tolerance for infeasibility / unboundedness
+  int max_iters = 100000;
+  double time_limit_s = 0.0;   // wall-clock limit of one solve; 0 means none
+  double alpha = 1.5;          // Douglas-Rachford relaxation, in (0, 2)
+  double rho_x = 1e-6;         // metric weight of x
+  double scale = 0.1;          // initial dual scale: the metric weight of y is 1/scale
+  bool adaptive_scale = true;  // rebalance primal and dual progress by refactoring
+  bool normalize = true;       // Ruiz equilibration of A, b, c
+  int normalize_passes = 15;
+  int acceleration_memory = 10;  // Anderson memory; 0 turns acceleration off
+  int acceleration_type = 1;     // 1: type-I (secant), 2: type-II (least squares)
+  double acceleration_regularization = 1e-10;
+  double acceleration_safeguard = 1.0;  // reject a step whose residual grows by more
+  int check_interval = 1;               // iterations between termination checks
+  bool warm_start = false;              // start from the previous solve (or the given point)
+  bool verbose = false;
+
+  // Throws std::invalid_argument naming the first bad field and its value.
+  void validate() const;
+};
+
+}  // namespace isac::conic

@@ -1,0 +1,411 @@
+#include "solvers/conic/solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include "solvers/conic/anderson.hpp"
+#include "solvers/conic/cones.hpp"
+#include "solvers/conic/equilibration.hpp"
+#include "solvers/conic/kkt_system.hpp"
+#include "solvers/conic/termination.hpp"
+
+namespace isac::conic {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// The metric weight of the zero-cone rows relative to the other rows: the
+// equalities are enforced more tightly than the cone rows.
+constexpr double kZeroRowWeight = 1e-3;
+// Scale updates: the factor they must exceed and the iterations between them.
+constexpr double kScaleTrigger = 3.0;
+constexpr int kScaleMinInterval = 50;
+constexpr double kScaleMaxStep = 100.0;
+constexpr double kMinScale = 1e-6;
+constexpr double kMaxScale = 1e6;
+// Loosening of the tolerances that turns max_iters into inaccurate.
+constexpr double kInaccurateFactor = 100.0;
+
+}  // namespace
+
+struct Solver::Workspace {
+  ConicProblem problem;  // original data
+  Settings settings;
+  Scaling scaling;
+  SparseMatrix a_hat;
+  Eigen::VectorXd b_hat, c_hat;
+  int n = 0, m = 0;
+  std::optional<KktSystem> kkt;
+  ConeWorkspace cones;
+  double scale = 0.1;
+  Eigen::VectorXd dy;  // metric weights of the y rows
+  Eigen::VectorXd p;   // Q^-1 h with h = (c_hat, b_hat)
+  double hp = 0.0;     // h'p
+  Eigen::VectorXd w, tw, ut, u, rhs, next, saved;
+  Eigen::VectorXd s_hat;
+  double kappa = 0.0;
+  std::optional<AndersonAccelerator> accel;
+  ConicSolution solution;
+  bool has_solution = false;
+  Summary summary;
+
+  explicit Workspace(const ConicProblem& prob) : problem(prob), cones(prob.cone) {}
+
+  void set_weights() {
+    dy = Eigen::VectorXd::Constant(m, 1.0 / scale);
+    dy.head(problem.cone.zero).setConstant(kZeroRowWeight / scale);
+  }
+
+  void refactor() {
+    kkt->factor(settings.rho_x, dy);
+    p.resize(n + m);
+    p.head(n) = c_hat;
+    p.tail(m) = b_hat;
+    kkt->solve_q(p);
+    hp = c_hat.dot(p.head(n)) + b_hat.dot(p.tail(m));
+  }
+
+  void scale_vectors() {
+    if (settings.normalize) choose_vector_scales(problem.b, problem.c, scaling);
+    b_hat = problem.b.cwiseProduct(scaling.row) * scaling.b_scale;
+    c_hat = problem.c.cwiseProduct(scaling.col) * scaling.c_scale;
+  }
+
+  // One application of the splitting map: tw = T(w), leaving the projected
+  // point in u and the slack estimate in s_hat / kappa.
+  void apply_map(const Eigen::VectorXd& from) {
+    const int dim = n + m;
+    rhs.head(n) = settings.rho_x * from.head(n);
+    rhs.segment(n, m) = dy.cwiseProduct(from.segment(n, m));
+    const double mu_tau = from[dim];
+    kkt->solve_q(rhs.head(dim));
+    const double h_z = c_hat.dot(rhs.head(n)) + b_hat.dot(rhs.segment(n, m));
+    const double tau = (mu_tau + h_z) / (1.0 + hp);
+    ut.head(dim) = rhs.head(dim) - tau * p;
+    ut[dim] = tau;
+    u = 2.0 * ut - from;
+    s_hat = u.segment(n, m);
+    project_dual_cone(problem.cone, u.segment(n, m), cones);
+    s_hat = dy.cwiseProduct(u.segment(n, m) - s_hat);
+    const double tau_pre = u[dim];
+    u[dim] = std::max(tau_pre, 0.0);
+    kappa = u[dim] - tau_pre;
+    tw = from + settings.alpha * (u - ut);
+  }
+
+  // Unscaled directions of the current projected point.
+  void unscale(Eigen::VectorXd& x, Eigen::VectorXd& y, Eigen::VectorXd& s) const {
+    x = u.head(n).cwiseProduct(scaling.col) / scaling.b_scale;
+    y = u.segment(n, m).cwiseProduct(scaling.row) / scaling.c_scale;
+    s = s_hat.cwiseQuotient(scaling.row) / scaling.b_scale;
+  }
+
+  void warm_point(const ConicSolution& start) {
+    const int dim = n + m;
+    w.resize(dim + 1);
+    w.head(n) = start.x.cwiseQuotient(scaling.col) * scaling.b_scale;
+    const Eigen::VectorXd y_hat = start.y.cwiseQuotient(scaling.row) * scaling.c_scale;
+    const Eigen::VectorXd s_scaled = start.s.cwiseProduct(scaling.row) * scaling.b_scale;
+    w.segment(n, m) = y_hat + s_scaled.cwiseQuotient(dy);
+    w[dim] = 1.0;
+  }
+
+  void change_scale(double factor) {
+    const double new_scale = std::clamp(scale * factor, kMinScale, kMaxScale);
+    if (new_scale == scale) return;
+    const Eigen::VectorXd old_dy = dy;
+    scale = new_scale;
+    set_weights();
+    // Keep the point (u, v) the iterate encodes: w = u + R^-1 v.
+    const Eigen::VectorXd uy = u.segment(n, m);
+    w.segment(n, m) = uy + (w.segment(n, m) - uy).cwiseProduct(old_dy).cwiseQuotient(dy);
+    refactor();
+    ++summary.refactorizations;
+  }
+
+  const Summary& run(const ConicSolution* start);
+};
+
+Solver::Solver() = default;
+Solver::~Solver() = default;
+Solver::Solver(Solver&&) noexcept = default;
+Solver& Solver::operator=(Solver&&) noexcept = default;
+
+Solver::Workspace& Solver::ready() const {
+  if (!work_) throw std::logic_error("conic::Solver used before setup()");
+  return *work_;
+}
+
+void Solver::setup(const ConicProblem& problem, const Settings& settings,
+                   std::shared_ptr<const LdlSymbolic> symbolic) {
+  const auto start = Clock::now();
+  settings.validate();
+  problem.validate();
+  auto work = std::make_unique<Workspace>(problem);
+  Workspace& ws = *work;
+  ws.settings = settings;
+  ws.n = problem.variables();
+  ws.m = problem.constraints();
+  ws.scaling =
+      ruiz_scaling(problem.a, problem.cone, settings.normalize ? settings.normalize_passes : 0);
+  ws.a_hat = scale_matrix(problem.a, ws.scaling);
+  ws.scale_vectors();
+  ws.scale = settings.scale;
+  ws.set_weights();
+  ws.kkt.emplace(ws.a_hat, std::move(symbolic));
+  ws.refactor();
+  const int dim = ws.n + ws.m + 1;
+  ws.w = Eigen::VectorXd::Zero(dim);
+  ws.tw = ws.ut = ws.u = ws.rhs = ws.next = ws.saved = ws.w;
+  ws.accel.emplace(dim, settings.acceleration_memory, settings.acceleration_regularization,
+                   settings.acceleration_type);
+  ws.summary = Summary{};
+  ws.summary.setup_ms = ms_since(start);
+  work_ = std::move(work);
+}
+
+void Solver::update_b(const Eigen::VectorXd& b) {
+  Workspace& ws = ready();
+  if (b.size() != ws.m)
+    throw std::invalid_argument("update_b: b has size " + std::to_string(b.size()) + ", expected " +
+                                std::to_string(ws.m));
+  if (!b.allFinite()) throw std::invalid_argument("update_b: b has a non-finite entry");
+  ws.problem.b = b;
+  ws.scale_vectors();
+  ws.refactor();  // p depends on the scaled b
+}
+
+void Solver::update_c(const Eigen::VectorXd& c) {
+  Workspace& ws = ready();
+  if (c.size() != ws.n)
+    throw std::invalid_argument("update_c: c has size " + std::to_string(c.size()) + ", expected " +
+                                std::to_string(ws.n));
+  if (!c.allFinite()) throw std::invalid_argument("update_c: c has a non-finite entry");
+  ws.problem.c = c;
+  ws.scale_vectors();
+  ws.refactor();
+}
+
+void Solver::update_matrix(const SparseMatrix& a) {
+  Workspace& ws = ready();
+  const SparseMatrix& old = ws.problem.a;
+  const bool same_pattern =
+      a.isCompressed() && a.rows() == old.rows() && a.cols() == old.cols() &&
+      a.nonZeros() == old.nonZeros() &&
+      std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.cols() + 1, old.outerIndexPtr()) &&
+      std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), old.innerIndexPtr());
+  if (!same_pattern)
+    throw std::invalid_argument("update_matrix: problem.a must keep the sparsity pattern of setup");
+  ConicProblem candidate = ws.problem;
+  candidate.a = a;
+  candidate.validate();
+  ws.problem.a = a;
+  ws.scaling =
+      ruiz_scaling(a, ws.problem.cone, ws.settings.normalize ? ws.settings.normalize_passes : 0);
+  ws.a_hat = scale_matrix(a, ws.scaling);
+  ws.scale_vectors();
+  ws.kkt->set_matrix_values(ws.a_hat);
+  ws.refactor();
+}
+
+void Solver::update_settings(const Settings& settings) {
+  Workspace& ws = ready();
+  settings.validate();
+  const bool refactor = settings.rho_x != ws.settings.rho_x;
+  const bool memory =
+      settings.acceleration_memory != ws.settings.acceleration_memory ||
+      settings.acceleration_type != ws.settings.acceleration_type ||
+      settings.acceleration_regularization != ws.settings.acceleration_regularization;
+  const bool keep_normalize = ws.settings.normalize;
+  const int keep_passes = ws.settings.normalize_passes;
+  ws.settings = settings;
+  ws.settings.normalize = keep_normalize;
+  ws.settings.normalize_passes = keep_passes;
+  if (refactor) ws.refactor();
+  if (memory)
+    ws.accel.emplace(ws.n + ws.m + 1, settings.acceleration_memory,
+                     settings.acceleration_regularization, settings.acceleration_type);
+}
+
+const Summary& Solver::solve() {
+  Workspace& ws = ready();
+  if (ws.settings.warm_start && ws.has_solution) {
+    const ConicSolution start = ws.solution;
+    return ws.run(&start);
+  }
+  return ws.run(nullptr);
+}
+
+const Summary& Solver::solve(const ConicSolution& start) {
+  Workspace& ws = ready();
+  if (start.x.size() != ws.n || start.y.size() != ws.m || start.s.size() != ws.m)
+    throw std::invalid_argument("warm start: x, y, s must have sizes " + std::to_string(ws.n) +
+                                ", " + std::to_string(ws.m) + ", " + std::to_string(ws.m));
+  if (!start.x.allFinite() || !start.y.allFinite() || !start.s.allFinite())
+    throw std::invalid_argument("warm start: non-finite entry");
+  return ws.run(&start);
+}
+
+const Summary& Solver::Workspace::run(const ConicSolution* start) {
+  const auto clock_start = Clock::now();
+  const double setup_ms = summary.setup_ms;
+  summary = Summary{};
+  summary.setup_ms = setup_ms;
+  const int dim = n + m;
+  // Each solve starts from the configured scale so that results do not
+  // depend on the history of earlier solves.
+  if (scale != settings.scale) {
+    scale = settings.scale;
+    set_weights();
+    refactor();
+  }
+  if (start) {
+    warm_point(*start);
+  } else {
+    w.setZero();
+    w[dim] = 1.0;
+  }
+  accel->reset();
+
+  Eigen::VectorXd x, y, s;
+  IterateQuality quality;
+  Status status = Status::max_iters;
+  bool accelerated = false;
+  double last_residual = std::numeric_limits<double>::infinity();
+  int last_scale_change = 0;
+  int iter = 0;
+  for (; iter < settings.max_iters; ++iter) {
+    apply_map(w);
+    const double residual = (w - tw).norm();
+    if (accelerated && residual > settings.acceleration_safeguard * last_residual) {
+      // The accelerated point made things worse: fall back to the plain step.
+      w = saved;
+      accel->reset();
+      accelerated = false;
+      ++summary.accelerations_rejected;
+      apply_map(w);
+    }
+    if (!tw.allFinite()) {
+      status = Status::inaccurate;
+      break;
+    }
+    if ((iter + 1) % settings.check_interval == 0 || iter + 1 == settings.max_iters) {
+      unscale(x, y, s);
+      quality = assess(problem, settings, x, y, s, u[dim]);
+      if (quality.optimal()) {
+        status = Status::solved;
+        ++iter;
+        break;
+      }
+      if (quality.infeasibility <= settings.eps_infeas) {
+        status = Status::infeasible;
+        ++iter;
+        break;
+      }
+      if (quality.unboundedness <= settings.eps_infeas) {
+        status = Status::unbounded;
+        ++iter;
+        break;
+      }
+    }
+    if (settings.time_limit_s > 0.0 && ms_since(clock_start) > 1e3 * settings.time_limit_s) {
+      ++iter;
+      break;
+    }
+    last_residual = (w - tw).norm();
+    saved = tw;
+    if (settings.adaptive_scale && iter - last_scale_change >= kScaleMinInterval &&
+        std::isfinite(quality.primal_residual)) {
+      // Balance the distances to the primal and dual tolerances: a relatively
+      // large primal residual asks for a larger scale (less weight on y).
+      const double ratio = (quality.primal_residual / quality.primal_tolerance) /
+                           (quality.dual_residual / quality.dual_tolerance);
+      const double factor = std::clamp(std::sqrt(ratio), 1.0 / kScaleMaxStep, kScaleMaxStep);
+      if (std::isfinite(factor) && (factor > kScaleTrigger || factor < 1.0 / kScaleTrigger)) {
+        w = tw;
+        change_scale(factor);
+        accel->reset();
+        accelerated = false;
+        last_scale_change = iter;
+        continue;
+      }
+    }
+    accelerated = accel->step(w, tw, next);
+    w.swap(next);
+    if (settings.verbose && iter % 100 == 0)
+      std::fprintf(stderr, "iter %6d pres %.3e dres %.3e gap %.3e scale %.2e\n", iter,
+                   quality.primal_residual, quality.dual_residual, quality.gap, scale);
+  }
+  summary.iterations = iter;
+  summary.final_scale = scale;
+  unscale(x, y, s);
+  quality = assess(problem, settings, x, y, s, u[dim]);
+  if (status == Status::max_iters && quality.optimal(kInaccurateFactor))
+    status = Status::inaccurate;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  solution.x = Eigen::VectorXd::Zero(n);
+  solution.y = Eigen::VectorXd::Zero(m);
+  solution.s = Eigen::VectorXd::Zero(m);
+  if (status == Status::infeasible) {
+    solution.y = y / -problem.b.dot(y);
+    summary.primal_objective = summary.dual_objective = kInf;
+    summary.primal_residual = summary.dual_residual = summary.gap = 0.0;
+    summary.dual_residual = (problem.a.transpose() * solution.y).lpNorm<Eigen::Infinity>();
+  } else if (status == Status::unbounded) {
+    const double scale_ray = -problem.c.dot(x);
+    solution.x = x / scale_ray;
+    solution.s = s / scale_ray;
+    summary.primal_objective = summary.dual_objective = -kInf;
+    summary.primal_residual = (problem.a * solution.x + solution.s).lpNorm<Eigen::Infinity>();
+  } else if (u[dim] > 0.0 && std::isfinite(quality.primal_residual)) {
+    solution.x = x / u[dim];
+    solution.y = y / u[dim];
+    solution.s = s / u[dim];
+    summary.primal_objective = quality.primal_objective;
+    summary.dual_objective = quality.dual_objective;
+    summary.primal_residual = quality.primal_residual;
+    summary.dual_residual = quality.dual_residual;
+    summary.gap = quality.gap;
+  } else {
+    status = Status::inaccurate;
+    summary.primal_residual = summary.dual_residual = summary.gap = kInf;
+  }
+  if (!solution.x.allFinite() || !solution.y.allFinite() || !solution.s.allFinite()) {
+    solution.x.setZero();
+    solution.y.setZero();
+    solution.s.setZero();
+    status = Status::inaccurate;
+  }
+  summary.status = status;
+  has_solution = status == Status::solved || status == Status::inaccurate;
+  summary.solve_ms = ms_since(clock_start);
+  return summary;
+}
+
+const ConicSolution& Solver::solution() const {
+  return ready().solution;
+}
+const Summary& Solver::summary() const {
+  return ready().summary;
+}
+const ConicProblem& Solver::problem() const {
+  return ready().problem;
+}
+const Settings& Solver::settings() const {
+  return ready().settings;
+}
+std::shared_ptr<const LdlSymbolic> Solver::symbolic() const {
+  return ready().kkt->symbolic();
+}
+
+}  // namespace isac::conic

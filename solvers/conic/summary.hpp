@@ -1,0 +1,36 @@
+#pragma once
+// What one solve did and how it ended.
+#include <string>
+
+namespace isac::conic {
+
+enum class Status {
+  solved,      // residuals and gap within tolerance
+  infeasible,  // primal infeasible: a certificate y was found
+  unbounded,   // dual infeasible: a primal ray x with c'x < 0 was found
+  max_iters,   // iteration or time limit reached far from a solution
+  inaccurate,  // limit reached near a solution (within 100x the tolerances)
+  unsolved,    // setup done, no solve yet
+};
+
+std::string to_string(Status status);
+
+struct Summary {
+  Status status = Status::unsolved;
+  int iterations = 0;
+  double primal_objective = 0.0;  // c'x
+  double dual_objective = 0.0;    // -b'y
+  double primal_residual = 0.0;   // ||Ax + s - b||_inf
+  double dual_residual = 0.0;     // ||A'y + c||_inf
+  double gap = 0.0;               // |c'x + b'y|
+  double setup_ms = 0.0;          // analysis, equilibration and factorization
+  double solve_ms = 0.0;
+  int refactorizations = 0;  // scale updates during the solve
+  int accelerations_rejected = 0;
+  double final_scale = 0.0;
+
+  // One line: status, iterations, residuals, gap, times.
+  std::string brief() const;
+};
+
+}  // namespace isac::conic

@@ -1,0 +1,55 @@
+// `isac sdp`: JSON output and the exit code of a malformed file.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out;
+};
+
+Run run(const std::string& args) {
+  Run r;
+  FILE* pipe = ::popen((std::string(ISAC_BINARY) + " " + args + " 2>&1").c_str(), "r");
+  REQUIRE(pipe);
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("isac sdp --json prints the documented keys", "[cli]") {
+  const Run r = run("sdp " + std::string(ISAC_DATA_DIR) + "/sdplib/truss1.dat-s --json --eps 1e-8");
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"status", "objective", "primal_objective", "dual_objective", "iterations",
+                          "setup_ms", "solve_ms", "primal_residual", "dual_residual", "gap"})
+    CHECK(j.contains(key));
+  CHECK(j["status"] == "solved");
+  CHECK(j["objective"].get<double>() == Approx(-8.999996318723444).epsilon(1e-6));
+}
+
+TEST_CASE("isac sdp reports a malformed file with its line and exit code 2", "[cli]") {
+  const auto path = std::filesystem::temp_directory_path() / "isac_conic_bad.dat-s";
+  {
+    std::ofstream out(path);
+    out << "1\n1\n2\n1.0\n1 1 1 5 1.0\n";
+  }
+  const Run r = run("sdp " + path.string() + " --json");
+  std::filesystem::remove(path);
+  CHECK(r.code == 2);
+  CHECK(r.out.find(":5:") != std::string::npos);
+  CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
+}

@@ -1,0 +1,84 @@
+#include <sstream>
+
+#include <catch2/catch.hpp>
+
+#include "solvers/conic/sdpa_format.hpp"
+
+using namespace isac::conic;
+using Catch::Matchers::Contains;
+
+namespace {
+
+SdpaProblem parse(const std::string& text) {
+  std::istringstream in(text);
+  return parse_sdpa(in, "mem.dat-s");
+}
+
+}  // namespace
+
+TEST_CASE("SDPA reader accepts comments, punctuation and header words", "[sdpa]") {
+  const SdpaProblem p = parse(
+      "\"a comment\n* another\n2 =mDIM\n2 =nBLOCK\n{2, -3}\n(1.0, -2.5D0)\n"
+      "0 1 1 1 1.5\n1 1 2 1 0.5\n2 2 3 3 -1e-3\n");
+  CHECK(p.m == 2);
+  REQUIRE(p.blocks == std::vector<int>{2, -3});
+  CHECK(p.c[0] == 1.0);
+  CHECK(p.c[1] == -2.5);
+  REQUIRE(p.entries.size() == 3);
+  // (2, 1) is stored as the upper-triangle entry (1, 2), 0-based (0, 1).
+  CHECK(p.entries[1].row == 0);
+  CHECK(p.entries[1].col == 1);
+  CHECK(p.entries[2].block == 1);
+}
+
+TEST_CASE("SDPA reader names the line of a malformed file", "[sdpa]") {
+  CHECK_THROWS_WITH(parse("1\n1\n2\n1.0\n0 1 1 3 1.0\n"), Contains("mem.dat-s:5:"));
+  CHECK_THROWS_WITH(parse("1\n1\n2\n1.0\n1 2 1 1 1.0\n"), Contains("mem.dat-s:5: block number"));
+  CHECK_THROWS_WITH(parse("1\n1\n-2\n1.0\n1 1 1 2 1.0\n"), Contains("mem.dat-s:5: off-diagonal"));
+  CHECK_THROWS_WITH(parse("1\n1\n2\nx\n"), Contains("mem.dat-s:4:"));
+  CHECK_THROWS_WITH(parse("1\n1\n2\n1.0\n1 1 1 1 nan\n"), Contains("mem.dat-s:5:"));
+  CHECK_THROWS_WITH(parse("1\n1\n2\n1.0\n1 1 1\n"), Contains("mem.dat-s:5:"));
+  CHECK_THROWS_WITH(parse("1\n1\n2\n1.0\n1 1 1 1 1\n1 1 1 1 2\n"), Contains("mem.dat-s:6: duplicate"));
+  CHECK_THROWS_WITH(parse("0\n"), Contains("mem.dat-s:1:"));
+  CHECK_THROWS_AS(parse("1\n1\n"), std::invalid_argument);
+  CHECK_THROWS_WITH(read_sdpa("/nonexistent/file.dat-s"), Contains("/nonexistent/file.dat-s"));
+}
+
+TEST_CASE("SDPA writer round-trips exactly", "[sdpa]") {
+  SdpaProblem p;
+  p.m = 2;
+  p.blocks = {3, -2};
+  p.c = Eigen::Vector2d(0.1, -1.0 / 3.0);
+  p.entries = {{0, 0, 0, 2, 1.0 / 7.0}, {1, 1, 1, 1, 2e-17}, {2, 0, 1, 1, -3.25}};
+  std::stringstream buffer;
+  write_sdpa(p, buffer);
+  const SdpaProblem q = parse_sdpa(buffer, "round");
+  CHECK(q.m == p.m);
+  CHECK(q.blocks == p.blocks);
+  CHECK(q.c == p.c);
+  REQUIRE(q.entries.size() == p.entries.size());
+  for (std::size_t k = 0; k < p.entries.size(); ++k) {
+    CHECK(q.entries[k].matrix == p.entries[k].matrix);
+    CHECK(q.entries[k].row == p.entries[k].row);
+    CHECK(q.entries[k].col == p.entries[k].col);
+    CHECK(q.entries[k].value == p.entries[k].value);
+  }
+}
+
+TEST_CASE("conversion to a cone program and back keeps the data", "[sdpa]") {
+  SdpaProblem p;
+  p.m = 2;
+  p.blocks = {2, -2};
+  p.c = Eigen::Vector2d(1.0, 2.0);
+  p.entries = {{0, 0, 0, 1, 0.5}, {1, 0, 0, 0, 1.0}, {2, 1, 1, 1, 3.0}, {1, 0, 1, 1, -1.0}};
+  const ConicProblem c = to_conic(p);
+  CHECK(c.cone.nonneg == 2);
+  CHECK(c.cone.psd == std::vector<int>{2});
+  // The off-diagonal F0 entry 0.5 sits in the middle svec row scaled by sqrt(2).
+  CHECK(c.b[3] == Approx(-0.5 * std::sqrt(2.0)));
+  CHECK(c.a.coeff(1, 1) == -3.0);
+  const SdpaProblem back = to_sdpa(c);
+  const ConicProblem again = to_conic(back);
+  CHECK((Eigen::MatrixXd(again.a) - Eigen::MatrixXd(c.a)).norm() < 1e-15);
+  CHECK((again.b - c.b).norm() < 1e-15);
+}
