@@ -1,0 +1,119 @@
+"""Read an isac results file (docs/results-format.md) with h5py and numpy.
+
+    import isac_results
+    with isac_results.Results("out.h5") as r:
+        rate = r.scalar("sum_rate")[r.done]              # done jobs only
+        traj = r.array("trajectory", 0)                  # (U, N+1, 3), metres
+        for row in r.jobs():                             # one dict per done job
+            print(row["algorithm"], row["crb_threshold"], row["sum_rate"])
+"""
+import h5py
+import numpy as np
+
+FORMAT = "isac-results"
+SCALARS = (
+    "sum_rate",
+    "mean_spectral_efficiency",
+    "crb_satisfaction",
+    "worst_crb_margin",
+    "violation_power",
+    "violation_energy",
+    "violation_speed",
+    "violation_altitude",
+    "violation_separation",
+    "violation_endpoints",
+)
+ARRAYS = ("energy_per_uav", "trajectory", "slot_rates", "slot_crbs", "history")
+STATUS = {0: "ok", 1: "crb_unmet", 2: "violated", 3: "failed"}
+
+
+def _text(values):
+    return [v.decode() if isinstance(v, bytes) else str(v) for v in values]
+
+
+class Results:
+    """One results file, opened read-only. Rows whose `done` is False are not
+    results yet (an unfinished or still running sweep)."""
+
+    def __init__(self, path):
+        self.path = path
+        # locking=False: a running `isac run` holds the file's lock.
+        self.file = h5py.File(path, "r", locking=False)
+        fmt = self.file.attrs.get("format")
+        if isinstance(fmt, bytes):
+            fmt = fmt.decode()
+        if fmt != FORMAT:
+            self.file.close()
+            raise ValueError(f"{path}: is not an isac results file")
+        f = self.file
+        self.algorithms = _text(f["algorithms"][()])
+        self.swept_keys = _text(f["swept_keys"][()])
+        # Per point: float64 for numeric keys, TOML text otherwise.
+        self.points = {}
+        for key in self.swept_keys:
+            column = f["points"][key]
+            values = column[()]
+            self.points[key] = (
+                np.array(_text(values), dtype=object)
+                if h5py.check_string_dtype(column.dtype)
+                else values
+            )
+        self.point_json = _text(f["point_json"][()])
+        self.point = f["jobs/point"][()]
+        self.realization = f["jobs/realization"][()]
+        self.algorithm = f["jobs/algorithm"][()]
+        self.done = f["results/done"][()].astype(bool)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.file.close()
+
+    def close(self):
+        self.file.close()
+
+    @property
+    def job_file_text(self):
+        v = self.file["job_file_text"][()]
+        return v.decode() if isinstance(v, bytes) else v
+
+    def scalar(self, name):
+        """A per-job float64 column (SCALARS), or 'status' (int32) or
+        'wall_time_s' (from /timing, not reproducible)."""
+        if name == "wall_time_s":
+            return self.file["timing/wall_time_s"][()]
+        if name not in SCALARS and name != "status":
+            raise KeyError(name)
+        return self.file["results"][name][()]
+
+    def array(self, name, job):
+        """Job `job`'s array, reshaped; history is cut to its valid length."""
+        if name not in ARRAYS:
+            raise KeyError(name)
+        g = self.file["results"]
+        begin, end = g[name + "_offset"][job : job + 2]
+        values = g[name][begin:end]
+        if name == "history":
+            return values[: g["history_length"][job]]
+        return values.reshape(g[name + "_shape"][job])
+
+    def jobs(self):
+        """One dict per done job: job, algorithm, realization, the swept keys'
+        values, the scalars and the status name."""
+        columns = {name: self.scalar(name) for name in SCALARS}
+        status = self.scalar("status")
+        for i in np.flatnonzero(self.done):
+            p = self.point[i]
+            row = {
+                "job": int(i),
+                "algorithm": self.algorithms[self.algorithm[i]],
+                "realization": int(self.realization[i]),
+            }
+            for key in self.swept_keys:
+                value = self.points[key][p]
+                row[key] = value if isinstance(value, str) else float(value)
+            for name in SCALARS:
+                row[name] = float(columns[name][i])
+            row["status"] = STATUS.get(int(status[i]), "unknown")
+            yield row
