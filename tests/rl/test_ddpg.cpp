@@ -1,0 +1,95 @@
+#include <catch2/catch.hpp>
+
+#include "rl/ddpg/ddpg_agents.hpp"
+#include "rl/ddpg/ddpg_trainer.hpp"
+#include "rl/envs/pendulum.hpp"
+#include "rl/evaluate.hpp"
+
+using isac::rl::DdpgAgents;
+using isac::rl::DdpgConfig;
+using isac::rl::Rng;
+
+namespace {
+
+DdpgConfig small_config() {
+  DdpgConfig c;
+  c.actor_hidden = {32, 32};
+  c.critic_hidden = {32, 32};
+  c.batch_size = 16;
+  c.replay_size = 100;
+  return c;
+}
+
+// Feeds agent b a deterministic stream of transitions that depends on b only.
+void feed(DdpgAgents& agents, int b, int count) {
+  Eigen::VectorXf o(4), n(4), a(2);
+  for (int i = 0; i < count; ++i) {
+    o << float(b), float(i) / count, std::sin(float(i)), 1.0f;
+    n = o * 0.9f;
+    a << std::cos(float(i + b)), 0.5f;
+    agents.remember(b, o, a, std::sin(0.1 * i) - 0.2 * b, n, i % 17 == 0);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("agent b's DDPG result does not depend on the number of agents or threads") {
+  const DdpgConfig c = small_config();
+  DdpgAgents solo(4, 2, c, 1, 42);
+  DdpgAgents many(4, 2, c, 5, 42);
+  many.set_threads(2);
+  feed(solo, 0, 60);
+  for (int b = 0; b < 5; ++b) feed(many, b, 60);
+  for (int k = 0; k < 20; ++k) {
+    solo.update();
+    many.update();
+  }
+  CHECK(many.updates(0) == 20);
+  // Bitwise identical: the same arithmetic on the same data.
+  CHECK((solo.actor_parameters(0) - many.actor_parameters(0)).cwiseAbs().maxCoeff() == 0.0f);
+  CHECK((solo.critic_parameters(0) - many.critic_parameters(0)).cwiseAbs().maxCoeff() == 0.0f);
+  // Different agents really are different.
+  CHECK((many.actor_parameters(1) - many.actor_parameters(0)).cwiseAbs().maxCoeff() > 0.0f);
+
+  DdpgAgents two(4, 2, c, 2, 42);
+  feed(two, 0, 60);
+  feed(two, 1, 60);
+  for (int k = 0; k < 20; ++k) two.update();
+  CHECK((two.actor_parameters(1) - many.actor_parameters(1)).cwiseAbs().maxCoeff() == 0.0f);
+}
+
+TEST_CASE("DDPG configuration errors name the key") {
+  DdpgConfig c;
+  c.tau = 0;
+  CHECK_THROWS_WITH(c.validate(), Catch::Contains("tau"));
+  c = DdpgConfig{};
+  c.batch_size = 0;
+  CHECK_THROWS_AS(DdpgAgents(3, 1, c, 1, 0), std::invalid_argument);
+  CHECK(DdpgConfig{}.replay_size == 1600);
+  CHECK(DdpgConfig{}.batch_size == 32);
+}
+
+TEST_CASE("DDPG makes clear progress over the random policy on Pendulum (smoke)") {
+  isac::rl::Pendulum env, eval_env;
+  DdpgConfig c = isac::rl::pendulum_ddpg_config();
+  c.actor_hidden = {64, 64};
+  c.critic_hidden = {64, 64};
+  c.batch_size = 64;
+  isac::rl::TrainSettings s;
+  s.steps = 6000;
+  s.warmup_steps = 1000;
+  s.eval_every = 0;
+  s.seed = 3;
+  const auto curve = isac::rl::train_ddpg(env, eval_env, c, s);
+
+  Rng policy_rng(5), eval_rng(6);
+  const isac::rl::Policy random = [&](const isac::rl::ConstVectorRef<float>&,
+                                      isac::rl::VectorRef<float> a) {
+    a[0] = static_cast<float>(policy_rng.uniform(-1, 1));
+  };
+  const auto baseline = isac::rl::evaluate_policy(eval_env, random, 20, eval_rng);
+  INFO("random " << baseline.mean_return << ", ddpg " << curve.final_eval.mean_return);
+  CHECK(baseline.mean_return < -900);  // published: about -1200 for uniform torques
+  CHECK(curve.final_eval.mean_return > baseline.mean_return + 500);
+  CHECK(curve.updates == 5000);
+}
