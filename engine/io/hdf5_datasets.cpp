@@ -58,19 +58,6 @@ GroupHandle create_group(hid_t file_id, const std::string& path, const std::stri
                      "creating group " + path);
 }
 
-bool has_link(hid_t file_id, const std::string& path, const std::string& file) {
-  // H5Lexists needs each parent to exist, so walk the path one level at a time.
-  std::size_t pos = 0;
-  while (pos != std::string::npos) {
-    pos = path.find('/', pos + 1);
-    const std::string prefix = path.substr(0, pos);
-    const htri_t exists = H5Lexists(file_id, prefix.c_str(), H5P_DEFAULT);
-    check_hdf5(exists < 0 ? -1 : 0, file, "H5Lexists(" + prefix + ")");
-    if (exists == 0) return false;
-  }
-  return true;
-}
-
 DatasetHandle create_row_dataset(hid_t file_id, const std::string& path, hid_t type,
                                  const std::vector<hsize_t>& dims, const std::string& file) {
   std::vector<hsize_t> max_dims = dims;

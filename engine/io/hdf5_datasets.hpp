@@ -14,7 +14,6 @@
 namespace isac::io {
 
 GroupHandle create_group(hid_t file_id, const std::string& path, const std::string& file);
-bool has_link(hid_t file_id, const std::string& path, const std::string& file);
 
 // Creates a dataset of `dims` whose rows are chunked, whose first dimension is
 // unlimited (so a plan can grow later), and whose space is allocated and

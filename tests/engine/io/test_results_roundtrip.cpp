@@ -168,3 +168,17 @@ TEST_CASE("a job written twice is a bug upstream", "[io]") {
   REQUIRE_THROWS_AS(file.write(make_records(plan, {5, 4})), std::logic_error);
   REQUIRE(file.done_count() == 1);
 }
+
+TEST_CASE("a plan without jobs makes a valid, empty file", "[io]") {
+  TempDir dir;
+  sweep::SweepPlan plan = make_plan();
+  plan.points.clear();
+  const std::string path = dir.file("empty.h5");
+  ResultsFile file = ResultsFile::create(path, plan, "test", false);
+  file.write({});
+  file.close();
+  const ResultsReader reader(path);
+  REQUIRE(reader.job_count() == 0);
+  REQUIRE(reader.done().empty());
+  REQUIRE(reader.array_all("trajectory").offsets == std::vector<std::int64_t>{0});
+}
