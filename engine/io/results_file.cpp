@@ -101,6 +101,9 @@ ResultsFile ResultsFile::create(const std::string& path, const sweep::SweepPlan&
   const std::string temporary = path + ".tmp";
   try {
     {
+      // Default (earliest) file format on purpose: with the 1.10 "latest"
+      // superblock, a writer killed with the file open leaves a flag that
+      // makes every later open fail until `h5clear -s`.
       const hid_t id = H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
       if (id < 0) {
         throw ResultsFileError(path, "cannot be created (" + hdf5_error_detail() + ")");
