@@ -14,8 +14,8 @@ std::string message(const std::string& file, const std::string& what) {
 }
 
 herr_t keep_first(unsigned depth, const H5E_error2_t* error, void* out) {
-  // The walk goes from the innermost call outwards; the innermost frame names
-  // the actual cause (e.g. "unable to open file"), the outer ones only repeat it.
+  // Walking upward, frame 0 is where the error was detected (e.g. "unable to
+  // lock file"); the frames above it only restate it ("unable to open file").
   if (depth == 0 && error->desc != nullptr) *static_cast<std::string*>(out) = error->desc;
   return 0;
 }
@@ -31,7 +31,7 @@ void silence_hdf5_errors() {
 
 std::string hdf5_error_detail() {
   std::string detail;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, keep_first, &detail);
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_first, &detail);
   return detail;
 }
 
