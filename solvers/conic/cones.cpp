@@ -37,6 +37,7 @@ ConeWorkspace::ConeWorkspace(const ConeSpec& cone) {
   matrix_.resize(largest, largest);
   scratch_.resize(largest, largest);
   factor_.resize(largest, largest);
+  eigen_ = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(largest);
   values_.resize(largest);
 }
 
@@ -78,19 +79,14 @@ void project_psd2(Eigen::Ref<Eigen::VectorXd> z) {
 
 }  // namespace
 
-void project_psd(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work) {
-  if (n == 1) {
-    z[0] = std::max(z[0], 0.0);
-    return;
-  }
-  if (n == 2) {
-    project_psd2(z);
-    return;
-  }
-  auto m = work.matrix().topLeftCorner(n, n);
-  svec_to_matrix(z, n, m);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m);
-  const Eigen::VectorXd& lambda = eig.eigenvalues();  // ascending
+namespace {
+
+// Rebuilds the projection from an eigen decomposition of m (n x n) into z,
+// from the smaller eigenspace: X+ = X - X- when few eigenvalues are negative,
+// as a symmetric rank-k update (only lower triangles are read).
+template <class Values, class Vectors, class Mat>
+void rebuild(const Values& lambda, const Vectors& v, const Mat& m, int n,
+             Eigen::Ref<Eigen::VectorXd> z, ConeWorkspace& work) {
   int negatives = 0;
   while (negatives < n && lambda[negatives] < 0.0) ++negatives;
   if (negatives == 0) return;
@@ -98,22 +94,72 @@ void project_psd(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work) {
     z.setZero();
     return;
   }
-  const Eigen::MatrixXd& v = eig.eigenvectors();
-  auto out = work.scratch().topLeftCorner(n, n);
-  auto factor = work.factor().topLeftCorner(n, std::min(negatives, n - negatives));
-  // Rebuild from the smaller eigenspace, X+ = X - X- when few eigenvalues are
-  // negative, as a symmetric rank-k update (only the lower triangle is read).
   const int positives = n - negatives;
+  auto out = work.scratch().topLeftCorner(n, n);
+  auto factor = work.factor().topLeftCorner(n, std::min(negatives, positives));
   if (negatives <= positives) {
     factor = v.leftCols(negatives) * (-lambda.head(negatives)).cwiseSqrt().asDiagonal();
-    out.triangularView<Eigen::Lower>() = m;
-    out.selfadjointView<Eigen::Lower>().rankUpdate(factor, 1.0);
+    out.template triangularView<Eigen::Lower>() = m;
   } else {
-    out.triangularView<Eigen::Lower>().setZero();
     factor = v.rightCols(positives) * lambda.tail(positives).cwiseSqrt().asDiagonal();
-    out.selfadjointView<Eigen::Lower>().rankUpdate(factor, 1.0);
+    out.template triangularView<Eigen::Lower>().setZero();
   }
+  out.template selfadjointView<Eigen::Lower>().rankUpdate(factor, 1.0);
   matrix_to_svec(out, n, z);
+}
+
+// Fixed-size eigen solvers for the small orders the beamforming problems use
+// (real embeddings of 2..8 antennas); dynamic size above.
+template <int N>
+void project_fixed(Eigen::Ref<Eigen::VectorXd> z, ConeWorkspace& work) {
+  Eigen::Matrix<double, N, N> m;
+  svec_to_matrix(z, N, m);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(m);
+  rebuild(eig.eigenvalues(), eig.eigenvectors(), m, N, z, work);
+}
+
+}  // namespace
+
+void project_psd(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work) {
+  switch (n) {
+    case 1:
+      z[0] = std::max(z[0], 0.0);
+      return;
+    case 2:
+      project_psd2(z);
+      return;
+    case 3:
+      project_fixed<3>(z, work);
+      return;
+    case 4:
+      project_fixed<4>(z, work);
+      return;
+    case 5:
+      project_fixed<5>(z, work);
+      return;
+    case 6:
+      project_fixed<6>(z, work);
+      return;
+    case 8:
+      project_fixed<8>(z, work);
+      return;
+    case 10:
+      project_fixed<10>(z, work);
+      return;
+    case 12:
+      project_fixed<12>(z, work);
+      return;
+    case 16:
+      project_fixed<16>(z, work);
+      return;
+    default:
+      break;
+  }
+  auto m = work.matrix().topLeftCorner(n, n);
+  svec_to_matrix(z, n, m);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eig = work.eigen_solver();
+  eig.compute(m);
+  rebuild(eig.eigenvalues(), eig.eigenvectors(), m, n, z, work);
 }
 
 namespace {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 namespace isac::conic {
 
@@ -35,12 +36,14 @@ class ConeWorkspace {
   Eigen::MatrixXd& matrix() { return matrix_; }
   Eigen::MatrixXd& scratch() { return scratch_; }
   Eigen::MatrixXd& factor() { return factor_; }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eigen_solver() { return eigen_; }
   Eigen::VectorXd& values() { return values_; }
 
  private:
   Eigen::MatrixXd matrix_;
   Eigen::MatrixXd scratch_;
   Eigen::MatrixXd factor_;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen_;
   Eigen::VectorXd values_;
 };
 

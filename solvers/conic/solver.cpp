@@ -262,9 +262,9 @@ const Summary& Solver::Workspace::run(const ConicSolution* start) {
   summary = Summary{};
   summary.setup_ms = setup_ms;
   const int dim = n + m;
-  // Each solve starts from the configured scale so that results do not
-  // depend on the history of earlier solves.
-  if (scale != settings.scale) {
+  // A cold solve starts from the configured scale so that its result does
+  // not depend on earlier solves; a warm one keeps the scale it adapted to.
+  if (!start && scale != settings.scale) {
     scale = settings.scale;
     set_weights();
     refactor();
@@ -283,6 +283,7 @@ const Summary& Solver::Workspace::run(const ConicSolution* start) {
   bool accelerated = false;
   double last_residual = std::numeric_limits<double>::infinity();
   int last_scale_change = 0;
+  int scale_interval = kScaleMinInterval;
   int iter = 0;
   for (; iter < settings.max_iters; ++iter) {
     apply_map(w);
@@ -324,7 +325,7 @@ const Summary& Solver::Workspace::run(const ConicSolution* start) {
     }
     last_residual = (w - tw).norm();
     saved = tw;
-    if (settings.adaptive_scale && iter - last_scale_change >= kScaleMinInterval &&
+    if (settings.adaptive_scale && iter - last_scale_change >= scale_interval &&
         std::isfinite(quality.primal_residual)) {
       // Balance the distances to the primal and dual tolerances: a relatively
       // large primal residual asks for a larger scale (less weight on y).
@@ -337,6 +338,9 @@ const Summary& Solver::Workspace::run(const ConicSolution* start) {
         accel->reset();
         accelerated = false;
         last_scale_change = iter;
+        // Each change waits longer than the last, so that the scale settles
+        // instead of oscillating.
+        scale_interval *= 2;
         continue;
       }
     }

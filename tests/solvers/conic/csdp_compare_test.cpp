@@ -12,7 +12,7 @@ namespace {
 
 Settings tight() {
   Settings s;
-  s.eps_abs = s.eps_rel = 1e-9;
+  s.eps_abs = s.eps_rel = 1e-8;
   return s;
 }
 

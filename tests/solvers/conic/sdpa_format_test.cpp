@@ -38,7 +38,8 @@ TEST_CASE("SDPA reader names the line of a malformed file", "[sdpa]") {
   CHECK_THROWS_WITH(parse("1\n1\n2\nx\n"), Contains("mem.dat-s:4:"));
   CHECK_THROWS_WITH(parse("1\n1\n2\n1.0\n1 1 1 1 nan\n"), Contains("mem.dat-s:5:"));
   CHECK_THROWS_WITH(parse("1\n1\n2\n1.0\n1 1 1\n"), Contains("mem.dat-s:5:"));
-  CHECK_THROWS_WITH(parse("1\n1\n2\n1.0\n1 1 1 1 1\n1 1 1 1 2\n"), Contains("mem.dat-s:6: duplicate"));
+  CHECK_THROWS_WITH(parse("1\n1\n2\n1.0\n1 1 1 1 1\n1 1 1 1 2\n"),
+                    Contains("mem.dat-s:6: duplicate"));
   CHECK_THROWS_WITH(parse("0\n"), Contains("mem.dat-s:1:"));
   CHECK_THROWS_AS(parse("1\n1\n"), std::invalid_argument);
   CHECK_THROWS_WITH(read_sdpa("/nonexistent/file.dat-s"), Contains("/nonexistent/file.dat-s"));

@@ -34,7 +34,9 @@ Eigen::MatrixXd random_definite(int n, std::mt19937& rng) {
 
 }  // namespace
 
-double relative_error(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); }
+double relative_error(double a, double b) {
+  return std::abs(a - b) / std::max(1.0, std::abs(b));
+}
 
 CsdpResult run_csdp(const SdpaProblem& problem, const std::string& tag) {
   REQUIRE(std::filesystem::exists(kCsdp));  // installed by scripts/install-deps.sh
@@ -86,11 +88,13 @@ SdpaProblem random_feasible_sdpa(const std::vector<int>& blocks, int m, std::mt1
       p.c[i - 1] += (f.cwiseProduct(y_strict)).sum();
       for (int col = 0; col < n; ++col)
         for (int row = 0; row <= col; ++row)
-          if (f(row, col) != 0.0) p.entries.push_back({i, static_cast<int>(k), row, col, f(row, col)});
+          if (f(row, col) != 0.0)
+            p.entries.push_back({i, static_cast<int>(k), row, col, f(row, col)});
     }
     for (int col = 0; col < n; ++col)
       for (int row = 0; row <= col; ++row)
-        if (f0(row, col) != 0.0) p.entries.push_back({0, static_cast<int>(k), row, col, f0(row, col)});
+        if (f0(row, col) != 0.0)
+          p.entries.push_back({0, static_cast<int>(k), row, col, f0(row, col)});
   }
   return p;
 }

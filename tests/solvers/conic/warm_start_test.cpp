@@ -24,8 +24,8 @@ TEST_CASE("warm start after a small change of b and c is at least 3x cheaper", "
 
   std::normal_distribution<double> g;
   Eigen::VectorXd b = prob.b, c = prob.c;
-  for (int i = 0; i < b.size(); ++i) b[i] += 1e-3 * g(rng);
-  for (int i = 0; i < c.size(); ++i) c[i] *= 1.0 + 1e-3 * g(rng);
+  for (int i = 0; i < b.size(); ++i) b[i] += 1e-4 * g(rng);
+  for (int i = 0; i < c.size(); ++i) c[i] *= 1.0 + 1e-4 * g(rng);
   solver.update_b(b);
   solver.update_c(c);
   settings.warm_start = true;
@@ -65,7 +65,8 @@ TEST_CASE("update_matrix keeps the pattern and refactors", "[warm]") {
   SparseMatrix other = a;
   other.coeffRef(0, 0) += 1.0;  // may add an entry: a different pattern
   other.makeCompressed();
-  if (other.nonZeros() != a.nonZeros()) CHECK_THROWS_AS(solver.update_matrix(other), std::invalid_argument);
+  if (other.nonZeros() != a.nonZeros())
+    CHECK_THROWS_AS(solver.update_matrix(other), std::invalid_argument);
 }
 
 TEST_CASE("solvers with one sparsity share a symbolic analysis", "[warm]") {

@@ -1,0 +1,297 @@
+// Benchmark of the conic solver against the csdp binary on the same files, in
+// the same run: SDPLIB, random instances shaped like the ISAC per-slot
+// communication step, warm starts, and batched throughput on 1 and 2 threads.
+//
+//   build/bench_conic isac [COUNT]     ISAC-shaped instances, default and large shapes
+//   build/bench_conic sdplib [NAMES]   SDPLIB problems (data/sdplib, run from the repository root)
+//   build/bench_conic batch [COUNT]    same-sparsity batch on 1 and 2 threads
+#include <omp.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "solvers/conic/sdpa_format.hpp"
+#include "solvers/conic/solver.hpp"
+
+namespace {
+
+using namespace isac::conic;
+using Clock = std::chrono::steady_clock;
+
+struct Shape {
+  const char* name;
+  int uavs;
+  int antennas;
+  std::vector<int> users;  // per UAV
+};
+
+// The real embedding [[A, -B], [B, A]] of the Hermitian matrix A + iB.
+Eigen::MatrixXd embed(const Eigen::MatrixXcd& h) {
+  const int n = static_cast<int>(h.rows());
+  Eigen::MatrixXd e(2 * n, 2 * n);
+  e << h.real(), -h.imag(), h.imag(), h.real();
+  return e;
+}
+
+void add_block(SdpaProblem& p, int matrix, int block, const Eigen::MatrixXd& f) {
+  for (int col = 0; col < f.cols(); ++col)
+    for (int row = 0; row <= col; ++row)
+      if (f(row, col) != 0.0) p.entries.push_back({matrix, block, row, col, f(row, col)});
+}
+
+// The shape of the fractional-programming communication step in SDPA's (D)
+// form: max sum_v 2 psi_v t_v - psi_v^2 sum_v' tr(H_{v,u(v')} G_v') subject to
+// [[a_v, t_v], [t_v, 1]] psd, a_v = k_v tr(H_v G_v), sum_{v of u} tr G_v <= P,
+// G_v psd (each the real embedding of an M x M Hermitian block).
+SdpaProblem isac_shaped(const Shape& shape, std::mt19937& rng) {
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int users = 0;
+  std::vector<int> owner;
+  for (int u = 0; u < shape.uavs; ++u)
+    for (int k = 0; k < shape.users[u]; ++k, ++users) owner.push_back(u);
+  const int m_ant = shape.antennas;
+  // Channel of user v from UAV u, with a gain spread of about 10 dB.
+  std::vector<std::vector<Eigen::VectorXcd>> h(users, std::vector<Eigen::VectorXcd>(shape.uavs));
+  for (int v = 0; v < users; ++v)
+    for (int u = 0; u < shape.uavs; ++u) {
+      const double gain = std::sqrt((u == owner[v] ? 1.0 : 0.2) * std::pow(10.0, unit(rng) - 0.5));
+      h[v][u] = Eigen::VectorXcd::NullaryExpr(
+          m_ant, [&] { return std::complex<double>(g(rng), g(rng)) * (gain / std::sqrt(2.0)); });
+    }
+  SdpaProblem p;
+  p.m = 2 * users + shape.uavs;
+  for (int v = 0; v < users; ++v) p.blocks.push_back(2 * m_ant);
+  for (int v = 0; v < users; ++v) p.blocks.push_back(2);
+  p.blocks.push_back(-shape.uavs);
+  p.c = Eigen::VectorXd::Zero(p.m);
+  const int lp_block = 2 * users;
+  for (int v = 0; v < users; ++v) {
+    const double k = 1.0 + 2.0 * unit(rng);
+    const Eigen::MatrixXcd hv = h[v][owner[v]] * h[v][owner[v]].adjoint();
+    add_block(p, 1 + v, v, 0.5 * k * embed(hv));
+    p.entries.push_back({1 + v, users + v, 0, 0, -1.0});
+    p.entries.push_back({1 + users + v, users + v, 1, 1, 1.0});
+    p.c[users + v] = 1.0;
+  }
+  for (int u = 0; u < shape.uavs; ++u) {
+    for (int v = 0; v < users; ++v)
+      if (owner[v] == u)
+        add_block(p, 1 + 2 * users + u, v, 0.5 * Eigen::MatrixXd::Identity(2 * m_ant, 2 * m_ant));
+    p.entries.push_back({1 + 2 * users + u, lp_block, u, u, 1.0});
+    p.c[2 * users + u] = 1.0;
+  }
+  std::vector<double> psi(users);
+  for (int v = 0; v < users; ++v) psi[v] = 0.5 + 1.5 * unit(rng);
+  for (int w = 0; w < users; ++w) {
+    Eigen::MatrixXcd interference = Eigen::MatrixXcd::Zero(m_ant, m_ant);
+    for (int v = 0; v < users; ++v)
+      interference += psi[v] * psi[v] * h[v][owner[w]] * h[v][owner[w]].adjoint();
+    add_block(p, 0, w, -0.5 * embed(interference));
+    p.entries.push_back({0, users + w, 0, 1, psi[w]});
+  }
+  return p;
+}
+
+struct CsdpRun {
+  double objective = NAN;
+  double ms = NAN;
+  int code = -1;
+};
+
+CsdpRun run_csdp(const std::string& path) {
+  CsdpRun r;
+  const auto start = Clock::now();
+  FILE* pipe = ::popen(("/usr/bin/csdp " + path + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 512> buf{};
+  const std::string key = "Primal objective value:";
+  while (std::fgets(buf.data(), buf.size(), pipe)) {
+    const std::string line(buf.data());
+    const auto at = line.find(key);
+    if (at != std::string::npos) r.objective = std::stod(line.substr(at + key.size()));
+  }
+  const int status = ::pclose(pipe);
+  r.ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double relative(double a, double b) {
+  return std::abs(a - b) / std::max(1.0, std::abs(b));
+}
+
+Settings bench_settings(double eps) {
+  Settings s;
+  s.eps_abs = s.eps_rel = eps;
+  return s;
+}
+
+std::string temp_path(const std::string& tag) {
+  return (std::filesystem::temp_directory_path() /
+          ("bench_conic_" + tag + "_" + std::to_string(::getpid()) + ".dat-s"))
+      .string();
+}
+
+const Shape kDefault{"default U=3 M=3 V=3+4+5", 3, 3, {3, 4, 5}};
+const Shape kLarge{"large U=5 M=8 V=5x6", 5, 8, {6, 6, 6, 6, 6}};
+
+void bench_isac(int count, double eps) {
+  std::printf("ISAC-shaped instances, eps %.0e, %d per shape\n", eps, count);
+  for (const Shape& shape : {kDefault, kLarge}) {
+    std::mt19937 rng(12345);
+    std::vector<double> ours, csdp, iters, worst;
+    int solved = 0, within = 0;
+    for (int i = 0; i < count; ++i) {
+      const SdpaProblem sdpa = isac_shaped(shape, rng);
+      const std::string path = temp_path("isac");
+      write_sdpa(sdpa, path);
+      const CsdpRun ref = run_csdp(path);
+      std::filesystem::remove(path);
+      Solver solver;
+      solver.setup(to_conic(sdpa), bench_settings(eps));
+      const Summary& s = solver.solve();
+      const double objective = 0.5 * (s.primal_objective + s.dual_objective);
+      const double err = relative(objective, ref.objective);
+      solved += s.status == Status::solved;
+      within += err <= 1e-6;
+      ours.push_back(s.setup_ms + s.solve_ms);
+      csdp.push_back(ref.ms);
+      iters.push_back(s.iterations);
+      worst.push_back(err);
+    }
+    const double ours_med = median(ours), csdp_med = median(csdp);
+    std::printf(
+        "  %-26s m=%d: solved %d/%d, within 1e-6 of csdp %d/%d (worst %.1e), median %.3f ms "
+        "(setup+solve), %g iterations; csdp %.1f ms whole process; ratio %.1fx\n",
+        shape.name,
+        2 *
+                [&] {
+                  int v = 0;
+                  for (int k : shape.users) v += k;
+                  return v;
+                }() +
+            shape.uavs,
+        solved, count, within, count, *std::max_element(worst.begin(), worst.end()), ours_med,
+        median(iters), csdp_med, csdp_med / ours_med);
+  }
+}
+
+void bench_warm(int count, double eps, double change) {
+  std::printf("Warm start after a %.0e relative change of b (default shape)\n", change);
+  std::mt19937 rng(777);
+  std::normal_distribution<double> g;
+  std::vector<double> ratio;
+  for (int i = 0; i < count; ++i) {
+    const ConicProblem prob = to_conic(isac_shaped(kDefault, rng));
+    Settings settings = bench_settings(eps);
+    Solver solver;
+    solver.setup(prob, settings);
+    solver.solve();
+    Eigen::VectorXd b = prob.b;
+    for (int k = 0; k < b.size(); ++k) b[k] *= 1.0 + change * g(rng);
+    solver.update_b(b);
+    settings.warm_start = true;
+    solver.update_settings(settings);
+    const int warm = solver.solve().iterations;
+    ConicProblem changed = prob;
+    changed.b = b;
+    Solver cold;
+    cold.setup(changed, bench_settings(eps));
+    const int cold_iters = cold.solve().iterations;
+    ratio.push_back(static_cast<double>(warm) / cold_iters);
+  }
+  std::printf("  median warm/cold iterations %.2f (max %.2f) over %d instances\n", median(ratio),
+              *std::max_element(ratio.begin(), ratio.end()), count);
+}
+
+void bench_batch(int count, double eps) {
+  std::printf("Batch of %d same-sparsity default-shape problems\n", count);
+  std::mt19937 rng(99);
+  const SdpaProblem first = isac_shaped(kDefault, rng);
+  std::vector<ConicProblem> problems;
+  for (int i = 0; i < count; ++i) problems.push_back(to_conic(isac_shaped(kDefault, rng)));
+  // All share the first problem's pattern only if the entries coincide; the
+  // generator always writes the same positions, so one analysis serves all.
+  Solver reference;
+  reference.setup(problems[0], bench_settings(eps));
+  const auto symbolic = reference.symbolic();
+  double base_ms = 0.0;
+  for (int threads : {1, 2}) {
+    const auto start = Clock::now();
+    int solved = 0;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 4) reduction(+ : solved)
+    for (int i = 0; i < count; ++i) {
+      Solver solver;
+      solver.setup(problems[i], bench_settings(eps), symbolic);
+      solved += solver.solve().status == Status::solved;
+    }
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    if (threads == 1) base_ms = ms;
+    std::printf("  %d thread(s): %.1f ms, %.0f problems/s, solved %d/%d, speed-up %.2fx\n", threads,
+                ms, 1e3 * count / ms, solved, count, base_ms / ms);
+  }
+  (void)first;
+}
+
+void bench_sdplib(const std::vector<std::string>& names, double eps, double limit_s) {
+  std::printf("SDPLIB, eps %.0e, time limit %.0f s\n", eps, limit_s);
+  for (const std::string& name : names) {
+    const std::string path = std::string("data/sdplib/") + name + ".dat-s";
+    const CsdpRun ref = run_csdp(path);
+    Settings settings = bench_settings(eps);
+    settings.time_limit_s = limit_s;
+    Solver solver;
+    solver.setup(to_conic(read_sdpa(path)), settings);
+    const Summary& s = solver.solve();
+    const double objective = 0.5 * (s.primal_objective + s.dual_objective);
+    std::printf(
+        "  %-9s %-10s obj %.10g  csdp %.10g  rel %.1e  iters %6d  ours %9.1f ms  csdp %8.1f ms\n",
+        name.c_str(), to_string(s.status).c_str(), objective, ref.objective,
+        relative(objective, ref.objective), s.iterations, s.setup_ms + s.solve_ms, ref.ms);
+    std::fflush(stdout);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string mode = argc > 1 ? argv[1] : "isac";
+  const double eps = 1e-7;
+  if (mode == "isac") {
+    const int count = argc > 2 ? std::atoi(argv[2]) : 41;
+    bench_isac(count, eps);
+    for (double change : {1e-3, 1e-4, 1e-5}) bench_warm(std::min(count, 21), eps, change);
+  } else if (mode == "batch") {
+    bench_batch(argc > 2 ? std::atoi(argv[2]) : 400, eps);
+  } else if (mode == "sdplib") {
+    std::vector<std::string> names(argv + 2, argv + argc);
+    if (names.empty())
+      names = {"arch0",  "control1", "control2", "control3", "gpp100",   "gpp124-1",
+               "hinf1",  "hinf2",    "mcp100",   "mcp124-1", "mcp250-1", "qap5",
+               "qap6",   "ss30",     "theta1",   "theta2",   "truss1",   "truss2",
+               "truss3", "truss4",   "truss5",   "hinf12"};
+    bench_sdplib(names, eps, 55.0);
+  } else {
+    std::fprintf(stderr, "usage: bench_conic isac|batch|sdplib [...]\n");
+    return 2;
+  }
+  return 0;
+}
