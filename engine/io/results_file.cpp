@@ -38,8 +38,10 @@ FileHandle open_for_writing(const std::string& path) {
   if (H5Fis_hdf5(path.c_str()) <= 0) throw ResultsFileError(path, "is not an HDF5 file");
   const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (id < 0) {
-    // Typically another sweep holds the file's lock, or it is read-only.
-    throw ResultsFileError(path, "cannot be opened for writing (" + hdf5_error_detail() + ")");
+    const std::string detail = hdf5_error_detail();
+    const bool locked = detail.find("lock") != std::string::npos;
+    throw ResultsFileError(path, "cannot be opened for writing (" + detail + ")" +
+                                     (locked ? "; is another isac run writing it?" : ""));
   }
   return FileHandle(id, path, "H5Fopen");
 }
@@ -222,7 +224,10 @@ void ResultsFile::check(const JobRecord& record) const {
   for (const layout::ArrayField& f : layout::array_fields()) {
     const std::vector<double>& values = f.get(result);
     const auto expected = static_cast<std::size_t>(layout::element_count(f.shape(shapes_[index])));
-    const bool fits = f.up_to_capacity ? values.size() <= expected : values.size() == expected;
+    // A failed job may have no arrays at all; its rows are then left zero.
+    const bool absent = values.empty() && result.status == algorithms::JobStatus::failed;
+    const bool fits =
+        absent || (f.up_to_capacity ? values.size() <= expected : values.size() == expected);
     if (!fits) {
       throw std::logic_error(job + ": " + f.name + " has " + std::to_string(values.size()) +
                              " values, expected " + (f.up_to_capacity ? "at most " : "") +

@@ -48,7 +48,8 @@ class ResultsFile {
   // and nothing is written if any record is wrong: an index out of range, a
   // job repeated or already done, an array whose size differs from
   // plan.shapes(i), an unknown status or a NaN are bugs upstream and throw
-  // std::logic_error.
+  // std::logic_error. A job with status `failed` may leave any array empty;
+  // its rows are then stored as zeros.
   void write(std::span<const JobRecord> batch);
 
   // Flushes and closes, reporting a failure (the destructor closes silently).

@@ -182,3 +182,26 @@ TEST_CASE("a plan without jobs makes a valid, empty file", "[io]") {
   REQUIRE(reader.done().empty());
   REQUIRE(reader.array_all("trajectory").offsets == std::vector<std::int64_t>{0});
 }
+
+TEST_CASE("a failed job may come without arrays", "[io]") {
+  TempDir dir;
+  const sweep::SweepPlan plan = make_plan();
+  const std::string path = dir.file("out.h5");
+  {
+    ResultsFile file = ResultsFile::create(path, plan, "test", false);
+    algorithms::JobResult failed;
+    failed.status = algorithms::JobStatus::failed;
+    std::vector<JobRecord> batch = {{3, failed}};
+    file.write(batch);
+    // The same empty arrays are a shape error for any other status.
+    batch = {{4, algorithms::JobResult{}}};
+    REQUIRE_THROWS_AS(file.write(batch), std::logic_error);
+  }
+  const ResultsReader reader(path);
+  REQUIRE(reader.done()[3] == 1);
+  REQUIRE(reader.status()[3] == algorithms::JobStatus::failed);
+  const JobArray traj = reader.array("trajectory", 3);
+  REQUIRE(traj.values.size() == static_cast<std::size_t>(2 * 5 * 3));
+  REQUIRE(std::all_of(traj.values.begin(), traj.values.end(), [](double v) { return v == 0; }));
+  REQUIRE(reader.array("history", 3).values.empty());
+}
