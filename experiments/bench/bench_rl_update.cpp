@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 
 #include "rl/ddpg/ddpg_agents.hpp"
@@ -57,8 +58,15 @@ namespace {
 
 using isac::rl::DdpgAgents;
 
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
 struct Measurement {
   double seconds = 0;
+  double cpu_seconds = 0;
   long agent_updates = 0;
   long allocations = 0;
 };
@@ -84,12 +92,15 @@ Measurement run(int agents, int threads, int rounds) {
   for (int i = 0; i < 3; ++i) d.update();  // warm-up: thread pool, page faults
   g_allocations = 0;
   g_counting = true;
+  const double c0 = cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   for (int r = 0; r < rounds; ++r) d.update();
   const auto t1 = std::chrono::steady_clock::now();
+  const double c1 = cpu_seconds();
   g_counting = false;
   Measurement m;
   m.seconds = std::chrono::duration<double>(t1 - t0).count();
+  m.cpu_seconds = c1 - c0;
   m.agent_updates = static_cast<long>(rounds) * agents;
   m.allocations = g_allocations.load();
   return m;
@@ -120,8 +131,11 @@ int main(int argc, char** argv) {
   const double flops = DdpgAgents(33, 9, isac::rl::DdpgConfig{}, 1, 0).update_flops();
   std::printf("DDPG update, state 33, action 9, hidden 256-256, batch 32: %.1f MFLOP\n",
               flops / 1e6);
-  std::printf("%-22s %8s %14s %9s %8s %12s\n", "case", "threads", "agent-upd/s", "ms/upd",
-              "GFLOP/s", "allocations");
+  // Wall-clock rates are the figures; the CPU-time rate (agent-updates per
+  // CPU-second) shows what a busy machine hides: it drops only if the code
+  // itself gets slower, not when other processes take the cores.
+  std::printf("%-22s %8s %12s %9s %8s %14s %12s\n", "case", "threads", "agent-upd/s", "ms/upd",
+              "GFLOP/s", "upd/cpu-s", "allocations");
   struct Case {
     const char* name;
     int agents, threads, rounds;
@@ -138,9 +152,9 @@ int main(int argc, char** argv) {
     total_allocations += m.allocations;
     char label[64];
     std::snprintf(label, sizeof label, "%s (B=%d)", cases[i].name, cases[i].agents);
-    std::printf("%-22s %8d %14.0f %9.3f %8.1f %12ld\n", label, cases[i].threads, rate,
+    std::printf("%-22s %8d %12.0f %9.3f %8.1f %14.0f %12ld\n", label, cases[i].threads, rate,
                 1e3 * m.seconds / m.agent_updates * cases[i].threads, rate * flops / 1e9,
-                m.allocations);
+                m.agent_updates / m.cpu_seconds, m.allocations);
   }
   std::printf("2-thread speed-up of the batched agents: %.2fx\n",
               per_thread_rate[2] / per_thread_rate[1]);

@@ -1,0 +1,114 @@
+#include "engine/trajectory/uav_env_projection.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/model/geometry.hpp"
+
+namespace isac::trajectory {
+namespace {
+
+using model::Vec3;
+
+// Radii are shrunk by this relative margin so that rounding in later distance
+// computations can never turn a boundary point into a violation.
+constexpr double kMargin = 1e-12;
+
+Vec3 add(const Vec3& a, const Vec3& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+Vec3 sub(const Vec3& a, const Vec3& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+Vec3 scale(const Vec3& a, double s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+double norm(const Vec3& a) {
+  return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
+}
+
+Vec3 project_ball(const Vec3& x, const Vec3& centre, double radius) {
+  const Vec3 d = sub(x, centre);
+  const double n = norm(d);
+  return n <= radius ? x : add(centre, scale(d, radius / n));
+}
+
+struct FeasibleSet {
+  Vec3 from, end;
+  double step, reach, z_min, z_max;
+
+  bool contains(const Vec3& x) const {
+    return x.z >= z_min && x.z <= z_max && model::distance(x, from) <= step &&
+           model::distance(x, end) <= reach;
+  }
+};
+
+}  // namespace
+
+bool endpoints_reachable(const model::ScenarioParams& p) {
+  return model::distance(p.start, p.end) <=
+         p.slots * p.speed_max_3d * p.slot_duration() * (1 - kMargin);
+}
+
+Vec3 action_to_waypoint(const Vec3& from, const float* action, const model::ScenarioParams& p) {
+  const auto unit = [](float a) {
+    return 0.5 * (std::clamp(static_cast<double>(a), -1.0, 1.0) + 1.0);
+  };
+  const double speed = p.speed_min + unit(action[0]) * (p.speed_max - p.speed_min);
+  const double heading = (2 * unit(action[1]) - 1) * p.heading_max +
+                         std::atan2(p.end.y - p.start.y, p.end.x - p.start.x);
+  const double altitude = p.altitude_min + unit(action[2]) * (p.altitude_max - p.altitude_min);
+  const double tau = p.slot_duration();
+  return {from.x + speed * tau * std::cos(heading), from.y + speed * tau * std::sin(heading),
+          altitude};
+}
+
+Vec3 project_waypoint(const Vec3& from, const Vec3& desired, int slots_left,
+                      const model::ScenarioParams& p) {
+  if (slots_left <= 0) return p.end;
+  const double step = p.speed_max_3d * p.slot_duration() * (1 - kMargin);
+  const FeasibleSet set{from, p.end, step, slots_left * step, p.altitude_min, p.altitude_max};
+  if (set.contains(desired)) return desired;
+
+  // Dykstra's alternating projections onto the slab and the two balls
+  // converge to the Euclidean projection onto their intersection.
+  Vec3 x = desired, inc_slab{}, inc_step{}, inc_reach{};
+  for (int it = 0; it < 200; ++it) {
+    const Vec3 before = x;
+    Vec3 y = add(x, inc_slab);
+    Vec3 z = y;
+    z.z = std::clamp(z.z, set.z_min, set.z_max);
+    inc_slab = sub(y, z);
+    x = z;
+    y = add(x, inc_step);
+    z = project_ball(y, set.from, set.step);
+    inc_step = sub(y, z);
+    x = z;
+    y = add(x, inc_reach);
+    z = project_ball(y, set.end, set.reach);
+    inc_reach = sub(y, z);
+    x = z;
+    if (norm(sub(x, before)) < 1e-10) break;
+  }
+  if (set.contains(x)) return x;
+
+  // Dykstra's iterate may sit a rounding error outside one of the sets.
+  // Move it towards a point known to be inside (the point one step along the
+  // straight line to o_f, feasible because `from` could reach o_f) by the
+  // least fraction that makes it feasible.
+  const Vec3 to_end = sub(set.end, from);
+  const double d = norm(to_end);
+  const Vec3 anchor = d <= set.step ? set.end : add(from, scale(to_end, set.step / d));
+  double lo = 0.0, hi = 1.0;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (set.contains(add(x, scale(sub(anchor, x), mid))))
+      hi = mid;
+    else
+      lo = mid;
+  }
+  const Vec3 result = add(x, scale(sub(anchor, x), hi));
+  return set.contains(result) ? result : anchor;
+}
+
+}  // namespace isac::trajectory

@@ -1,0 +1,34 @@
+#pragma once
+// The action map and the projection of the UAV environment (MODEL.md 6(b)).
+//
+// A UAV's action (a_h, heading, H) in the tanh box [-1, 1]^3 maps to a
+// horizontal speed in [speed_min, speed_max], a heading in
+// [-heading_max, heading_max] relative to the direction o_0 -> o_f, and an
+// altitude in [altitude_min, altitude_max]; the desired waypoint is one slot
+// of flight at that speed and heading, at that altitude.
+//
+// The projection returns the point nearest the desired waypoint in the set
+// from which o_f can still be reached: altitude within (8g), one step of at
+// most speed_max_3d * tau (8e), and within (slots left) * speed_max_3d * tau
+// of o_f, so that the last slot lands exactly on o_f (8f). Every point of the
+// set keeps the next step's set non-empty, so any action sequence yields a
+// feasible trajectory.
+#include "engine/model/params.hpp"
+
+namespace isac::trajectory {
+
+// The desired waypoint of one UAV for the action a[0..2] in [-1, 1]^3
+// (values outside are clipped).
+model::Vec3 action_to_waypoint(const model::Vec3& from, const float* action,
+                               const model::ScenarioParams& p);
+
+// The projected waypoint after `from`, with `slots_left` slots remaining after
+// this one (0: this step must end on o_f, which it returns exactly).
+model::Vec3 project_waypoint(const model::Vec3& from, const model::Vec3& desired, int slots_left,
+                             const model::ScenarioParams& p);
+
+// True if o_f is reachable from o_0 in N slots at speed_max_3d: the condition
+// for the projection's set to be non-empty at every step.
+bool endpoints_reachable(const model::ScenarioParams& p);
+
+}  // namespace isac::trajectory

@@ -1,0 +1,217 @@
+// The UAV trajectory environment (MODEL.md 6(b)): projection feasibility and
+// optimality, start and end points, and the reward against the engine's slot
+// metrics recomputed here with the penalties as stated.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "engine/model/energy.hpp"
+#include "engine/model/fixed_beams.hpp"
+#include "engine/model/geometry.hpp"
+#include "engine/trajectory/straight_line.hpp"
+#include "engine/trajectory/uav_env.hpp"
+#include "engine/trajectory/uav_env_projection.hpp"
+
+using isac::model::Vec3;
+using isac::trajectory::UavEnvironment;
+
+namespace {
+
+struct Instance {
+  isac::model::ScenarioParams p;
+  isac::model::GroundNodes nodes;
+  std::vector<isac::model::SlotFading> fading;
+  std::vector<isac::model::SlotBeams> beams;
+};
+
+std::complex<double> cn(isac::rl::Rng& r) {
+  return {r.normal() * std::sqrt(0.5), r.normal() * std::sqrt(0.5)};
+}
+
+// Users and targets around the default cluster centres, CN(0,1) fading, and
+// the fixed (TWOBF) beams of the straight-line trajectory in every slot.
+Instance make_instance(int slots, std::uint64_t seed) {
+  Instance in;
+  in.p.slots = slots;
+  in.p.horizon = slots;  // tau = 1 s
+  isac::rl::Rng r(seed);
+  const int m = in.p.antennas;
+  for (int u = 0; u < in.p.uavs; ++u) {
+    const auto c = in.p.cluster_centres[u];
+    for (int v = 0; v < in.p.users_per_uav[u]; ++v) {
+      in.nodes.users.push_back({c.x + r.uniform(-30, 30), c.y + r.uniform(-30, 30)});
+      in.nodes.user_uav.push_back(u);
+    }
+    for (int k = 0; k < in.p.targets_per_uav[u]; ++k) {
+      in.nodes.targets.push_back({c.x + r.uniform(-60, 60), c.y + r.uniform(-60, 60)});
+      in.nodes.target_uav.push_back(u);
+    }
+  }
+  const auto users = static_cast<Eigen::Index>(in.nodes.users.size());
+  const isac::model::Trajectory line = isac::trajectory::straight_line(in.p);
+  for (int n = 0; n < slots; ++n) {
+    isac::model::SlotFading f;
+    for (int u = 0; u < in.p.uavs; ++u) {
+      isac::model::CMatrix h(m, users);
+      for (Eigen::Index j = 0; j < users; ++j)
+        for (int i = 0; i < m; ++i) h(i, j) = cn(r);
+      f.nlos_user.push_back(h);
+    }
+    for (std::size_t k = 0; k < in.nodes.targets.size(); ++k) {
+      isac::model::CMatrix e(m, m);
+      for (int j = 0; j < m; ++j)
+        for (int i = 0; i < m; ++i) e(i, j) = cn(r);
+      f.nlos_echo.push_back(e);
+    }
+    const auto ch =
+        isac::model::slot_channels(line.at(n + 1), in.nodes, f, isac::model::link_constants(in.p));
+    in.beams.push_back(isac::model::fixed_beams(
+        ch, in.nodes, in.p.uavs, {in.p.p_max, in.p.noise_power, in.p.crb_threshold}));
+    in.fading.push_back(std::move(f));
+  }
+  return in;
+}
+
+// MODEL.md 6(b)'s action map, written out independently of the environment.
+Vec3 desired_waypoint(const Vec3& from, const float* a, const isac::model::ScenarioParams& p) {
+  auto unit = [](double x) { return (std::clamp(x, -1.0, 1.0) + 1) / 2; };
+  const double speed = p.speed_min + unit(a[0]) * (p.speed_max - p.speed_min);
+  const double heading = (2 * unit(a[1]) - 1) * p.heading_max;  // o_0 -> o_f is the +x axis
+  const double tau = p.slot_duration();
+  return {from.x + speed * tau * std::cos(heading), from.y + speed * tau * std::sin(heading),
+          p.altitude_min + unit(a[2]) * (p.altitude_max - p.altitude_min)};
+}
+
+void check_episodes(const Instance& in, int episodes, std::uint64_t seed, bool check_reward) {
+  isac::trajectory::UavEnvSettings settings;
+  settings.penalty = 7.0;
+  settings.correction_penalty = 0.5;
+  UavEnvironment env(in.p, in.nodes, in.fading, in.beams, settings);
+  isac::rl::Rng rng(seed);
+  Eigen::VectorXf obs(env.observation_size()), action(env.action_size());
+  const auto& p = in.p;
+  const double tau = p.slot_duration(), step_max = p.speed_max_3d * tau;
+  double worst_speed = 0, worst_alt = 0;
+  int endpoint_misses = 0, reward_mismatches = 0;
+  int speed_seen = 0, separation_seen = 0;
+  double correction_seen = 0;
+  for (int e = 0; e < episodes; ++e) {
+    env.reset(rng, obs);
+    std::vector<double> energy(p.uavs, 0.0);
+    // Mostly uniform actions, with runs of extreme ones that push the
+    // projection hardest (flying away from o_f at full speed).
+    const bool extreme = e % 3 == 0;
+    for (int n = 1; n <= p.slots; ++n) {
+      for (Eigen::Index i = 0; i < action.size(); ++i)
+        action[i] = extreme ? (rng.uniform() < 0.5 ? -1.3f : 1.3f) : float(rng.uniform(-1, 1));
+      const std::vector<Vec3> before = env.trajectory().at(n - 1);
+      const auto result = env.step(action, obs);
+      CHECK(result.terminal == (n == p.slots));
+      CHECK(obs.allFinite());
+      speed_seen += env.last_step().speed_violations;
+      separation_seen += env.last_step().separation_violations;
+      correction_seen += env.last_step().correction;
+      if (!check_reward) continue;
+      const std::vector<Vec3> now = env.trajectory().at(n);
+      const auto ch = isac::model::slot_channels(now, in.nodes, in.fading[n - 1],
+                                                 isac::model::link_constants(p));
+      const auto m =
+          isac::model::evaluate_slot(ch, in.beams[n - 1], in.nodes, p.uavs, p.noise_power, tau);
+      double expected = 0;
+      for (double r : m.rate) expected += r;
+      int violations = 0;
+      for (double c : m.crb) violations += c > p.crb_threshold;
+      double correction = 0;
+      for (int u = 0; u < p.uavs; ++u) {
+        const Vec3 want = desired_waypoint(before[u], action.data() + 3 * u, p);
+        violations += isac::model::distance(want, before[u]) > step_max;
+        correction += isac::model::distance(want, now[u]) / step_max;
+        energy[u] +=
+            isac::model::slot_flight_energy(before[u], now[u], tau, p.energy) + tau * m.power[u];
+        violations += energy[u] > p.energy_budget;
+        for (int w = u + 1; w < p.uavs && n < p.slots; ++w)
+          violations += isac::model::distance(now[u], now[w]) < p.separation_min;
+      }
+      expected -= settings.penalty * violations + settings.correction_penalty * correction;
+      if (std::abs(result.reward - expected) > 1e-9 * std::max(1.0, std::abs(expected)))
+        ++reward_mismatches;
+    }
+    const auto& t = env.trajectory();
+    const auto v = isac::model::trajectory_violations(t, p);
+    worst_speed = std::max(worst_speed, v.speed);
+    worst_alt = std::max(worst_alt, v.altitude);
+    for (const auto& path : t.uav) {
+      endpoint_misses += !(path.front().x == p.start.x && path.front().y == p.start.y &&
+                           path.front().z == p.start.z);
+      endpoint_misses +=
+          !(path.back().x == p.end.x && path.back().y == p.end.y && path.back().z == p.end.z);
+      CHECK(static_cast<int>(path.size()) == p.slots + 1);
+    }
+  }
+  CHECK(worst_speed <= 0.0);
+  CHECK(worst_alt <= 0.0);
+  CHECK(endpoint_misses == 0);
+  CHECK(reward_mismatches == 0);
+  // The penalty terms were exercised, so the reward check covers them.
+  CHECK(speed_seen > 0);
+  CHECK(separation_seen > 0);
+  CHECK(correction_seen > 0);
+}
+
+}  // namespace
+
+TEST_CASE("random action sequences give feasible trajectories from o_0 to exactly o_f") {
+  const Instance in = make_instance(50, 1);
+  check_episodes(in, 300, 2, false);
+}
+
+TEST_CASE("the UAV reward is the engine's slot sum rate minus the stated penalties") {
+  const Instance in = make_instance(30, 3);
+  check_episodes(in, 30, 4, true);
+}
+
+TEST_CASE("the projection leaves feasible waypoints alone and is the nearest feasible point") {
+  isac::model::ScenarioParams p;
+  isac::rl::Rng r(8);
+  const double step = p.speed_max_3d * p.slot_duration();
+  for (int trial = 0; trial < 200; ++trial) {
+    const int left = 1 + static_cast<int>(r.below(30));
+    // A start from which o_f is reachable in left + 1 slots.
+    Vec3 from;
+    do {
+      from = {p.end.x - r.uniform(0, (left + 1) * step), p.end.y + r.uniform(-200, 200),
+              r.uniform(p.altitude_min, p.altitude_max)};
+    } while (isac::model::distance(from, p.end) > (left + 1) * step * 0.999);
+    const Vec3 desired{from.x + r.uniform(-40, 40), from.y + r.uniform(-40, 40),
+                       r.uniform(100, 250)};
+    const Vec3 got = isac::trajectory::project_waypoint(from, desired, left, p);
+    auto feasible = [&](const Vec3& x) {
+      return x.z >= p.altitude_min && x.z <= p.altitude_max &&
+             isac::model::distance(x, from) <= step &&
+             isac::model::distance(x, p.end) <= left * step;
+    };
+    REQUIRE(feasible(got));
+    if (feasible(desired)) CHECK(isac::model::distance(got, desired) == 0.0);
+    // No sampled feasible point is nearer to the desired one.
+    const double d_got = isac::model::distance(got, desired);
+    for (int s = 0; s < 300; ++s) {
+      const Vec3 y{from.x + r.uniform(-step, step), from.y + r.uniform(-step, step),
+                   from.z + r.uniform(-step, step)};
+      if (feasible(y)) CHECK(isac::model::distance(y, desired) >= d_got - 1e-6);
+    }
+  }
+  // The last slot lands exactly on o_f.
+  const Vec3 last = isac::trajectory::project_waypoint({490, 251, 151}, {0, 0, 0}, 0, p);
+  CHECK((last.x == p.end.x && last.y == p.end.y && last.z == p.end.z));
+}
+
+TEST_CASE("UAV environment input errors are reported") {
+  Instance in = make_instance(10, 5);
+  in.beams.pop_back();
+  CHECK_THROWS_AS(UavEnvironment(in.p, in.nodes, in.fading, in.beams), std::invalid_argument);
+  Instance far = make_instance(10, 5);
+  far.p.slots = 10;
+  far.p.horizon = 10;
+  far.p.speed_max_3d = 45.0;  // still 450 m < 500 m
+  CHECK_THROWS_AS(UavEnvironment(far.p, far.nodes, far.fading, far.beams), std::invalid_argument);
+}
