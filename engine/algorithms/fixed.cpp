@@ -8,16 +8,13 @@ namespace isac::algorithms {
 
 JobResult run_fixed(const model::ScenarioParams& p, const scenario::Realization& r) {
   const model::Trajectory trajectory = trajectory::straight_line(p);
-  const model::LinkConstants k = model::link_constants(p);
+  const std::vector<model::SlotChannels> channels = trajectory_channels(p, r, trajectory);
   const model::FixedBeamSettings settings{p.p_max, p.noise_power, p.crb_threshold};
   std::vector<model::SlotBeams> beams;
   beams.reserve(p.slots);
-  for (int n = 0; n < p.slots; ++n) {
-    const model::SlotChannels ch =
-        model::slot_channels(trajectory.at(n + 1), r.nodes, r.slots[n], k);
+  for (const model::SlotChannels& ch : channels)
     beams.push_back(model::fixed_beams(ch, r.nodes, p.uavs, settings));
-  }
-  JobResult out = score_solution(p, r, trajectory, beams);
+  JobResult out = score_solution(p, r, trajectory, channels, beams);
   out.history = {out.sum_rate};
   return out;
 }

@@ -7,14 +7,25 @@
 
 namespace isac::algorithms {
 
+std::vector<model::SlotChannels> trajectory_channels(const model::ScenarioParams& p,
+                                                     const scenario::Realization& r,
+                                                     const model::Trajectory& trajectory) {
+  const model::LinkConstants k = model::link_constants(p);
+  std::vector<model::SlotChannels> out;
+  out.reserve(p.slots);
+  for (int n = 0; n < p.slots; ++n)
+    out.push_back(model::slot_channels(trajectory.at(n + 1), r.nodes, r.slots[n], k));
+  return out;
+}
+
 JobResult score_solution(const model::ScenarioParams& p, const scenario::Realization& r,
                          const model::Trajectory& trajectory,
+                         const std::vector<model::SlotChannels>& channels,
                          const std::vector<model::SlotBeams>& beams) {
   const int uavs = p.uavs;
   const int slots = p.slots;
   const double tau = p.slot_duration();
   const std::size_t targets = r.nodes.targets.size();
-  const model::LinkConstants k = model::link_constants(p);
 
   JobResult out;
   out.slot_rates.assign(slots, 0.0);
@@ -24,10 +35,7 @@ JobResult score_solution(const model::ScenarioParams& p, const scenario::Realiza
   std::size_t met = 0;
 
   for (int n = 0; n < slots; ++n) {
-    // Slot n (1-based in the paper) is flown towards o[n+1]; the UAVs serve
-    // from the position they reach, o[n+1].
-    const model::SlotChannels ch =
-        model::slot_channels(trajectory.at(n + 1), r.nodes, r.slots[n], k);
+    const model::SlotChannels& ch = channels[n];
     const model::SlotMetrics m =
         model::evaluate_slot(ch, beams[n], r.nodes, uavs, p.noise_power, tau);
     for (double rate : m.rate) out.slot_rates[n] += rate;

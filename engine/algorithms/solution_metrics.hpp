@@ -16,9 +16,18 @@ namespace isac::algorithms {
 inline constexpr double kRelativeTolerance = 1e-9;
 inline constexpr double kLengthTolerance = 1e-6;  // m
 
-// Fills every field of JobResult except history and wall_time_s.
+// Channels of every slot for a trajectory: slot n (0-based) is served from
+// o[n+1], the position reached by flying it.
+std::vector<model::SlotChannels> trajectory_channels(const model::ScenarioParams& p,
+                                                     const scenario::Realization& r,
+                                                     const model::Trajectory& trajectory);
+
+// Fills every field of JobResult except history and wall_time_s. `channels`
+// must be trajectory_channels(p, r, trajectory); algorithms that built them
+// anyway pass them in rather than paying for them twice.
 JobResult score_solution(const model::ScenarioParams& p, const scenario::Realization& r,
                          const model::Trajectory& trajectory,
+                         const std::vector<model::SlotChannels>& channels,
                          const std::vector<model::SlotBeams>& beams);
 
 }  // namespace isac::algorithms

@@ -202,8 +202,9 @@ nlohmann::json evaluate_json(const nlohmann::json& in, const std::string& where)
   for (std::size_t u = 0; u < U; ++u) {
     const std::string key = "nlos_user" + Reader::idx(u);
     r.array_of(nu[u], key, V, "one per user");
+    fading.nlos_user[u].resize(M, V);
     for (std::size_t v = 0; v < V; ++v)
-      fading.nlos_user[u].push_back(r.cvector(nu[u][v], key + Reader::idx(v), M));
+      fading.nlos_user[u].col(v) = r.cvector(nu[u][v], key + Reader::idx(v), M);
   }
   const json& ne = r.array_of(r.required("nlos_echo"), "nlos_echo", K, "one per target");
   for (std::size_t k = 0; k < K; ++k)
@@ -211,8 +212,8 @@ nlohmann::json evaluate_json(const nlohmann::json& in, const std::string& where)
 
   model::SlotBeams beams;
   const json& gj = r.array_of(r.required("g"), "g", V, "one per user");
-  for (std::size_t v = 0; v < V; ++v)
-    beams.user.push_back(r.cvector(gj[v], "g" + Reader::idx(v), M));
+  beams.user.resize(M, V);
+  for (std::size_t v = 0; v < V; ++v) beams.user.col(v) = r.cvector(gj[v], "g" + Reader::idx(v), M);
   const json& ij = r.array_of(r.required("isens"), "isens", K, "one per target");
   for (std::size_t k = 0; k < K; ++k)
     beams.target.push_back(r.cmatrix(ij[k], "isens" + Reader::idx(k), M));

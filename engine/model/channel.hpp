@@ -24,5 +24,8 @@ CVector steering_vector_derivative(double elevation, int antennas);
 // h = sqrt(alpha0 / d^2) (sqrt(P_LoS) a(theta) + sqrt(P_NLoS) h~).
 CVector user_channel(const LinkGeometry& link, const CVector& nlos, double alpha0,
                      const LosConstants& k);
+// The same, written into `out` (e.g. a column of a matrix) without allocating.
+void user_channel_into(const LinkGeometry& link, Eigen::Ref<const CVector> nlos, double alpha0,
+                       const LosConstants& k, Eigen::Ref<CVector> out);
 
 }  // namespace isac::model

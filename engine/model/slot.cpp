@@ -17,12 +17,14 @@ LinkConstants link_constants(const ScenarioParams& p) {
 SlotChannels slot_channels(const std::vector<Vec3>& uavs, const GroundNodes& nodes,
                            const SlotFading& fading, const LinkConstants& k) {
   SlotChannels ch;
+  const Eigen::Index users = static_cast<Eigen::Index>(nodes.users.size());
   ch.user.resize(uavs.size());
   for (std::size_t u = 0; u < uavs.size(); ++u) {
-    ch.user[u].reserve(nodes.users.size());
-    for (std::size_t v = 0; v < nodes.users.size(); ++v) {
-      ch.user[u].push_back(user_channel(link_geometry(uavs[u], nodes.users[v]),
-                                        fading.nlos_user[u][v], k.alpha0, k.los));
+    const CMatrix& nlos = fading.nlos_user[u];
+    ch.user[u].resize(nlos.rows(), users);
+    for (Eigen::Index v = 0; v < users; ++v) {
+      user_channel_into(link_geometry(uavs[u], nodes.users[v]), nlos.col(v), k.alpha0, k.los,
+                        ch.user[u].col(v));
     }
   }
   ch.targets.reserve(nodes.targets.size());
@@ -43,23 +45,43 @@ SlotMetrics evaluate_slot(const SlotChannels& ch, const SlotBeams& beams, const 
   m.crb.resize(targets);
   m.power.assign(uavs, 0.0);
 
-  for (std::size_t v = 0; v < users; ++v) {
-    double signal = 0;
-    // Incoherent interference (MODEL.md 3): a sum of received powers.
-    double interference = noise_power;
-    for (std::size_t w = 0; w < users; ++w) {
-      const CVector& h = ch.user[nodes.user_uav[w]][v];
-      const double p = std::norm(h.dot(beams.user[w]));  // |h^H g|^2
-      (w == v ? signal : interference) += p;
+  // Incoherent interference (MODEL.md 3): a sum of received powers. Beam g_w
+  // leaves UAV owner(w) and reaches user v through column v of that UAV's
+  // channel matrix; the inner product is spelt out in real arithmetic
+  // because this loop is most of the cost of scoring a slot.
+  std::vector<double> signal(users, 0.0), interference(users, noise_power);
+  const Eigen::Index m_ant = beams.user.rows();
+  for (std::size_t w = 0; w < users; ++w) {
+    const CMatrix& h = ch.user[nodes.user_uav[w]];
+    const cdouble* g = beams.user.col(static_cast<Eigen::Index>(w)).data();
+    for (std::size_t v = 0; v < users; ++v) {
+      const cdouble* hv = h.col(static_cast<Eigen::Index>(v)).data();
+      double re = 0, im = 0;
+      for (Eigen::Index a = 0; a < m_ant; ++a) {
+        re += hv[a].real() * g[a].real() + hv[a].imag() * g[a].imag();
+        im += hv[a].real() * g[a].imag() - hv[a].imag() * g[a].real();
+      }
+      (v == w ? signal : interference)[v] += re * re + im * im;
     }
-    for (std::size_t t = 0; t < targets; ++t) {
-      const CVector& h = ch.user[nodes.target_uav[t]][v];
-      interference += (h.adjoint() * beams.target[t] * h).value().real();
-    }
-    m.sinr[v] = signal / interference;
-    m.rate[v] = tau * std::log2(1.0 + m.sinr[v]);
   }
-  for (std::size_t v = 0; v < users; ++v) m.power[nodes.user_uav[v]] += beams.user[v].squaredNorm();
+  CMatrix sensing_sum(m_ant, m_ant);
+  for (int u = 0; u < uavs; ++u) {
+    sensing_sum.setZero();
+    bool any = false;
+    for (std::size_t t = 0; t < targets; ++t) {
+      if (nodes.target_uav[t] != u) continue;
+      sensing_sum += beams.target[t];
+      any = true;
+    }
+    if (!any) continue;
+    for (std::size_t v = 0; v < users; ++v)
+      interference[v] += hermitian_form(sensing_sum, ch.user[u].col(static_cast<Eigen::Index>(v)));
+  }
+  for (std::size_t v = 0; v < users; ++v) {
+    m.sinr[v] = signal[v] / interference[v];
+    m.rate[v] = tau * std::log2(1.0 + m.sinr[v]);
+    m.power[nodes.user_uav[v]] += beams.user.col(v).squaredNorm();
+  }
   for (std::size_t t = 0; t < targets; ++t) {
     m.power[nodes.target_uav[t]] += beams.target[t].trace().real();
     m.crb[t] = crb(ch.targets[t], beams.target[t], noise_power);

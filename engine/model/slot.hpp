@@ -15,22 +15,26 @@ struct GroundNodes {
   std::vector<int> target_uav;
 };
 
+// Per-user quantities are stored as the columns of one M x V_total matrix
+// per UAV: one allocation per UAV and slot instead of one per link, and the
+// interference of all user pairs is one matrix product.
+
 // Small-scale draws of one slot: h~ from every UAV to every user, and the
 // NLoS echo matrix Phi of every target at its own UAV.
 struct SlotFading {
-  std::vector<std::vector<CVector>> nlos_user;  // [U][V_total], each M
-  std::vector<CMatrix> nlos_echo;               // [K_total], each M x M
+  std::vector<CMatrix> nlos_user;  // [U], M x V_total: column v is h~ from UAV u to user v
+  std::vector<CMatrix> nlos_echo;  // [K_total], each M x M
 };
 
 struct SlotChannels {
-  std::vector<std::vector<CVector>> user;  // [U][V_total]: channel from UAV u to user v
-  std::vector<TargetSensing> targets;      // [K_total]: at the target's own UAV
+  std::vector<CMatrix> user;           // [U], M x V_total: column v is the channel UAV u -> user v
+  std::vector<TargetSensing> targets;  // [K_total]: at the target's own UAV
 };
 
 // Beams of one slot: g_v for every user and I_k for every target, each
 // transmitted by the owner's UAV.
 struct SlotBeams {
-  std::vector<CVector> user;    // [V_total], each M
+  CMatrix user;                 // M x V_total: column v is g_v
   std::vector<CMatrix> target;  // [K_total], each M x M, Hermitian PSD
 };
 

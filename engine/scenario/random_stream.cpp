@@ -1,7 +1,6 @@
 #include "engine/scenario/random_stream.hpp"
 
 #include <cmath>
-#include <numbers>
 
 namespace isac::scenario {
 
@@ -36,11 +35,18 @@ double RandomStream::normal() {
     has_spare_ = false;
     return spare_;
   }
-  const double r = std::sqrt(-2.0 * std::log(uniform()));
-  const double phi = 2.0 * std::numbers::pi * uniform();
-  spare_ = r * std::sin(phi);
+  // Marsaglia's polar method: one log and one sqrt per pair and no
+  // trigonometry, which is most of the cost of drawing a realization.
+  double x, y, s;
+  do {
+    x = 2.0 * uniform() - 1.0;
+    y = 2.0 * uniform() - 1.0;
+    s = x * x + y * y;
+  } while (s >= 1.0 || s == 0.0);
+  const double f = std::sqrt(-2.0 * std::log(s) / s);
+  spare_ = y * f;
   has_spare_ = true;
-  return r * std::cos(phi);
+  return x * f;
 }
 
 std::complex<double> RandomStream::complex_normal() {

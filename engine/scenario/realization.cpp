@@ -44,14 +44,14 @@ Realization make_realization(const model::ScenarioParams& p, std::uint64_t seed,
     const auto slot = static_cast<std::uint64_t>(n);
     f.nlos_user.resize(p.uavs);
     for (int from = 0; from < p.uavs; ++from) {
-      f.nlos_user[from].reserve(user_id.size());
-      for (const auto& [owner, i] : user_id) {
+      model::CMatrix& h = f.nlos_user[from];
+      h.resize(m, static_cast<Eigen::Index>(user_id.size()));
+      for (std::size_t v = 0; v < user_id.size(); ++v) {
+        const auto [owner, i] = user_id[v];
         RandomStream s(seed, {r, static_cast<std::uint64_t>(StreamTag::user_fading),
                               static_cast<std::uint64_t>(from), static_cast<std::uint64_t>(owner),
                               static_cast<std::uint64_t>(i), slot});
-        model::CVector h(m);
-        for (int a = 0; a < m; ++a) h[a] = s.complex_normal();
-        f.nlos_user[from].push_back(std::move(h));
+        for (int a = 0; a < m; ++a) h(a, static_cast<Eigen::Index>(v)) = s.complex_normal();
       }
     }
     f.nlos_echo.reserve(target_id.size());

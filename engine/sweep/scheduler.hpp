@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstddef>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "engine/algorithms/job_result.hpp"
@@ -14,10 +15,9 @@
 
 namespace isac::sweep {
 
-struct CompletedJob {
-  std::size_t index = 0;
-  algorithms::JobResult result;
-};
+// (job index, its result); the same type as io::JobRecord, so that a batch
+// reaches the results file without a copy.
+using CompletedJob = std::pair<std::size_t, algorithms::JobResult>;
 
 // Where finished jobs go; called from one thread only (the writer).
 class ResultSink {

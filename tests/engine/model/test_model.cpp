@@ -18,7 +18,9 @@ CMatrix random_matrix(int m, unsigned seed) {
   return CMatrix::Random(m, m);
 }
 
-double max_abs(const CMatrix& a) { return a.cwiseAbs().maxCoeff(); }
+double max_abs(const CMatrix& a) {
+  return a.cwiseAbs().maxCoeff();
+}
 
 }  // namespace
 
@@ -48,9 +50,9 @@ TEST_CASE("dA/dtheta matches central finite differences") {
     for (double theta : {0.2, 0.7, 1.2, 1.5, 1.5707}) {
       for (double kappa : {1.0, 0.3}) {
         const double h = 1e-6;
-        const CMatrix fd = (echo_response(theta + h, phi, kappa, k) -
-                            echo_response(theta - h, phi, kappa, k)) /
-                           (2 * h);
+        const CMatrix fd =
+            (echo_response(theta + h, phi, kappa, k) - echo_response(theta - h, phi, kappa, k)) /
+            (2 * h);
         const CMatrix an = echo_derivative(theta, phi, kappa, k);
         INFO("M=" << m << " theta=" << theta << " kappa=" << kappa);
         CHECK(max_abs(an - fd) <= 1e-7 * std::max(1.0, max_abs(an)));
@@ -62,7 +64,8 @@ TEST_CASE("dA/dtheta matches central finite differences") {
 TEST_CASE("no NaN or infinity at and near theta = pi/2") {
   const LosConstants k{11.95, 0.136};
   const CMatrix phi = random_matrix(3, 3);
-  for (double theta : {std::numbers::pi / 2, std::numbers::pi / 2 - 1e-12, std::numbers::pi / 2 - 1e-6}) {
+  for (double theta :
+       {std::numbers::pi / 2, std::numbers::pi / 2 - 1e-12, std::numbers::pi / 2 - 1e-6}) {
     const CMatrix d = echo_derivative(theta, phi, k.c > 0 ? 1.0 : 0.0, k);
     CHECK(d.allFinite());
     CHECK(steering_vector_derivative(theta, 3).allFinite());
@@ -105,15 +108,15 @@ TEST_CASE("single-user SINR has the closed form P ||h||^2 / sigma^2 under MRT") 
   nodes.users = {{40, 30}};
   nodes.user_uav = {0};
   SlotFading fading;
-  fading.nlos_user = {{CVector::Constant(4, cdouble(0.3, -0.2))}};
+  fading.nlos_user = {CMatrix::Constant(4, 1, cdouble(0.3, -0.2))};
   LinkConstants k;
   k.alpha0 = 1e-7;
   k.noise_power = 1e-14;
   k.los = {11.95, 0.136};
   const SlotChannels ch = slot_channels({{0, 0, 150}}, nodes, fading, k);
-  const CVector& h = ch.user[0][0];
+  const CVector h = ch.user[0].col(0);
   SlotBeams beams;
-  beams.user = {h * (std::sqrt(0.5) / h.norm())};
+  beams.user = h * (std::sqrt(0.5) / h.norm());
   const SlotMetrics m = evaluate_slot(ch, beams, nodes, 1, 1e-14, 2.0);
   const double expected = 0.5 * h.squaredNorm() / 1e-14;
   CHECK(m.sinr[0] == Approx(expected).epsilon(1e-12));
@@ -132,13 +135,19 @@ TEST_CASE("interference is the incoherent sum of powers") {
   CMatrix i0(2, 2);
   i0 << 0.2, cdouble(0.05, 0.01), cdouble(0.05, -0.01), 0.1;
   SlotChannels ch;
-  ch.user = {{CVector::Constant(2, cdouble(1e-4, 0)), CVector::Constant(2, cdouble(0, 2e-4))},
-             {CVector::Constant(2, cdouble(3e-4, 1e-4)), CVector::Constant(2, cdouble(1e-4, -1e-4))}};
+  ch.user = {CMatrix(2, 2), CMatrix(2, 2)};
+  ch.user[0] << cdouble(1e-4, 0), cdouble(0, 2e-4), cdouble(1e-4, 0), cdouble(0, 2e-4);
+  ch.user[1] << cdouble(3e-4, 1e-4), cdouble(1e-4, -1e-4), cdouble(3e-4, 1e-4),
+      cdouble(1e-4, -1e-4);
   ch.targets = {TargetSensing{CMatrix::Identity(2, 2), 1e-4, 1.0}};
-  const SlotMetrics m = evaluate_slot(ch, {{g0, g1}, {i0}}, nodes, 2, 1e-14, 1.0);
+  SlotBeams beams;
+  beams.user.resize(2, 2);
+  beams.user << g0, g1;
+  beams.target = {i0};
+  const SlotMetrics m = evaluate_slot(ch, beams, nodes, 2, 1e-14, 1.0);
   // user 0: own signal from UAV 0, interference from g1 and I0 sent by UAV 1.
-  const CVector& h00 = ch.user[0][0];
-  const CVector& h10 = ch.user[1][0];
+  const CVector h00 = ch.user[0].col(0);
+  const CVector h10 = ch.user[1].col(0);
   const double s = std::norm(h00.dot(g0));
   const double i = std::norm(h10.dot(g1)) + (h10.adjoint() * i0 * h10).value().real() + 1e-14;
   CHECK(m.sinr[0] == Approx(s / i).epsilon(1e-12));
@@ -176,7 +185,9 @@ TEST_CASE("fixed beams meet the CRB with the least power and give users the rest
   nodes.targets = {{60, 0}};
   nodes.target_uav = {0};
   SlotFading fading;
-  fading.nlos_user = {{CVector::Constant(3, cdouble(0.5, 0.1)), CVector::Constant(3, cdouble(-0.2, 0.4))}};
+  fading.nlos_user = {CMatrix(3, 2)};
+  fading.nlos_user[0] << cdouble(0.5, 0.1), cdouble(-0.2, 0.4), cdouble(0.5, 0.1),
+      cdouble(-0.2, 0.4), cdouble(0.5, 0.1), cdouble(-0.2, 0.4);
   fading.nlos_echo = {random_matrix(3, 5)};
   LinkConstants lc{1e-7, 1e-14, 0.0199526, 1.0, k};
   const SlotChannels ch = slot_channels({{0, 0, 150}}, nodes, fading, lc);
@@ -184,11 +195,11 @@ TEST_CASE("fixed beams meet the CRB with the least power and give users the rest
   const SlotMetrics m = evaluate_slot(ch, b, nodes, 1, 1e-14, 1.0);
   CHECK(m.crb[0] == Approx(1e-6).epsilon(1e-10));
   CHECK(m.power[0] == Approx(1.0).epsilon(1e-12));
-  CHECK(b.user[0].squaredNorm() == Approx(b.user[1].squaredNorm()));
+  CHECK(b.user.col(0).squaredNorm() == Approx(b.user.col(1).squaredNorm()));
   // With an unreachable threshold the targets take everything, best effort.
   const SlotBeams starved = fixed_beams(ch, nodes, 1, {1.0, 1e-14, 1e-12});
   const SlotMetrics ms = evaluate_slot(ch, starved, nodes, 1, 1e-14, 1.0);
   CHECK(ms.power[0] == Approx(1.0).epsilon(1e-12));
   CHECK(ms.crb[0] > 1e-12);
-  CHECK(starved.user[0].squaredNorm() == 0.0);
+  CHECK(starved.user.col(0).squaredNorm() == 0.0);
 }

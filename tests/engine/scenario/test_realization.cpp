@@ -51,7 +51,7 @@ TEST_CASE("realizations use common random numbers across parameter points") {
   other.p_max = 0.1;
   const scenario::Realization same = scenario::make_realization(other, 3, 7);
   CHECK(same.nodes.users[4].x == base.nodes.users[4].x);
-  CHECK((same.slots[10].nlos_user[2][5] - base.slots[10].nlos_user[2][5]).norm() == 0.0);
+  CHECK((same.slots[10].nlos_user[2].col(5) - base.slots[10].nlos_user[2].col(5)).norm() == 0.0);
   CHECK((same.slots[49].nlos_echo[8] - base.slots[49].nlos_echo[8]).norm() == 0.0);
 
   // UAV 0's users keep their draws when UAV 2 gets fewer users.
@@ -59,7 +59,7 @@ TEST_CASE("realizations use common random numbers across parameter points") {
   fewer.users_per_uav = {3, 4, 2};
   const scenario::Realization f = scenario::make_realization(fewer, 3, 7);
   for (int v = 0; v < 7; ++v) CHECK(f.nodes.users[v].y == base.nodes.users[v].y);
-  CHECK((f.slots[0].nlos_user[1][2] - base.slots[0].nlos_user[1][2]).norm() == 0.0);
+  CHECK((f.slots[0].nlos_user[1].col(2) - base.slots[0].nlos_user[1].col(2)).norm() == 0.0);
 
   // Another realization index is another draw.
   const scenario::Realization next = scenario::make_realization(p, 3, 8);

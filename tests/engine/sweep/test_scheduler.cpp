@@ -33,9 +33,9 @@ struct MemorySink : sweep::ResultSink {
   std::size_t batches = 0;
   void write(std::span<const sweep::CompletedJob> batch) override {
     ++batches;
-    for (const auto& j : batch) {
-      REQUIRE(rows.count(j.index) == 0);
-      rows[j.index] = j.result;
+    for (const auto& [index, result] : batch) {
+      REQUIRE(rows.count(index) == 0);
+      rows[index] = result;
     }
   }
 };
