@@ -496,3 +496,22 @@ TEST_CASE("sweeps beyond the limits are refused before expansion", "[job_file][e
         Lines{"job.toml:2: realizations: the sweep expands to 100 points x 1000000 realizations x "
               "1 algorithm = 100000000 jobs, more than the 10000000 allowed"});
 }
+
+TEST_CASE("energy presets can be swept; explicit constants win", "[job_file]") {
+  const auto plan = plan_of("energy_preset = [\"paper\", \"zeng2019\"]\nhover_velocity = 4.2");
+  REQUIRE(plan.points.size() == 2);
+  CHECK(plan.points[0].params.energy.c0 == 798.6);
+  CHECK(plan.points[1].params.energy.c0 == 79.86);
+  CHECK(plan.points[1].params.energy.rotor_solidity == 0.05);
+  CHECK(plan.points[0].params.energy.hover_velocity == 4.2);
+  CHECK(plan.points[1].params.energy.hover_velocity == 4.2);
+  const auto json = nlohmann::json::parse(plan.points[1].json);
+  CHECK(json["energy_preset"] == "zeng2019");
+  CHECK(json["energy_c1"] == 88.63);
+  CHECK(plan.points[1].swept_values == Lines{"\"zeng2019\""});
+}
+
+TEST_CASE("a bad uavs raises no per-UAV length problems", "[job_file][errors]") {
+  CHECK(problems_of("uavs = 2.0\nusers_per_uav = [3, 4]") ==
+        Lines{"job.toml:1: uavs: expected an integer, got a float (2.0)"});
+}
