@@ -116,6 +116,14 @@ std::vector<std::string> all_key_names() {
   return names;
 }
 
+// One contradiction over all the points where it holds.
+struct MergedProblem {
+  std::string id;   // Contradiction::id and the key at fault
+  Problem problem;  // as found at the first such point
+  std::size_t points = 0;
+  std::string first_point;  // the swept values there
+};
+
 class JobFileReader {
  public:
   JobFileReader(std::string path, const std::vector<std::string>& known_algorithms)
@@ -145,10 +153,7 @@ class JobFileReader {
   std::vector<bool> broken_;      // per scenario key: given, but with no usable value
   bool too_large_ = false;
   std::size_t points_ = 0;
-  // Contradictions merged over points: (id, key at fault) -> problem, points.
-  std::vector<std::pair<std::string, Problem>> merged_;
-  std::vector<std::size_t> merged_counts_;
-  std::vector<std::string> merged_first_point_;
+  std::vector<MergedProblem> merged_;
 };
 
 std::string JobFileReader::format(const Problem& p) const {
@@ -458,14 +463,12 @@ void JobFileReader::report(const std::vector<Contradiction>& found) {
       }
     }
     const std::string id = c.id + "|" + at;
-    auto it =
-        std::find_if(merged_.begin(), merged_.end(), [&](const auto& m) { return m.first == id; });
+    auto it = std::find_if(merged_.begin(), merged_.end(),
+                           [&](const MergedProblem& m) { return m.id == id; });
     if (it == merged_.end()) {
-      merged_.push_back({id, Problem{line_of(at), at, c.message}});
-      merged_counts_.push_back(1);
-      merged_first_point_.emplace_back();
+      merged_.push_back({id, Problem{line_of(at), at, c.message}, 1, ""});
     } else {
-      ++merged_counts_[static_cast<std::size_t>(it - merged_.begin())];
+      ++it->points;
     }
   }
 }
@@ -495,7 +498,7 @@ void JobFileReader::expand(SweepPlan& plan) {
     report(contradictions(point.params));
     for (std::size_t m = before; m < merged_.size(); ++m) {
       for (std::size_t s = 0; s < swept.size(); ++s)
-        merged_first_point_[m] +=
+        merged_[m].first_point +=
             (s ? ", " : "") + plan.swept_keys[s] + " = " + point.swept_values[s];
     }
     if (problems_.empty() && merged_.empty()) {
@@ -512,13 +515,13 @@ void JobFileReader::expand(SweepPlan& plan) {
       at[s] = 0;
     }
   }
-  for (std::size_t m = 0; m < merged_.size(); ++m) {
-    Problem p = merged_[m].second;
-    if (points_ > 1 && merged_counts_[m] == points_) {
+  for (const MergedProblem& m : merged_) {
+    Problem p = m.problem;
+    if (points_ > 1 && m.points == points_) {
       p.message += " (at all " + std::to_string(points_) + " points)";
     } else if (points_ > 1) {
-      p.message += " (at " + std::to_string(merged_counts_[m]) + " of " + std::to_string(points_) +
-                   " points, first where " + merged_first_point_[m] + ")";
+      p.message += " (at " + std::to_string(m.points) + " of " + std::to_string(points_) +
+                   " points, first where " + m.first_point + ")";
     }
     problems_.push_back(std::move(p));
   }
