@@ -11,6 +11,7 @@
 #include "engine/io/results_error.hpp"
 #include "engine/io/results_layout.hpp"
 #include "engine/io/results_manifest.hpp"
+#include "engine/io/results_reader.hpp"
 
 namespace isac::io {
 
@@ -33,9 +34,6 @@ void check_creatable(const std::string& path, bool force) {
 }
 
 FileHandle open_for_writing(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw ResultsFileError(path, "does not exist; nothing to resume");
-  if (H5Fis_hdf5(path.c_str()) <= 0) throw ResultsFileError(path, "is not an HDF5 file");
   const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (id < 0) {
     const std::string detail = hdf5_error_detail();
@@ -128,9 +126,14 @@ ResultsFile ResultsFile::create(const std::string& path, const sweep::SweepPlan&
 
 ResultsFile ResultsFile::resume(const std::string& path, const sweep::SweepPlan& plan) {
   silence_hdf5_errors();
+  {
+    // Judge the file read-only first: a file that is not ours is never
+    // opened for writing, not even briefly.
+    const ResultsReader existing(path);
+    require_same_plan(existing.manifest(),
+                      manifest_from_plan(plan, existing.manifest().engine_version), path);
+  }
   FileHandle handle = open_for_writing(path);
-  const ResultsManifest stored = read_manifest(handle.get(), path);
-  require_same_plan(stored, manifest_from_plan(plan, stored.engine_version), path);
   ResultsFile file(path, std::move(handle), plan_shapes(plan));
   try {
     file.open_datasets();
