@@ -1,0 +1,196 @@
+// The `isac` binary as a user runs it: exit codes, refusals, determinism
+// across thread counts, and kill -9 followed by --resume.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "engine/io/results_layout.hpp"
+#include "engine/io/results_reader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Output {
+  int code = -1;
+  std::string err;
+  std::string out;
+};
+
+// Runs `isac ARGS` through the shell, capturing both streams.
+Output run_isac(const std::string& args) {
+  const fs::path dir = fs::temp_directory_path();
+  const std::string out_file = (dir / ("isac_cli_out_" + std::to_string(getpid()))).string();
+  const std::string err_file = (dir / ("isac_cli_err_" + std::to_string(getpid()))).string();
+  const std::string cmd =
+      std::string(ISAC_BINARY) + " " + args + " >" + out_file + " 2>" + err_file + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  Output o;
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err_file), s(out_file);
+  o.err.assign(std::istreambuf_iterator<char>(e), {});
+  o.out.assign(std::istreambuf_iterator<char>(s), {});
+  fs::remove(out_file);
+  fs::remove(err_file);
+  return o;
+}
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() /
+           ("isac_cli_" + std::to_string(getpid()) + "_" + std::to_string(std::rand()));
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string file(const std::string& name, const std::string& text = "") const {
+    const fs::path p = path / name;
+    if (!text.empty()) std::ofstream(p) << text;
+    return p.string();
+  }
+};
+
+std::size_t lines(const std::string& s) {
+  return std::count(s.begin(), s.end(), '\n');
+}
+
+// Every result dataset of two files, bit for bit (timing excluded).
+void require_same_results(const std::string& a, const std::string& b) {
+  const isac::io::ResultsReader ra(a), rb(b);
+  REQUIRE(ra.job_count() == rb.job_count());
+  CHECK(ra.done() == rb.done());
+  for (const auto& f : isac::io::layout::scalar_fields()) {
+    const auto x = ra.scalar(f.name), y = rb.scalar(f.name);
+    REQUIRE(x.size() == y.size());
+    INFO(f.name);
+    CHECK(std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0);
+  }
+  CHECK(ra.status() == rb.status());
+  CHECK(ra.history_length() == rb.history_length());
+  for (const auto& f : isac::io::layout::array_fields()) {
+    const auto x = ra.array_all(f.name), y = rb.array_all(f.name);
+    INFO(f.name);
+    REQUIRE(x.values.size() == y.values.size());
+    CHECK(x.offsets == y.offsets);
+    CHECK(std::memcmp(x.values.data(), y.values.data(), x.values.size() * sizeof(double)) == 0);
+  }
+}
+
+const char* kSweep =
+    "realizations = 40\nseed = 5\nslots = 20\nhorizon = 20\nend = [300, 250, 150]\n"
+    "crb_threshold = [1e-6, 5e-6]\np_max_dbm = [25, 30]\n";
+
+}  // namespace
+
+TEST_CASE("help and version exit 0; bad flags exit 2 with one line") {
+  CHECK(run_isac("--help").code == 0);
+  CHECK(run_isac("--version").code == 0);
+  const Output bad = run_isac("run --frobnicate");
+  CHECK(bad.code == 2);
+  CHECK(lines(bad.err) == 1);
+  CHECK(run_isac("").code == 2);
+  CHECK(run_isac("run x.toml -o y.h5 --threads 0").code == 2);
+}
+
+TEST_CASE("an invalid job file is refused before anything is written") {
+  TempDir d;
+  const std::string job =
+      d.file("bad.toml", "realizations = 2\ncrb_treshold = 1e-6\naltitude_min = 300\n");
+  const std::string out = (d.path / "out.h5").string();
+  const Output o = run_isac("run " + job + " -o " + out);
+  CHECK(o.code == 2);
+  CHECK(o.err.find("bad.toml:2: crb_treshold") != std::string::npos);
+  CHECK(o.err.find("did you mean") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  CHECK_FALSE(fs::exists(out + ".tmp"));
+  CHECK(run_isac("validate " + job).code == 2);
+  CHECK(run_isac("run " + d.path.string() + "/missing.toml -o " + out).code == 2);
+}
+
+TEST_CASE("results are identical for --threads 1 and --threads 2") {
+  TempDir d;
+  const std::string job = d.file("sweep.toml", kSweep);
+  const std::string a = (d.path / "a.h5").string(), b = (d.path / "b.h5").string();
+  REQUIRE(run_isac("run " + job + " -o " + a + " --threads 1 --quiet").code == 0);
+  REQUIRE(run_isac("run " + job + " -o " + b + " --threads 2 --quiet").code == 0);
+  require_same_results(a, b);
+
+  // An existing file is never overwritten without --force...
+  const Output again = run_isac("run " + job + " -o " + a + " --quiet");
+  CHECK(again.code == 2);
+  CHECK(again.err.find("--force") != std::string::npos);
+  CHECK(run_isac("run " + job + " -o " + a + " --quiet --force").code == 0);
+  // ...and a file of another job file is refused for --resume.
+  const std::string other = d.file("other.toml", "realizations = 3\n");
+  const Output foreign = run_isac("run " + other + " -o " + a + " --resume --quiet");
+  CHECK(foreign.code == 2);
+  CHECK(lines(foreign.err) == 1);
+  require_same_results(a, b);
+}
+
+TEST_CASE("a run killed with SIGKILL resumes to the uninterrupted result") {
+  TempDir d;
+  const std::string job = d.file("long.toml",
+                                 "realizations = 6000\nseed = 3\nslots = 20\nhorizon = 20\n"
+                                 "end = [300, 250, 150]\n");
+  const std::string full = (d.path / "full.h5").string();
+  const std::string cut = (d.path / "cut.h5").string();
+  REQUIRE(run_isac("run " + job + " -o " + full + " --quiet").code == 0);
+
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    execl(ISAC_BINARY, ISAC_BINARY, "run", job.c_str(), "-o", cut.c_str(), "--quiet", "--threads",
+          "2", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill once the file exists and some batches are in, well before the end.
+  for (int i = 0; i < 200 && !fs::exists(cut); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  REQUIRE(WIFSIGNALED(status));
+  REQUIRE(fs::exists(cut));
+
+  std::size_t partial = 0;
+  {
+    const isac::io::ResultsReader r(cut);
+    for (auto x : r.done()) partial += x;
+  }
+  INFO("jobs done when killed: " << partial);
+  CHECK(partial < 6000);
+  const Output resumed = run_isac("run " + job + " -o " + cut + " --resume --quiet");
+  REQUIRE(resumed.code == 0);
+  require_same_results(full, cut);
+}
+
+TEST_CASE("summary and CSV export read a results file") {
+  TempDir d;
+  const std::string job = d.file("sweep.toml", kSweep);
+  const std::string out = (d.path / "r.h5").string();
+  REQUIRE(run_isac("run " + job + " -o " + out + " --quiet").code == 0);
+  const Output s = run_isac("summary " + out);
+  CHECK(s.code == 0);
+  CHECK(s.out.find("crb_threshold") != std::string::npos);
+  CHECK(s.out.find("sum_rate") != std::string::npos);
+  const Output csv = run_isac("export " + out + " --csv");
+  REQUIRE(csv.code == 0);
+  CHECK(lines(csv.out) == 1 + 4 * 40);
+  const std::string header = csv.out.substr(0, csv.out.find('\n'));
+  for (const char* col : {"job", "algorithm", "realization", "crb_threshold", "p_max_dbm",
+                          "sum_rate", "crb_satisfaction", "status"})
+    CHECK(header.find(col) != std::string::npos);
+  CHECK(run_isac("summary " + d.path.string() + "/nope.h5").code == 2);
+  CHECK(run_isac("summary " + job).code == 2);
+}
