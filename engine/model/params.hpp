@@ -16,8 +16,8 @@ struct Point2 {
 
 // Rotary-wing propulsion constants of MODEL.md section 5.
 struct EnergyConstants {
-  double c0 = 798.6;                 // induced power at hover (W)
-  double c1 = 88.6;                  // blade profile power at hover (W)
+  double c0 = 798.6;                 // blade profile power at hover (W)
+  double c1 = 88.6;                  // induced power at hover (W)
   double c2 = 11.5;                  // climb/descent power per m/s (W s/m)
   double rotor_tip_speed = 120.0;    // U_tip (m/s)
   double fuselage_drag_ratio = 0.6;  // psi0
