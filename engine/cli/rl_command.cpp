@@ -82,27 +82,40 @@ void write_string_attribute(hid_t file, const std::string& name, const std::stri
     throw RlOutputError(path + ": cannot write attribute " + name);
 }
 
-// Layout: root attributes algorithm, seed, steps, eval_mean_return,
-// eval_std_return, seconds; datasets episode_end_step, episode_return,
-// eval_step, eval_mean_return, eval_std_return.
-void write_curve_h5(const rl::LearningCurve& c, const RlOptions& o) {
-  const std::string& path = o.output;
-  H5Id file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-            path + ": cannot create file");
-  const hid_t f = file.get();
-  write_string_attribute(f, "algorithm", c.algorithm, path);
-  write_string_attribute(f, "environment", "Pendulum-v1", path);
-  write_double_attribute(f, "seed", static_cast<double>(o.seed), path);
-  write_double_attribute(f, "steps", static_cast<double>(c.environment_steps), path);
-  write_double_attribute(f, "eval_mean_return", c.final_eval.mean_return, path);
-  write_double_attribute(f, "eval_std_return", c.final_eval.std_return, path);
-  write_double_attribute(f, "seconds", c.seconds, path);
-  write_vector(f, "episode_end_step", c.episode_end_step, H5T_NATIVE_LONG, path);
-  write_vector(f, "episode_return", c.episode_return, H5T_NATIVE_DOUBLE, path);
-  write_vector(f, "eval_step", c.eval_step, H5T_NATIVE_LONG, path);
-  write_vector(f, "eval_mean_return", c.eval_mean_return, H5T_NATIVE_DOUBLE, path);
-  write_vector(f, "eval_std_return", c.eval_std_return, H5T_NATIVE_DOUBLE, path);
-}
+// Layout: root attributes algorithm, environment, seed, steps,
+// eval_mean_return, eval_std_return, seconds; datasets episode_end_step,
+// episode_return, eval_step, eval_mean_return, eval_std_return.
+// The file is created before training so that a bad path fails at once.
+class CurveFile {
+ public:
+  explicit CurveFile(const std::string& path)
+      : path_(path), file_(create(path), H5Fclose, path + ": cannot create file") {}
+
+  void write(const rl::LearningCurve& c, std::uint64_t seed) {
+    const hid_t f = file_.get();
+    write_string_attribute(f, "algorithm", c.algorithm, path_);
+    write_string_attribute(f, "environment", "Pendulum-v1", path_);
+    write_double_attribute(f, "seed", static_cast<double>(seed), path_);
+    write_double_attribute(f, "steps", static_cast<double>(c.environment_steps), path_);
+    write_double_attribute(f, "eval_mean_return", c.final_eval.mean_return, path_);
+    write_double_attribute(f, "eval_std_return", c.final_eval.std_return, path_);
+    write_double_attribute(f, "seconds", c.seconds, path_);
+    write_vector(f, "episode_end_step", c.episode_end_step, H5T_NATIVE_LONG, path_);
+    write_vector(f, "episode_return", c.episode_return, H5T_NATIVE_DOUBLE, path_);
+    write_vector(f, "eval_step", c.eval_step, H5T_NATIVE_LONG, path_);
+    write_vector(f, "eval_mean_return", c.eval_mean_return, H5T_NATIVE_DOUBLE, path_);
+    write_vector(f, "eval_std_return", c.eval_std_return, H5T_NATIVE_DOUBLE, path_);
+  }
+
+ private:
+  static hid_t create(const std::string& path) {
+    // Failures are reported by our one-line error, not HDF5's stack dump.
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  }
+  std::string path_;
+  H5Id file_;
+};
 
 void print_json(const rl::LearningCurve& c, const RlOptions& o) {
   nlohmann::json j;
@@ -140,6 +153,8 @@ void run_pendulum(const RlOptions& o) {
   if (o.steps <= 0) throw RlOutputError("--steps: must be positive");
   if (o.eval_every < 0) throw RlOutputError("--eval-every: must be non-negative");
   if (o.eval_episodes <= 0) throw RlOutputError("--eval-episodes: must be positive");
+  std::unique_ptr<CurveFile> file;
+  if (!o.output.empty()) file = std::make_unique<CurveFile>(o.output);
   rl::LearningCurve curve;
   if (o.algo == "ddpg") {
     rl::Pendulum env, eval_env;
@@ -162,7 +177,7 @@ void run_pendulum(const RlOptions& o) {
     rl::Pendulum eval_env;
     curve = rl::train_a2c(envs, eval_env, cfg, s);
   }
-  if (!o.output.empty()) write_curve_h5(curve, o);
+  if (file) file->write(curve, o.seed);
   if (o.json)
     print_json(curve, o);
   else
