@@ -1,0 +1,84 @@
+"""Sum rate and CRB satisfaction against the CRB threshold, one line per
+algorithm (and per value of any other swept key), mean and 95% confidence
+interval over realizations: the layout of the paper's Fig. 1(b).
+
+usage: /usr/bin/python3 scripts/plot_rate_vs_crb.py RESULTS.h5 OUT_STEM
+writes OUT_STEM.png and OUT_STEM.pdf"""
+import math
+import os
+import sys
+from collections import defaultdict
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+import isac_results  # noqa: E402
+
+# Two-sided 97.5% quantiles of Student's t for 1..30 degrees of freedom.
+T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
+        2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+        2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
+
+
+def mean_ci(xs):
+    n = len(xs)
+    m = sum(xs) / n
+    if n < 2:
+        return m, 0.0
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1))
+    t = T975[n - 2] if n - 1 <= 30 else 1.960
+    return m, t * sd / math.sqrt(n)
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    path, stem = sys.argv[1], sys.argv[2]
+    groups = defaultdict(lambda: defaultdict(lambda: ([], [])))
+    with isac_results.Results(path) as r:
+        rows = list(r.jobs())
+        swept = list(r.swept_keys)
+    if not rows:
+        sys.exit(f"{path}: no finished jobs to plot")
+    if "crb_threshold" not in swept:
+        sys.exit(f"{path}: crb_threshold is not swept in this file")
+    others = [k for k in swept if k != "crb_threshold"]
+    for row in rows:
+        label = row["algorithm"] + "".join(f", {k}={row[k]}" for k in others)
+        rate, sat = groups[label][float(row["crb_threshold"])]
+        rate.append(row["sum_rate"])
+        sat.append(row["crb_satisfaction"])
+
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+    for label, by_gamma in sorted(groups.items()):
+        gammas = sorted(by_gamma)
+        stats = [mean_ci(by_gamma[g][0]) for g in gammas]
+        sats = [mean_ci(by_gamma[g][1]) for g in gammas]
+        n = len(by_gamma[gammas[0]][0])
+        ax1.errorbar(gammas, [s[0] for s in stats], yerr=[s[1] for s in stats], marker="o",
+                     capsize=3, label=f"{label} (n={n})")
+        ax2.errorbar(gammas, [s[0] for s in sats], yerr=[s[1] for s in sats], marker="o",
+                     capsize=3, label=label)
+    ax1.set_xscale("log")
+    ax1.set_xlabel("CRB threshold $\\Gamma$ (rad$^2$)")
+    ax1.set_ylabel("sum rate over the horizon (bit/Hz)")
+    ax1.grid(True, which="both", alpha=0.3)
+    ax1.legend(fontsize=8)
+    ax2.set_xscale("log")
+    ax2.set_xlabel("CRB threshold $\\Gamma$ (rad$^2$)")
+    ax2.set_ylabel("fraction of (slot, target) pairs meeting the CRB")
+    ax2.set_ylim(0, 1.05)
+    ax2.grid(True, which="both", alpha=0.3)
+    fig.suptitle("Sum rate vs CRB threshold (mean and 95% CI over realizations)")
+    fig.tight_layout()
+    for ext in ("png", "pdf"):
+        fig.savefig(f"{stem}.{ext}", dpi=150)
+    print(f"{stem}.png")
+
+
+if __name__ == "__main__":
+    main()
