@@ -20,21 +20,22 @@ Realization make_realization(const model::ScenarioParams& p, std::uint64_t seed,
   model::GroundNodes& nodes = out.nodes;
   // Local indices of each user/target within its UAV: they name the streams.
   std::vector<std::pair<int, int>> user_id, target_id;
+  const auto place = [&](StreamTag tag, int u, int count, double radius,
+                         std::vector<model::Point2>& where, std::vector<int>& owner,
+                         std::vector<std::pair<int, int>>& ids) {
+    for (int i = 0; i < count; ++i) {
+      RandomStream s(seed, {r, static_cast<std::uint64_t>(tag), static_cast<std::uint64_t>(u),
+                            static_cast<std::uint64_t>(i)});
+      where.push_back(draw_in_disc(s, p.cluster_centres[u], radius, p.area_size));
+      owner.push_back(u);
+      ids.emplace_back(u, i);
+    }
+  };
   for (int u = 0; u < p.uavs; ++u) {
-    for (int i = 0; i < p.users_per_uav[u]; ++i) {
-      RandomStream s(seed, {r, static_cast<std::uint64_t>(StreamTag::user_position),
-                            static_cast<std::uint64_t>(u), static_cast<std::uint64_t>(i)});
-      nodes.users.push_back(draw_in_disc(s, p.cluster_centres[u], p.user_radius, p.area_size));
-      nodes.user_uav.push_back(u);
-      user_id.emplace_back(u, i);
-    }
-    for (int i = 0; i < p.targets_per_uav[u]; ++i) {
-      RandomStream s(seed, {r, static_cast<std::uint64_t>(StreamTag::target_position),
-                            static_cast<std::uint64_t>(u), static_cast<std::uint64_t>(i)});
-      nodes.targets.push_back(draw_in_disc(s, p.cluster_centres[u], p.target_radius, p.area_size));
-      nodes.target_uav.push_back(u);
-      target_id.emplace_back(u, i);
-    }
+    place(StreamTag::user_position, u, p.users_per_uav[u], p.user_radius, nodes.users,
+          nodes.user_uav, user_id);
+    place(StreamTag::target_position, u, p.targets_per_uav[u], p.target_radius, nodes.targets,
+          nodes.target_uav, target_id);
   }
 
   const int m = p.antennas;
