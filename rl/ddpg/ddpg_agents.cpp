@@ -150,9 +150,10 @@ void DdpgAgents::update_agent(int b, Workspace& ws) {
   ws.dq = (2.0f / n) * (q - ws.target);
   critic_net_.backward(critic_.agent(b), ws.dq, ws.critic, ws.grads_critic.agent(0), false);
   const long step = ++updates_[b];
-  kernels::adam_step({config_.critic_lr, 0.9, 0.999, 1e-8, step}, critic_.parameters(),
-                     critic_.agent(b).data(), ws.grads_critic.agent(0).data(),
-                     critic_m_.agent(b).data(), critic_v_.agent(b).data());
+  kernels::adam_soft_step({config_.critic_lr, 0.9, 0.999, 1e-8, step}, config_.tau,
+                          critic_.parameters(), critic_.agent(b).data(),
+                          ws.grads_critic.agent(0).data(), critic_m_.agent(b).data(),
+                          critic_v_.agent(b).data(), critic_target_.agent(b).data());
 
   // Actor: ascend Q(s, mu(s)) through the updated critic.
   const auto a = actor_net_.forward(actor_.agent(b), mb.obs, ws.actor);
@@ -162,14 +163,10 @@ void DdpgAgents::update_agent(int b, Workspace& ws) {
   critic_net_.backward_input(critic_.agent(b), ws.dq, ws.critic);
   actor_net_.backward(actor_.agent(b), ws.critic.input_grad.view().bottomRows(act_size_), ws.actor,
                       ws.grads_actor.agent(0), false);
-  kernels::adam_step({config_.actor_lr, 0.9, 0.999, 1e-8, step}, actor_.parameters(),
-                     actor_.agent(b).data(), ws.grads_actor.agent(0).data(),
-                     actor_m_.agent(b).data(), actor_v_.agent(b).data());
-
-  kernels::soft_update(config_.tau, critic_.parameters(), critic_.agent(b).data(),
-                       critic_target_.agent(b).data());
-  kernels::soft_update(config_.tau, actor_.parameters(), actor_.agent(b).data(),
-                       actor_target_.agent(b).data());
+  kernels::adam_soft_step({config_.actor_lr, 0.9, 0.999, 1e-8, step}, config_.tau,
+                          actor_.parameters(), actor_.agent(b).data(),
+                          ws.grads_actor.agent(0).data(), actor_m_.agent(b).data(),
+                          actor_v_.agent(b).data(), actor_target_.agent(b).data());
 }
 
 double DdpgAgents::update_flops() const {

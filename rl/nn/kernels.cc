@@ -3,6 +3,7 @@
 #include "rl/nn/kernels.hpp"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 
 namespace isac::rl::kernels {
@@ -75,7 +76,23 @@ void adam_impl(const AdamCoefficients& c, std::size_t n, S* params, const S* gra
   P.array() -= alpha * M.array() / (V.array().sqrt() + eps);
 }
 
+// Blocks small enough that the four streams of one block stay in L1 between
+// the Adam step and the soft update.
+constexpr std::size_t kFusedBlock = 1024;
+
 }  // namespace
+
+void adam_soft_step(const AdamCoefficients& c, double tau, std::size_t n, float* params,
+                    const float* grads, float* m, float* v, float* target) {
+  const float t = static_cast<float>(tau);
+  for (std::size_t i = 0; i < n; i += kFusedBlock) {
+    const std::size_t len = std::min(kFusedBlock, n - i);
+    adam_impl(c, len, params + i, grads + i, m + i, v + i);
+    Eigen::Map<Vec<float>> T(target + i, static_cast<Eigen::Index>(len));
+    T = (1.0f - t) * T +
+        t * Eigen::Map<const Vec<float>>(params + i, static_cast<Eigen::Index>(len));
+  }
+}
 
 void dense_forward(const float* w, const float* b, int outputs, int inputs, const float* x,
                    int batch, Activation act, float* y) {

@@ -38,6 +38,12 @@ ISAC_RL_KERNEL_API void adam_step(const AdamCoefficients& c, std::size_t n, floa
 ISAC_RL_KERNEL_API void adam_step(const AdamCoefficients& c, std::size_t n, double* params,
                                   const double* grads, double* m, double* v);
 
+// Adam step on params followed by target <- (1 - tau) target + tau params,
+// in one pass over memory (the DDPG update's last touch of each network).
+ISAC_RL_KERNEL_API void adam_soft_step(const AdamCoefficients& c, double tau, std::size_t n,
+                                       float* params, const float* grads, float* m, float* v,
+                                       float* target);
+
 // target <- (1 - tau) target + tau source
 ISAC_RL_KERNEL_API void soft_update(double tau, std::size_t n, const float* source, float* target);
 
