@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -92,6 +93,7 @@ rl::StepResult UavEnvironment::step(const rl::ConstVectorRef<float>& action,
     const model::Vec3& from = trajectory_.uav[u].back();
     const model::Vec3 desired = action_to_waypoint(from, action.data() + 3 * u, p_);
     next[u] = project_waypoint(from, desired, p_.slots - n, p_);
+    if (n < p_.slots) next[u] = separate(from, next[u], next, u);
     if (model::distance(desired, from) > step_max) ++r.speed_violations;
     r.correction += model::distance(desired, next[u]) / step_max;
   }
@@ -122,6 +124,40 @@ rl::StepResult UavEnvironment::step(const rl::ConstVectorRef<float>& action,
   out.reward = r.reward;
   out.terminal = slot_ == p_.slots;  // the horizon is part of the task
   return out;
+}
+
+model::Vec3 UavEnvironment::separate(const model::Vec3& from, const model::Vec3& waypoint,
+                                     const std::vector<model::Vec3>& placed, int count) const {
+  const auto clear = [&](const model::Vec3& x) {
+    for (int w = 0; w < count; ++w)
+      if (model::distance(x, placed[w]) < p_.separation_min) return false;
+    return true;
+  };
+  if (clear(waypoint)) return waypoint;
+  // Shift by 1.5, 3 or 6 d_min in 14 directions and project again, so the
+  // candidates keep (8e)-(8g); the nearest clear one of the smallest size
+  // that has one wins, else the waypoint stays and the separation penalty
+  // applies.
+  const model::Vec3 directions[] = {{0, 0, 1},  {0, 0, -1}, {0, 1, 0},  {0, -1, 0}, {1, 0, 0},
+                                    {-1, 0, 0}, {0, 1, 1},  {0, -1, 1}, {0, 1, -1}, {0, -1, -1},
+                                    {1, 1, 0},  {1, -1, 0}, {-1, 1, 0}, {-1, -1, 0}};
+  const int left = p_.slots - (slot_ + 1);
+  model::Vec3 best = waypoint;
+  double best_move = std::numeric_limits<double>::infinity();
+  for (double size : {1.5, 3.0, 6.0}) {
+    for (const auto& d : directions) {
+      const double s = size * p_.separation_min / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+      const model::Vec3 c = project_waypoint(
+          from, {waypoint.x + s * d.x, waypoint.y + s * d.y, waypoint.z + s * d.z}, left, p_);
+      const double move = model::distance(c, waypoint);
+      if (move < best_move && clear(c)) {
+        best = c;
+        best_move = move;
+      }
+    }
+    if (best_move < std::numeric_limits<double>::infinity()) break;
+  }
+  return best;
 }
 
 void UavEnvironment::observe(rl::VectorRef<float> obs) const {

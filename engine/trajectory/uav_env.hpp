@@ -5,7 +5,10 @@
 //
 // Step n (n = 1..N) takes one action per UAV, (a_h, heading, H) from the tanh
 // box (uav_env_projection.hpp), projects the desired waypoints so that (8e)-
-// (8g) hold and slot N lands exactly on o_f, and returns
+// (8g) hold and slot N lands exactly on o_f, moves a waypoint that comes
+// within d_min of a UAV placed before it (in index order) to the nearest
+// clear candidate among small shifts, projected again (8h where possible),
+// and returns
 //   reward = sum_v R_v[n] (the slot's sum rate, tau log2(1 + SINR), with the
 //            fixed beams of slot n at the projected positions)
 //          - penalty * (number of violated constraints in the slot)
@@ -69,6 +72,10 @@ class UavEnvironment final : public rl::Environment {
  private:
   void observe(rl::VectorRef<float> observation) const;
   void evaluate(const std::vector<model::Vec3>& positions, int slot_index);
+  // (8h) where possible: moves a projected waypoint that is closer than d_min
+  // to one of the first `count` UAVs already placed this slot.
+  model::Vec3 separate(const model::Vec3& from, const model::Vec3& waypoint,
+                       const std::vector<model::Vec3>& placed, int count) const;
 
   model::ScenarioParams p_;
   model::GroundNodes nodes_;

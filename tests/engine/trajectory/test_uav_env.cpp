@@ -93,7 +93,8 @@ void check_episodes(const Instance& in, int episodes, std::uint64_t seed, bool c
   const double tau = p.slot_duration(), step_max = p.speed_max_3d * tau;
   double worst_speed = 0, worst_alt = 0;
   int endpoint_misses = 0, reward_mismatches = 0;
-  int speed_seen = 0, separation_seen = 0;
+  int speed_seen = 0, separation_seen = 0, separated_episodes = 0;
+  int slack_slots = 0, unseparated_with_slack = 0;
   double correction_seen = 0;
   for (int e = 0; e < episodes; ++e) {
     env.reset(rng, obs);
@@ -138,6 +139,22 @@ void check_episodes(const Instance& in, int episodes, std::uint64_t seed, bool c
     }
     const auto& t = env.trajectory();
     const auto v = isac::model::trajectory_violations(t, p);
+    separated_episodes += v.separation <= 0.0;
+    // (8h) where possible: in every slot where no UAV is pressed against the
+    // reachability limit (so each has a set of some size to move in), the
+    // UAVs must be at least d_min apart.
+    for (int n = 1; n < p.slots; ++n) {
+      bool slack = true;
+      for (const auto& path : t.uav)
+        slack =
+            slack && isac::model::distance(path[n - 1], p.end) <= (p.slots - n + 1) * step_max - 10;
+      if (!slack) continue;
+      ++slack_slots;
+      for (int a = 0; a < p.uavs; ++a)
+        for (int b = a + 1; b < p.uavs; ++b)
+          unseparated_with_slack +=
+              isac::model::distance(t.uav[a][n], t.uav[b][n]) < p.separation_min;
+    }
     worst_speed = std::max(worst_speed, v.speed);
     worst_alt = std::max(worst_alt, v.altitude);
     for (const auto& path : t.uav) {
@@ -154,8 +171,14 @@ void check_episodes(const Instance& in, int episodes, std::uint64_t seed, bool c
   CHECK(reward_mismatches == 0);
   // The penalty terms were exercised, so the reward check covers them.
   CHECK(speed_seen > 0);
-  CHECK(separation_seen > 0);
   CHECK(correction_seen > 0);
+  // All UAVs start together at o_0, yet they are separated wherever there is
+  // room; what cannot be fixed (UAVs that must fly straight to o_f at full
+  // speed share one feasible point) is counted and penalised.
+  CHECK(slack_slots >= episodes);  // at least slot 1, where all start together
+  CHECK(unseparated_with_slack == 0);
+  INFO("episodes fully separated: " << separated_episodes << " of " << episodes);
+  CHECK(separation_seen > 0);
 }
 
 }  // namespace
