@@ -11,6 +11,7 @@
 #include "engine/trajectory/straight_line.hpp"
 #include "engine/trajectory/uav_env.hpp"
 #include "engine/trajectory/uav_env_projection.hpp"
+#include "rl/ddpg/ddpg_trainer.hpp"
 
 using isac::model::Vec3;
 using isac::trajectory::UavEnvironment;
@@ -237,4 +238,28 @@ TEST_CASE("UAV environment input errors are reported") {
   far.p.horizon = 10;
   far.p.speed_max_3d = 45.0;  // still 450 m < 500 m
   CHECK_THROWS_AS(UavEnvironment(far.p, far.nodes, far.fading, far.beams), std::invalid_argument);
+}
+
+TEST_CASE("DDPG with the paper's defaults trains on the UAV environment") {
+  const Instance in = make_instance(50, 9);
+  UavEnvironment env(in.p, in.nodes, in.fading, in.beams),
+      eval_env(in.p, in.nodes, in.fading, in.beams);
+  isac::rl::DdpgConfig c;  // buffer 1600, batch 32 (paper)
+  c.actor_hidden = {32, 32};
+  c.critic_hidden = {32, 32};
+  isac::rl::TrainSettings s;
+  s.steps = 400;
+  s.warmup_steps = 100;
+  s.eval_every = 0;
+  s.eval_episodes = 1;
+  const auto curve = isac::rl::train_ddpg(env, eval_env, c, s);
+  CHECK(curve.updates == 300);
+  CHECK(curve.episode_return.size() == 8);
+  for (double r : curve.episode_return) CHECK(std::isfinite(r));
+  CHECK(std::isfinite(curve.final_eval.mean_return));
+  // The greedy episode just flown is a feasible trajectory.
+  const auto v = isac::model::trajectory_violations(eval_env.trajectory(), in.p);
+  CHECK(v.speed <= 0.0);
+  CHECK(v.altitude <= 0.0);
+  CHECK(v.endpoints == 0.0);
 }
