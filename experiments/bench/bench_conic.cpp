@@ -5,6 +5,7 @@
 //   build/bench_conic isac [COUNT]     ISAC-shaped instances, default and large shapes
 //   build/bench_conic sdplib [NAMES]   SDPLIB problems (data/sdplib, run from the repository root)
 //   build/bench_conic batch [COUNT]    same-sparsity batch on 1 and 2 threads
+//   build/bench_conic write [COUNT] [PREFIX]  write ISAC-shaped .dat-s files
 #include <omp.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -278,7 +279,18 @@ int main(int argc, char** argv) {
   if (mode == "isac") {
     const int count = argc > 2 ? std::atoi(argv[2]) : 41;
     bench_isac(count, eps);
-    for (double change : {1e-3, 1e-4, 1e-5}) bench_warm(std::min(count, 21), eps, change);
+    for (double change : {1e-3, 1e-4, 1e-5, 1e-6}) bench_warm(std::min(count, 21), eps, change);
+  } else if (mode == "write") {
+    // Writes ISAC-shaped instances as .dat-s files for other solvers.
+    const int count = argc > 2 ? std::atoi(argv[2]) : 5;
+    const std::string prefix = argc > 3 ? argv[3] : "isac";
+    for (const Shape* shape : {&kDefault, &kLarge}) {
+      std::mt19937 rng(12345);
+      for (int i = 0; i < count; ++i)
+        write_sdpa(
+            isac_shaped(*shape, rng),
+            prefix + (shape == &kDefault ? "_default_" : "_large_") + std::to_string(i) + ".dat-s");
+    }
   } else if (mode == "batch") {
     bench_batch(argc > 2 ? std::atoi(argv[2]) : 400, eps);
   } else if (mode == "sdplib") {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
@@ -14,6 +15,7 @@ int ConeSpec::dim() const {
   int rows = zero + nonneg;
   for (int q : soc) rows += q;
   for (int n : psd) rows += psd_rows(n);
+  for (int n : hpsd) rows += n * n;
   return rows;
 }
 
@@ -29,6 +31,10 @@ void ConeSpec::validate() const {
     if (psd[i] < 1)
       throw std::invalid_argument("cone.psd[" + std::to_string(i) + "] must be >= 1, got " +
                                   std::to_string(psd[i]));
+  for (std::size_t i = 0; i < hpsd.size(); ++i)
+    if (hpsd[i] < 1)
+      throw std::invalid_argument("cone.hpsd[" + std::to_string(i) + "] must be >= 1, got " +
+                                  std::to_string(hpsd[i]));
 }
 
 ConeWorkspace::ConeWorkspace(const ConeSpec& cone) {
@@ -164,6 +170,73 @@ void project_psd(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work) {
 
 namespace {
 
+template <class Matrix>
+void project_hermitian(Eigen::Ref<Eigen::VectorXd> z, int n) {
+  Matrix h(n, n);
+  int k = 0;
+  for (int j = 0; j < n; ++j) {
+    h(j, j) = z[k++];
+    for (int i = j + 1; i < n; ++i, k += 2) {
+      h(i, j) = std::complex<double>(z[k], z[k + 1]) / kSqrt2;
+      h(j, i) = std::conj(h(i, j));
+    }
+  }
+  const Eigen::SelfAdjointEigenSolver<Matrix> eig(h);
+  const auto& lambda = eig.eigenvalues();
+  int negatives = 0;
+  while (negatives < n && lambda[negatives] < 0.0) ++negatives;
+  if (negatives == 0) return;
+  if (negatives == n) {
+    z.setZero();
+    return;
+  }
+  const int positives = n - negatives;
+  Matrix out(n, n);
+  if (negatives <= positives) {
+    const auto v = eig.eigenvectors().leftCols(negatives);
+    out = h - v * lambda.head(negatives).asDiagonal() * v.adjoint();
+  } else {
+    const auto v = eig.eigenvectors().rightCols(positives);
+    out = v * lambda.tail(positives).asDiagonal() * v.adjoint();
+  }
+  k = 0;
+  for (int j = 0; j < n; ++j) {
+    z[k++] = out(j, j).real();
+    for (int i = j + 1; i < n; ++i, k += 2) {
+      z[k] = out(i, j).real() * kSqrt2;
+      z[k + 1] = out(i, j).imag() * kSqrt2;
+    }
+  }
+}
+
+}  // namespace
+
+void project_hpsd(Eigen::Ref<Eigen::VectorXd> z, int n) {
+  if (n == 1) {
+    z[0] = std::max(z[0], 0.0);
+    return;
+  }
+  switch (n) {
+    case 2:
+      project_hermitian<Eigen::Matrix2cd>(z, n);
+      return;
+    case 3:
+      project_hermitian<Eigen::Matrix3cd>(z, n);
+      return;
+    case 4:
+      project_hermitian<Eigen::Matrix4cd>(z, n);
+      return;
+    case 8:
+      project_hermitian<Eigen::Matrix<std::complex<double>, 8, 8>>(z, n);
+      return;
+    default:
+      project_hermitian<Eigen::MatrixXcd>(z, n);
+      return;
+  }
+}
+
+namespace {
+
 template <class Zero>
 void project_all(const ConeSpec& cone, Eigen::Ref<Eigen::VectorXd> z, ConeWorkspace& work,
                  Zero zero_rows) {
@@ -179,6 +252,10 @@ void project_all(const ConeSpec& cone, Eigen::Ref<Eigen::VectorXd> z, ConeWorksp
     const int rows = psd_rows(n);
     project_psd(z.segment(row, rows), n, work);
     row += rows;
+  }
+  for (int n : cone.hpsd) {
+    project_hpsd(z.segment(row, n * n), n);
+    row += n * n;
   }
 }
 

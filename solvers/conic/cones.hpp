@@ -1,9 +1,12 @@
 #pragma once
 // The cone K of min c'x s.t. Ax + s = b, s in K, as a product of a zero cone,
-// a nonnegative orthant, second-order cones and PSD cones, in that row order.
-// A PSD block of order n occupies n(n+1)/2 rows holding the lower triangle
-// column by column, off-diagonal entries scaled by sqrt(2) so that the
-// Euclidean inner product of two such vectors equals the trace inner product.
+// a nonnegative orthant, second-order cones, real symmetric PSD cones and
+// complex Hermitian PSD cones, in that row order. A PSD block of order n
+// occupies n(n+1)/2 rows holding the lower triangle column by column,
+// off-diagonal entries scaled by sqrt(2) so that the Euclidean inner product
+// of two such vectors equals the trace inner product. A Hermitian block of
+// order n occupies n^2 rows: column by column, the real diagonal entry, then
+// sqrt(2) Re and sqrt(2) Im of each entry below it (inner product Re tr(XY)).
 #include <string>
 #include <vector>
 
@@ -13,10 +16,11 @@
 namespace isac::conic {
 
 struct ConeSpec {
-  int zero = 0;          // rows fixed to s = 0 (equalities)
-  int nonneg = 0;        // rows with s >= 0
-  std::vector<int> soc;  // each entry q: rows (t, x) with ||x|| <= t, q = 1 + dim x
-  std::vector<int> psd;  // each entry n: an n x n symmetric PSD block
+  int zero = 0;           // rows fixed to s = 0 (equalities)
+  int nonneg = 0;         // rows with s >= 0
+  std::vector<int> soc;   // each entry q: rows (t, x) with ||x|| <= t, q = 1 + dim x
+  std::vector<int> psd;   // each entry n: an n x n symmetric PSD block
+  std::vector<int> hpsd;  // each entry n: an n x n complex Hermitian PSD block
 
   // Number of rows the cone occupies.
   int dim() const;
@@ -58,6 +62,7 @@ void project_cone(const ConeSpec& cone, Eigen::Ref<Eigen::VectorXd> z, ConeWorks
 // Single-cone projections, exposed for testing against brute force.
 void project_soc(Eigen::Ref<Eigen::VectorXd> z);
 void project_psd(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work);
+void project_hpsd(Eigen::Ref<Eigen::VectorXd> z, int n);
 
 // Distance-free membership test with tolerance, used by certificate checks.
 bool in_cone(const ConeSpec& cone, const Eigen::Ref<const Eigen::VectorXd>& s, double tol);

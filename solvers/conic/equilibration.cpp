@@ -24,6 +24,10 @@ std::vector<int> row_groups(const ConeSpec& cone) {
     starts.push_back(row);
     row += psd_rows(n);
   }
+  for (int n : cone.hpsd) {
+    starts.push_back(row);
+    row += n * n;
+  }
   starts.push_back(row);
   return starts;
 }

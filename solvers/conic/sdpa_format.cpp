@@ -179,8 +179,41 @@ void write_sdpa(const SdpaProblem& p, const std::string& path) {
   if (!out) throw std::runtime_error("write failed for " + path);
 }
 
-ConicProblem to_conic(const SdpaProblem& sdpa) {
+std::vector<bool> hermitian_blocks(const SdpaProblem& sdpa) {
+  const int nblocks = static_cast<int>(sdpa.blocks.size());
+  std::vector<bool> ok(nblocks, false);
+  for (int k = 0; k < nblocks; ++k) ok[k] = sdpa.blocks[k] > 0 && sdpa.blocks[k] % 2 == 0;
+  std::map<std::tuple<int, int, int, int>, double> value;
+  for (const SdpaEntry& e : sdpa.entries)
+    if (ok[e.block]) value[{e.block, e.matrix, e.row, e.col}] = e.value;
+  auto get = [&](int block, int matrix, int row, int col) {
+    if (row > col) std::swap(row, col);
+    const auto it = value.find({block, matrix, row, col});
+    return it == value.end() ? 0.0 : it->second;
+  };
+  auto same = [](double a, double b) {
+    return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
+  };
+  for (const auto& [key, v] : value) {
+    const auto [block, matrix, row, col] = key;
+    if (!ok[block]) continue;
+    const int n = sdpa.blocks[block] / 2;
+    if (row < n && col < n) {
+      ok[block] = same(get(block, matrix, row + n, col + n), v);
+    } else if (row >= n && col >= n) {
+      ok[block] = same(get(block, matrix, row - n, col - n), v);
+    } else {  // upper-right quarter: (p, n + q) holds -B(p, q), B antisymmetric
+      const int p = row, q = col - n;
+      ok[block] = p != q ? same(get(block, matrix, q, n + p), -v) : v == 0.0;
+    }
+  }
+  return ok;
+}
+
+ConicProblem to_conic(const SdpaProblem& sdpa, bool detect_hermitian) {
   ConicProblem prob;
+  const std::vector<bool> hermitian =
+      detect_hermitian ? hermitian_blocks(sdpa) : std::vector<bool>(sdpa.blocks.size(), false);
   std::vector<int> offset(sdpa.blocks.size());
   int rows = 0;
   for (std::size_t k = 0; k < sdpa.blocks.size(); ++k)
@@ -190,29 +223,48 @@ ConicProblem to_conic(const SdpaProblem& sdpa) {
     }
   prob.cone.nonneg = rows;
   for (std::size_t k = 0; k < sdpa.blocks.size(); ++k)
-    if (sdpa.blocks[k] > 0) {
+    if (sdpa.blocks[k] > 0 && !hermitian[k]) {
       offset[k] = rows;
       rows += psd_rows(sdpa.blocks[k]);
       prob.cone.psd.push_back(sdpa.blocks[k]);
+    }
+  for (std::size_t k = 0; k < sdpa.blocks.size(); ++k)
+    if (hermitian[k]) {
+      const int n = sdpa.blocks[k] / 2;
+      offset[k] = rows;
+      rows += n * n;
+      prob.cone.hpsd.push_back(n);
     }
   prob.b = Eigen::VectorXd::Zero(rows);
   prob.c = sdpa.c;
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(sdpa.entries.size());
+  auto add = [&](int matrix, int row, double v) {
+    if (matrix == 0)
+      prob.b[row] -= v;
+    else
+      triplets.emplace_back(row, matrix - 1, -v);
+  };
   for (const SdpaEntry& e : sdpa.entries) {
     const int size = sdpa.blocks[e.block];
-    int row = 0;
-    double weight = 1.0;
     if (size < 0) {
-      row = offset[e.block] + e.row;
+      add(e.matrix, offset[e.block] + e.row, e.value);
+    } else if (!hermitian[e.block]) {
+      add(e.matrix, offset[e.block] + svec_index(size, e.col, e.row),
+          e.row == e.col ? e.value : kSqrt2 * e.value);
     } else {
-      row = offset[e.block] + svec_index(size, e.col, e.row);
-      if (e.row != e.col) weight = kSqrt2;
+      // Hermitian row layout: column j holds (j, j), then (Re, Im) of (i, j), i > j.
+      const int n = size / 2;
+      auto start = [&](int j) { return offset[e.block] + j * (2 * n - j); };
+      auto base = [&](int i, int j) { return start(j) + 2 * (i - j) - 1; };
+      if (e.row < n && e.col < n) {
+        const int i = e.col, j = e.row;  // lower-triangle position of A
+        add(e.matrix, i == j ? start(j) : base(i, j), i == j ? e.value : kSqrt2 * e.value);
+      } else if (e.row < n && e.col >= n) {
+        const int p = e.row, q = e.col - n;
+        if (p > q) add(e.matrix, base(p, q) + 1, -kSqrt2 * e.value);  // Im H(p, q) = B(p, q)
+      }
     }
-    if (e.matrix == 0)
-      prob.b[row] -= weight * e.value;
-    else
-      triplets.emplace_back(row, e.matrix - 1, -weight * e.value);
   }
   prob.a.resize(rows, sdpa.m);
   prob.a.setFromTriplets(triplets.begin(), triplets.end());
@@ -221,8 +273,8 @@ ConicProblem to_conic(const SdpaProblem& sdpa) {
 }
 
 SdpaProblem to_sdpa(const ConicProblem& prob) {
-  if (prob.cone.zero != 0 || !prob.cone.soc.empty())
-    throw std::invalid_argument("to_sdpa: only nonnegative and PSD cones have an SDPA form");
+  if (prob.cone.zero != 0 || !prob.cone.soc.empty() || !prob.cone.hpsd.empty())
+    throw std::invalid_argument("to_sdpa: only nonnegative and real PSD cones have an SDPA form");
   SdpaProblem sdpa;
   sdpa.m = prob.variables();
   sdpa.c = prob.c;

@@ -44,7 +44,13 @@ void write_sdpa(const SdpaProblem& problem, std::ostream& out);
 // The cone program min c'x s.t. Ax + s = b, s in K with s = vec(sum F_i x_i - F_0):
 // the diagonal blocks become nonnegative rows (first, in file order), the
 // others PSD blocks. Its primal objective is that of (P), its dual that of (D).
-ConicProblem to_conic(const SdpaProblem& sdpa);
+// With detect_hermitian, a block of order 2n in which every F_i is the real
+// embedding [[A, -B], [B, A]] of a Hermitian A + iB becomes an n x n Hermitian
+// PSD block (the same feasible set for x, a quarter of the projection work).
+ConicProblem to_conic(const SdpaProblem& sdpa, bool detect_hermitian = true);
+
+// Blocks (0-based) whose every matrix has the real-embedding structure.
+std::vector<bool> hermitian_blocks(const SdpaProblem& sdpa);
 // The inverse of to_conic for problems with only nonnegative and PSD rows
 // (std::invalid_argument otherwise): each nonnegative row becomes a 1x1
 // diagonal entry of one LP block.

@@ -10,12 +10,12 @@ struct Settings {
   double time_limit_s = 0.0;   // wall-clock limit of one solve; 0 means none
   double alpha = 1.5;          // Douglas-Rachford relaxation, in (0, 2)
   double rho_x = 1e-6;         // metric weight of x
-  double scale = 0.1;          // initial dual scale: the metric weight of y is 1/scale
+  double scale = 3.0;          // initial dual scale: the metric weight of y is 1/scale
   bool adaptive_scale = true;  // rebalance primal and dual progress by refactoring
   bool normalize = true;       // Ruiz equilibration of A, b, c
   int normalize_passes = 15;
-  int acceleration_memory = 10;  // Anderson memory; 0 turns acceleration off
-  int acceleration_type = 1;     // 1: type-I (secant), 2: type-II (least squares)
+  int acceleration_memory = 30;  // Anderson memory; 0 turns acceleration off
+  int acceleration_type = 2;     // 1: type-I (secant), 2: type-II (least squares)
   double acceleration_regularization = 1e-10;
   double acceleration_safeguard = 1.0;  // reject a step whose residual grows by more
   int check_interval = 1;               // iterations between termination checks

@@ -47,7 +47,7 @@ struct Solver::Workspace {
   int n = 0, m = 0;
   std::optional<KktSystem> kkt;
   ConeWorkspace cones;
-  double scale = 0.1;
+  double scale = 3.0;
   Eigen::VectorXd dy;  // metric weights of the y rows
   Eigen::VectorXd p;   // Q^-1 h with h = (c_hat, b_hat)
   double hp = 0.0;     // h'p

@@ -143,6 +143,7 @@ TEST_CASE("every cone satisfies Moreau's decomposition", "[cones]") {
   cone.nonneg = 4;
   cone.soc = {1, 3, 7};
   cone.psd = {1, 2, 3, 6, 9};
+  cone.hpsd = {1, 2, 3, 5, 8};
   for (int trial = 0; trial < 30; ++trial) check_moreau(cone, random_vector(cone.dim(), rng));
 }
 
@@ -161,4 +162,47 @@ TEST_CASE("the dual of the zero cone is free, the zero cone itself is {0}", "[co
   expected_primal << 0.0, 0.0, 0.0, 0.0, 5.0;
   CHECK(dual == expected_dual);
   CHECK(primal == expected_primal);
+}
+
+TEST_CASE("Hermitian projection agrees with the PSD projection of the real embedding", "[cones]") {
+  std::mt19937 rng(21);
+  std::normal_distribution<double> g;
+  for (int n : {2, 3, 4, 6}) {
+    Eigen::MatrixXcd h(n, n);
+    for (int j = 0; j < n; ++j) {
+      h(j, j) = g(rng);
+      for (int i = j + 1; i < n; ++i) {
+        h(i, j) = std::complex<double>(g(rng), g(rng));
+        h(j, i) = std::conj(h(i, j));
+      }
+    }
+    Eigen::VectorXd z(n * n);
+    int k = 0;
+    for (int j = 0; j < n; ++j) {
+      z[k++] = h(j, j).real();
+      for (int i = j + 1; i < n; ++i) {
+        z[k++] = kSqrt2 * h(i, j).real();
+        z[k++] = kSqrt2 * h(i, j).imag();
+      }
+    }
+    project_hpsd(z, n);
+    Eigen::MatrixXd e(2 * n, 2 * n);
+    e << h.real(), -h.imag(), h.imag(), h.real();
+    ConeSpec cone;
+    cone.psd = {2 * n};
+    ConeWorkspace work(cone);
+    Eigen::VectorXd ez(psd_rows(2 * n));
+    matrix_to_svec(e, 2 * n, ez);
+    project_psd(ez, 2 * n, work);
+    Eigen::MatrixXd ep(2 * n, 2 * n);
+    svec_to_matrix(ez, 2 * n, ep);
+    k = 0;
+    for (int j = 0; j < n; ++j) {
+      CHECK(z[k++] == Approx(ep(j, j)).margin(1e-12));
+      for (int i = j + 1; i < n; ++i) {
+        CHECK(z[k++] == Approx(kSqrt2 * ep(i, j)).margin(1e-12));
+        CHECK(z[k++] == Approx(kSqrt2 * ep(n + i, j)).margin(1e-12));
+      }
+    }
+  }
 }

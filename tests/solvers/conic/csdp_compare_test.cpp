@@ -69,3 +69,27 @@ TEST_CASE("random LPs match CSDP", "[csdp]") {
     CHECK(relative_error(s.primal_objective, ref.primal_objective) < 1e-6);
   }
 }
+
+TEST_CASE("embedded Hermitian blocks are detected and give CSDP's optimum", "[csdp]") {
+  std::mt19937 rng(4);
+  int index = 0;
+  for (const auto& orders : std::vector<std::vector<int>>{{3}, {3, 3, 2}, {4, 1}}) {
+    const SdpaProblem sdpa = random_feasible_embedded_sdpa(orders, 5, rng);
+    const ConicProblem native = to_conic(sdpa);
+    CHECK(native.cone.hpsd == orders);
+    CHECK(native.cone.psd.empty());
+    const ConicProblem real = to_conic(sdpa, false);
+    CHECK(real.cone.hpsd.empty());
+    const CsdpResult ref = run_csdp(sdpa, "herm" + std::to_string(index++));
+    REQUIRE(ref.exit_code == 0);
+    for (const ConicProblem* prob : {&native, &real}) {
+      Solver solver;
+      solver.setup(*prob, tight());
+      const Summary& s = solver.solve();
+      INFO(s.brief());
+      CHECK(s.status == Status::solved);
+      CHECK(relative_error(s.primal_objective, ref.primal_objective) < 1e-6);
+      CHECK(relative_error(s.dual_objective, ref.primal_objective) < 1e-6);
+    }
+  }
+}

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -95,6 +96,55 @@ SdpaProblem random_feasible_sdpa(const std::vector<int>& blocks, int m, std::mt1
       for (int row = 0; row <= col; ++row)
         if (f0(row, col) != 0.0)
           p.entries.push_back({0, static_cast<int>(k), row, col, f0(row, col)});
+  }
+  return p;
+}
+
+SdpaProblem random_feasible_embedded_sdpa(const std::vector<int>& orders, int m,
+                                          std::mt19937& rng) {
+  std::normal_distribution<double> g;
+  auto hermitian = [&](int n) {
+    Eigen::MatrixXcd h(n, n);
+    for (int j = 0; j < n; ++j) {
+      h(j, j) = g(rng);
+      for (int i = j + 1; i < n; ++i) {
+        h(i, j) = std::complex<double>(g(rng), g(rng));
+        h(j, i) = std::conj(h(i, j));
+      }
+    }
+    return h;
+  };
+  auto embed = [](const Eigen::MatrixXcd& h) {
+    const int n = static_cast<int>(h.rows());
+    Eigen::MatrixXd e(2 * n, 2 * n);
+    e << h.real(), -h.imag(), h.imag(), h.real();
+    return e;
+  };
+  SdpaProblem p;
+  p.m = m;
+  p.c = Eigen::VectorXd::Zero(m);
+  const Eigen::VectorXd x0 = Eigen::VectorXd::NullaryExpr(m, [&] { return g(rng); });
+  for (std::size_t k = 0; k < orders.size(); ++k) {
+    const int n = orders[k];
+    p.blocks.push_back(2 * n);
+    const Eigen::MatrixXcd gx = hermitian(n), gy = hermitian(n);
+    const Eigen::MatrixXcd x_strict = gx * gx.adjoint() / n + Eigen::MatrixXcd::Identity(n, n);
+    const Eigen::MatrixXcd y_strict = gy * gy.adjoint() / n + Eigen::MatrixXcd::Identity(n, n);
+    Eigen::MatrixXd f0 = -embed(x_strict);
+    const Eigen::MatrixXd y_real = 0.5 * embed(y_strict);
+    auto push = [&](int matrix, const Eigen::MatrixXd& f) {
+      for (int col = 0; col < 2 * n; ++col)
+        for (int row = 0; row <= col; ++row)
+          if (f(row, col) != 0.0)
+            p.entries.push_back({matrix, static_cast<int>(k), row, col, f(row, col)});
+    };
+    for (int i = 1; i <= m; ++i) {
+      const Eigen::MatrixXd f = embed(hermitian(n));
+      f0 += f * x0[i - 1];
+      p.c[i - 1] += f.cwiseProduct(y_real).sum();
+      push(i, f);
+    }
+    push(0, f0);
   }
   return p;
 }

@@ -23,6 +23,10 @@ CsdpResult run_csdp(const SdpaProblem& problem, const std::string& tag);
 // so that the optimum is attained with zero gap.
 SdpaProblem random_feasible_sdpa(const std::vector<int>& blocks, int m, std::mt19937& rng);
 
+// As random_feasible_sdpa, but every block of order 2n is the real embedding
+// [[A, -B], [B, A]] of a Hermitian matrix in every F_i.
+SdpaProblem random_feasible_embedded_sdpa(const std::vector<int>& orders, int m, std::mt19937& rng);
+
 // A random strictly feasible cone program over nonnegative and second-order
 // cones, and the same problem as an SDPA problem (each cone as an arrow matrix).
 struct SocpPair {
