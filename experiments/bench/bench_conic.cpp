@@ -54,8 +54,14 @@ void add_block(SdpaProblem& p, int matrix, int block, const Eigen::MatrixXd& f) 
 // form: max sum_v 2 psi_v t_v - psi_v^2 sum_v' tr(H_{v,u(v')} G_v') subject to
 // [[a_v, t_v], [t_v, 1]] psd, a_v = k_v tr(H_v G_v), sum_{v of u} tr G_v <= P,
 // G_v psd (each the real embedding of an M x M Hermitian block).
-SdpaProblem isac_shaped(const Shape& shape, std::mt19937& rng) {
+//
+// With change > 0 the fractional-programming weights psi_v and k_v are
+// multiplied by (1 + change * N(0, 1)) drawn from `perturbation`: the next
+// iteration of the same slot, with the same sparsity.
+SdpaProblem isac_shaped(const Shape& shape, std::mt19937& rng, double change = 0.0,
+                        std::mt19937* perturbation = nullptr) {
   std::normal_distribution<double> g;
+  auto jitter = [&] { return change > 0.0 ? 1.0 + change * g(*perturbation) : 1.0; };
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int users = 0;
   std::vector<int> owner;
@@ -78,7 +84,7 @@ SdpaProblem isac_shaped(const Shape& shape, std::mt19937& rng) {
   p.c = Eigen::VectorXd::Zero(p.m);
   const int lp_block = 2 * users;
   for (int v = 0; v < users; ++v) {
-    const double k = 1.0 + 2.0 * unit(rng);
+    const double k = (1.0 + 2.0 * unit(rng)) * jitter();
     const Eigen::MatrixXcd hv = h[v][owner[v]] * h[v][owner[v]].adjoint();
     add_block(p, 1 + v, v, 0.5 * k * embed(hv));
     p.entries.push_back({1 + v, users + v, 0, 0, -1.0});
@@ -93,7 +99,7 @@ SdpaProblem isac_shaped(const Shape& shape, std::mt19937& rng) {
     p.c[2 * users + u] = 1.0;
   }
   std::vector<double> psi(users);
-  for (int v = 0; v < users; ++v) psi[v] = 0.5 + 1.5 * unit(rng);
+  for (int v = 0; v < users; ++v) psi[v] = (0.5 + 1.5 * unit(rng)) * jitter();
   for (int w = 0; w < users; ++w) {
     Eigen::MatrixXcd interference = Eigen::MatrixXcd::Zero(m_ant, m_ant);
     for (int v = 0; v < users; ++v)
@@ -196,26 +202,27 @@ void bench_isac(int count, double eps) {
 }
 
 void bench_warm(int count, double eps, double change) {
-  std::printf("Warm start after a %.0e relative change of b (default shape)\n", change);
-  std::mt19937 rng(777);
-  std::normal_distribution<double> g;
+  std::printf(
+      "Warm start after a %.0e relative change of the weights psi, k (default shape, same "
+      "sparsity: update_matrix/update_b/update_c, then a warm solve)\n",
+      change);
   std::vector<double> ratio;
   for (int i = 0; i < count; ++i) {
+    std::mt19937 rng(777 + i), again(777 + i), perturbation(5 + i);
     const ConicProblem prob = to_conic(isac_shaped(kDefault, rng));
+    const ConicProblem next = to_conic(isac_shaped(kDefault, again, change, &perturbation));
     Settings settings = bench_settings(eps);
     Solver solver;
     solver.setup(prob, settings);
     solver.solve();
-    Eigen::VectorXd b = prob.b;
-    for (int k = 0; k < b.size(); ++k) b[k] *= 1.0 + change * g(rng);
-    solver.update_b(b);
+    solver.update_matrix(next.a);
+    solver.update_b(next.b);
+    solver.update_c(next.c);
     settings.warm_start = true;
     solver.update_settings(settings);
     const int warm = solver.solve().iterations;
-    ConicProblem changed = prob;
-    changed.b = b;
     Solver cold;
-    cold.setup(changed, bench_settings(eps));
+    cold.setup(next, bench_settings(eps));
     const int cold_iters = cold.solve().iterations;
     ratio.push_back(static_cast<double>(warm) / cold_iters);
   }
@@ -279,7 +286,7 @@ int main(int argc, char** argv) {
   if (mode == "isac") {
     const int count = argc > 2 ? std::atoi(argv[2]) : 41;
     bench_isac(count, eps);
-    for (double change : {1e-3, 1e-4, 1e-5, 1e-6}) bench_warm(std::min(count, 21), eps, change);
+    for (double change : {1e-2, 1e-3, 1e-4}) bench_warm(std::min(count, 21), eps, change);
   } else if (mode == "write") {
     // Writes ISAC-shaped instances as .dat-s files for other solvers.
     const int count = argc > 2 ? std::atoi(argv[2]) : 5;
