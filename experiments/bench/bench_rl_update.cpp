@@ -122,6 +122,8 @@ int main(int argc, char** argv) {
       rounds = v;
     else if (k == "--single")
       single = v;
+    else if (k == "--repeat")
+      repeat = v;
     else {
       std::fprintf(stderr, "bench_rl_update: unknown option %s\n", argv[i]);
       return 2;
