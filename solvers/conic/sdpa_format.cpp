@@ -184,27 +184,35 @@ std::vector<bool> hermitian_blocks(const SdpaProblem& sdpa) {
   std::vector<bool> ok(nblocks, false);
   for (int k = 0; k < nblocks; ++k) ok[k] = sdpa.blocks[k] > 0 && sdpa.blocks[k] % 2 == 0;
   std::map<std::tuple<int, int, int, int>, double> value;
+  std::map<std::pair<int, int>, double> magnitude;  // largest |entry| of each (block, matrix)
   for (const SdpaEntry& e : sdpa.entries)
-    if (ok[e.block]) value[{e.block, e.matrix, e.row, e.col}] = e.value;
+    if (ok[e.block]) {
+      value[{e.block, e.matrix, e.row, e.col}] = e.value;
+      double& big = magnitude[{e.block, e.matrix}];
+      big = std::max(big, std::abs(e.value));
+    }
   auto get = [&](int block, int matrix, int row, int col) {
     if (row > col) std::swap(row, col);
     const auto it = value.find({block, matrix, row, col});
     return it == value.end() ? 0.0 : it->second;
   };
-  auto same = [](double a, double b) {
-    return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
+  // Entries computed as sums of complex products carry rounding of about one
+  // unit in the last place of the largest entry; the structure is accepted
+  // up to 1e-12 of that.
+  auto same = [&](int block, int matrix, double a, double b) {
+    return std::abs(a - b) <= 1e-12 * magnitude[{block, matrix}];
   };
   for (const auto& [key, v] : value) {
     const auto [block, matrix, row, col] = key;
     if (!ok[block]) continue;
     const int n = sdpa.blocks[block] / 2;
     if (row < n && col < n) {
-      ok[block] = same(get(block, matrix, row + n, col + n), v);
+      ok[block] = same(block, matrix, get(block, matrix, row + n, col + n), v);
     } else if (row >= n && col >= n) {
-      ok[block] = same(get(block, matrix, row - n, col - n), v);
+      ok[block] = same(block, matrix, get(block, matrix, row - n, col - n), v);
     } else {  // upper-right quarter: (p, n + q) holds -B(p, q), B antisymmetric
       const int p = row, q = col - n;
-      ok[block] = p != q ? same(get(block, matrix, q, n + p), -v) : v == 0.0;
+      ok[block] = same(block, matrix, p != q ? get(block, matrix, q, n + p) : 0.0, p != q ? -v : v);
     }
   }
   return ok;
