@@ -83,3 +83,32 @@ TEST_CASE("conversion to a cone program and back keeps the data", "[sdpa]") {
   CHECK((Eigen::MatrixXd(again.a) - Eigen::MatrixXd(c.a)).norm() < 1e-15);
   CHECK((again.b - c.b).norm() < 1e-15);
 }
+
+TEST_CASE("Hermitian detection accepts rounding and rejects broken structure", "[sdpa]") {
+  // F1 = embedding of [[2, 1 + i], [1 - i, 3]]; the B diagonal of F0 carries
+  // the 1e-17 rounding a sum of complex products leaves.
+  SdpaProblem p;
+  p.m = 1;
+  p.blocks = {4, 2};
+  p.c = Eigen::VectorXd::Ones(1);
+  auto embedded = [&](int matrix, double a00, double a01, double a11, double b01, double b00) {
+    p.entries.push_back({matrix, 0, 0, 0, a00});
+    p.entries.push_back({matrix, 0, 0, 1, a01});
+    p.entries.push_back({matrix, 0, 1, 1, a11});
+    p.entries.push_back({matrix, 0, 2, 2, a00});
+    p.entries.push_back({matrix, 0, 2, 3, a01});
+    p.entries.push_back({matrix, 0, 3, 3, a11});
+    p.entries.push_back({matrix, 0, 0, 3, -b01});  // -B(0, 1)
+    p.entries.push_back({matrix, 0, 1, 2, b01});   // -B(1, 0)
+    if (b00 != 0.0) p.entries.push_back({matrix, 0, 0, 2, b00});
+  };
+  embedded(1, 2.0, 1.0, 3.0, -1.0, 0.0);
+  embedded(0, -1.0, 0.5, -2.0, 0.25, 3e-17);
+  p.entries.push_back({1, 1, 0, 1, 1.0});  // the 2x2 block is not an embedding
+  CHECK(hermitian_blocks(p) == std::vector<bool>{true, false});
+  const ConicProblem c = to_conic(p);
+  CHECK(c.cone.hpsd == std::vector<int>{2});
+  CHECK(c.cone.psd == std::vector<int>{2});
+  p.entries.push_back({1, 0, 0, 2, 0.5});  // a real B diagonal: not Hermitian
+  CHECK(hermitian_blocks(p) == std::vector<bool>{false, false});
+}
