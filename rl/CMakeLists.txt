@@ -23,6 +23,10 @@ if(ISAC_RL_NATIVE AND ISAC_HAVE_MARCH_NATIVE)
   # GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512
   # intrinsics headers when Eigen uses them.
   target_compile_options(isac_rl_kernels PRIVATE -march=native -Wno-maybe-uninitialized)
+  if(ISAC_SANITIZE)
+    # With -fsanitize, the same intrinsics headers also trip -Wuninitialized.
+    target_compile_options(isac_rl_kernels PRIVATE -Wno-uninitialized)
+  endif()
 endif()
 
 isac_library(isac_rl . Eigen3::Eigen OpenMP::OpenMP_CXX isac_rl_kernels)
