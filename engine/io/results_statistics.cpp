@@ -54,10 +54,17 @@ MeanInterval mean_interval_with_t(const std::vector<double>& values, double t_qu
   MeanInterval out;
   out.n = values.size();
   if (out.n == 0) return out;
-  out.mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(out.n);
+  // Sums of deviations from the first value: identical values (e.g. the
+  // energy of a fixed trajectory) then give exactly their value and a zero
+  // interval instead of rounding noise, and large offsets lose no digits.
+  const double shift = values.front();
+  double sum = 0;
+  for (double v : values) sum += v - shift;
+  const double mean_shifted = sum / static_cast<double>(out.n);
+  out.mean = shift + mean_shifted;
   if (out.n < 2) return out;
   double squares = 0;
-  for (double v : values) squares += (v - out.mean) * (v - out.mean);
+  for (double v : values) squares += (v - shift - mean_shifted) * (v - shift - mean_shifted);
   const double n = static_cast<double>(out.n);
   out.half_width = t_quantile * std::sqrt(squares / (n - 1.0)) / std::sqrt(n);
   return out;

@@ -50,3 +50,10 @@ TEST_CASE("mean and 95% interval of a small sample by hand", "[io]") {
   // Identical values: no spread, zero-width interval (never NaN).
   REQUIRE(mean_interval({3, 3, 3}).half_width == 0.0);
 }
+
+TEST_CASE("identical values have their exact mean and a zero interval", "[io]") {
+  const std::vector<double> same(200, 42847.267875372);
+  const isac::io::MeanInterval m = isac::io::mean_interval(same, 0.95);
+  CHECK(m.mean == 42847.267875372);
+  CHECK(m.half_width == 0.0);
+}
