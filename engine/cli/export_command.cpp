@@ -18,7 +18,7 @@ void add_export_command(CLI::App& app) {
   cmd->add_flag("--csv", *csv, "Write CSV (job, algorithm, realization, swept keys, scalars)")
       ->required();
   cmd->add_option("-o,--output", *output, "Write to this file instead of standard output");
-  cmd->callback([file, output] {
+  cmd->callback([file, output, csv] {  // csv: CLI11 writes the flag through this pointer
     const io::ResultsReader reader(*file);
     if (output->empty()) {
       io::write_results_csv(reader, std::cout);

@@ -37,13 +37,21 @@ void ConeSpec::validate() const {
                                   std::to_string(hpsd[i]));
 }
 
-ConeWorkspace::ConeWorkspace(const ConeSpec& cone) {
+namespace {
+int largest_psd_block(const ConeSpec& cone) {
   int largest = 0;
   for (int n : cone.psd) largest = std::max(largest, n);
+  return largest;
+}
+}  // namespace
+
+// The eigen solver is built in place: assigning a sized but never-computed
+// SelfAdjointEigenSolver reads its uninitialized `info` (UBSan reports it).
+ConeWorkspace::ConeWorkspace(const ConeSpec& cone) : eigen_(largest_psd_block(cone)) {
+  const int largest = largest_psd_block(cone);
   matrix_.resize(largest, largest);
   scratch_.resize(largest, largest);
   factor_.resize(largest, largest);
-  eigen_ = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(largest);
   values_.resize(largest);
 }
 
