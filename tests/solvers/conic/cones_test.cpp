@@ -10,6 +10,7 @@
 
 #include "solvers/conic/cones.hpp"
 #include "solvers/conic/psd_vector.hpp"
+#include "test_support.hpp"
 
 using namespace isac::conic;
 
@@ -168,14 +169,7 @@ TEST_CASE("Hermitian projection agrees with the PSD projection of the real embed
   std::mt19937 rng(21);
   std::normal_distribution<double> g;
   for (int n : {2, 3, 4, 6}) {
-    Eigen::MatrixXcd h(n, n);
-    for (int j = 0; j < n; ++j) {
-      h(j, j) = g(rng);
-      for (int i = j + 1; i < n; ++i) {
-        h(i, j) = std::complex<double>(g(rng), g(rng));
-        h(j, i) = std::conj(h(i, j));
-      }
-    }
+    const Eigen::MatrixXcd h = test::random_hermitian(n, rng, g);
     Eigen::VectorXd z(n * n);
     int k = 0;
     for (int j = 0; j < n; ++j) {

@@ -100,20 +100,22 @@ SdpaProblem random_feasible_sdpa(const std::vector<int>& blocks, int m, std::mt1
   return p;
 }
 
+Eigen::MatrixXcd random_hermitian(int n, std::mt19937& rng, std::normal_distribution<double>& g) {
+  Eigen::MatrixXcd h(n, n);
+  for (int j = 0; j < n; ++j) {
+    h(j, j) = g(rng);
+    for (int i = j + 1; i < n; ++i) {
+      h(i, j) = std::complex<double>(g(rng), g(rng));
+      h(j, i) = std::conj(h(i, j));
+    }
+  }
+  return h;
+}
+
 SdpaProblem random_feasible_embedded_sdpa(const std::vector<int>& orders, int m,
                                           std::mt19937& rng) {
   std::normal_distribution<double> g;
-  auto hermitian = [&](int n) {
-    Eigen::MatrixXcd h(n, n);
-    for (int j = 0; j < n; ++j) {
-      h(j, j) = g(rng);
-      for (int i = j + 1; i < n; ++i) {
-        h(i, j) = std::complex<double>(g(rng), g(rng));
-        h(j, i) = std::conj(h(i, j));
-      }
-    }
-    return h;
-  };
+  auto hermitian = [&](int n) { return random_hermitian(n, rng, g); };
   auto embed = [](const Eigen::MatrixXcd& h) {
     const int n = static_cast<int>(h.rows());
     Eigen::MatrixXd e(2 * n, 2 * n);
