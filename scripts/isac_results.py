@@ -22,8 +22,10 @@ SCALARS = (
     "violation_altitude",
     "violation_separation",
     "violation_endpoints",
+    "rank_ratio",
+    "infeasible_pairs",
 )
-ARRAYS = ("energy_per_uav", "trajectory", "slot_rates", "slot_crbs", "history")
+ARRAYS = ("energy_per_uav", "trajectory", "slot_rates", "slot_crbs", "users", "targets", "history")
 STATUS = {0: "ok", 1: "crb_unmet", 2: "violated", 3: "failed"}
 
 

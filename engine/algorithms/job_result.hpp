@@ -33,6 +33,9 @@ struct JobResult {
   double crb_satisfaction = 0;          // fraction of (slot, target) pairs with CRB <= Gamma
   double worst_crb_margin = 0;          // min over (n, k) of (Gamma - CRB) / Gamma
   ConstraintViolations violations;
+  // Beamforming diagnostics (0 for algorithms that extract no rank-one beams):
+  double rank_ratio = 0;     // largest lambda2/lambda1 over every extracted covariance
+  int infeasible_pairs = 0;  // (slot, UAV) pairs whose CRBs cannot all be met within P_max
   JobStatus status = JobStatus::ok;
   double wall_time_s = 0;  // not a result: excluded from determinism checks
 
@@ -40,6 +43,8 @@ struct JobResult {
   std::vector<double> trajectory;      // [U][N+1][3]
   std::vector<double> slot_rates;      // [N] sum rate of each slot (bit/Hz)
   std::vector<double> slot_crbs;       // [N][K_total] (rad^2)
+  std::vector<double> users;            // [V_total][2] ground positions (m)
+  std::vector<double> targets;          // [K_total][2] ground positions (m)
   std::vector<double> history;         // objective per iteration, length <= history capacity
 };
 

@@ -67,6 +67,8 @@ JobResult score_solution(const model::ScenarioParams& p, const scenario::Realiza
   const std::size_t pairs = static_cast<std::size_t>(slots) * targets;
   out.crb_satisfaction = pairs ? static_cast<double>(met) / pairs : 1.0;
   out.worst_crb_margin = pairs ? std::max(worst_margin, -std::numeric_limits<double>::max()) : 0.0;
+  for (const model::Point2& l : r.nodes.users) out.users.insert(out.users.end(), {l.x, l.y});
+  for (const model::Point2& l : r.nodes.targets) out.targets.insert(out.targets.end(), {l.x, l.y});
   out.trajectory.reserve(static_cast<std::size_t>(uavs) * (slots + 1) * 3);
   for (const model::Path& path : trajectory.uav)
     for (const model::Vec3& o : path) out.trajectory.insert(out.trajectory.end(), {o.x, o.y, o.z});

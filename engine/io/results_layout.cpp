@@ -17,8 +17,8 @@ std::string shape_path(const char* name) {
   return result_path(name) + "_shape";
 }
 
-const std::array<ScalarField, 10>& scalar_fields() {
-  static const std::array<ScalarField, 10> fields = {{
+const std::array<ScalarField, 12>& scalar_fields() {
+  static const std::array<ScalarField, 12> fields = {{
       {"sum_rate", [](const JobResult& r) { return r.sum_rate; },
        [](JobResult& r, double v) { r.sum_rate = v; }},
       {"mean_spectral_efficiency", [](const JobResult& r) { return r.mean_spectral_efficiency; },
@@ -39,12 +39,16 @@ const std::array<ScalarField, 10>& scalar_fields() {
        [](JobResult& r, double v) { r.violations.separation = v; }},
       {"violation_endpoints", [](const JobResult& r) { return r.violations.endpoints; },
        [](JobResult& r, double v) { r.violations.endpoints = v; }},
+      {"rank_ratio", [](const JobResult& r) { return r.rank_ratio; },
+       [](JobResult& r, double v) { r.rank_ratio = v; }},
+      {"infeasible_pairs", [](const JobResult& r) { return double(r.infeasible_pairs); },
+       [](JobResult& r, double v) { r.infeasible_pairs = static_cast<int>(v); }},
   }};
   return fields;
 }
 
-const std::array<ArrayField, 5>& array_fields() {
-  static const std::array<ArrayField, 5> fields = {{
+const std::array<ArrayField, 7>& array_fields() {
+  static const std::array<ArrayField, 7> fields = {{
       {"energy_per_uav", 1,
        [](const sweep::JobShapes& s) {
          return ArrayShape{s.uavs, 1, 1};
@@ -69,6 +73,18 @@ const std::array<ArrayField, 5>& array_fields() {
        },
        [](const JobResult& r) -> const std::vector<double>& { return r.slot_crbs; },
        [](JobResult& r) -> std::vector<double>& { return r.slot_crbs; }, false},
+      {"users", 2,
+       [](const sweep::JobShapes& s) {
+         return ArrayShape{s.users, 2, 1};
+       },
+       [](const JobResult& r) -> const std::vector<double>& { return r.users; },
+       [](JobResult& r) -> std::vector<double>& { return r.users; }, false},
+      {"targets", 2,
+       [](const sweep::JobShapes& s) {
+         return ArrayShape{s.targets, 2, 1};
+       },
+       [](const JobResult& r) -> const std::vector<double>& { return r.targets; },
+       [](JobResult& r) -> std::vector<double>& { return r.targets; }, false},
       {"history", 1,
        [](const sweep::JobShapes& s) {
          return ArrayShape{s.history_capacity, 1, 1};

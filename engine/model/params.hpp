@@ -27,6 +27,19 @@ struct EnergyConstants {
   double hover_velocity = 4.3;       // a0 (m/s)
 };
 
+// How the optimizers run (job-file keys too, so a sweep can vary them).
+enum class CommStep { conic, closed_form };
+
+struct AlgorithmSettings {
+  int bf_max_iterations = 20;             // FP iterations (communication + sensing step)
+  double bf_tolerance = 1e-4;             // stop when the relative objective gain is below
+  CommStep bf_comm_step = CommStep::conic;  // the G-update: conic program or its closed form
+  int bcd_max_iterations = 8;             // beamforming/trajectory rounds of `proposed`, `a2c`
+  double bcd_tolerance = 1e-3;            // stop when the relative objective gain is below
+  int rl_episodes = 40;                   // training episodes of one trajectory step
+  int rl_hidden = 256;                    // width of each of the two hidden layers
+};
+
 struct ScenarioParams {
   int uavs = 3;
   int antennas = 3;
@@ -56,6 +69,7 @@ struct ScenarioParams {
   EnergyConstants energy;
   int replay_size = 1600;
   int batch_size = 32;
+  AlgorithmSettings algorithm;
   std::vector<Point2> cluster_centres{{125, 125}, {250, 400}, {375, 125}};
   double user_radius = 50.0;
   double target_radius = 100.0;

@@ -265,6 +265,38 @@ std::vector<ParamKey> build_keys() {
                         [](const V& v, P& p) { p.replay_size = as_int(v); }));
   k.push_back(count_key("batch_size", closed(1, 1000000), 32, "DDPG batch size",
                         [](const V& v, P& p) { p.batch_size = as_int(v); }));
+  k.push_back(count_key("bf_max_iterations", closed(1, 10000), 20,
+                        "most fractional-programming iterations of one beamforming step",
+                        [](const V& v, P& p) { p.algorithm.bf_max_iterations = as_int(v); }));
+  k.push_back(real_key("bf_tolerance", above(0), 1e-4, "",
+                       "beamforming stops when the relative objective gain falls below this",
+                       [](const V& v, P& p) { p.algorithm.bf_tolerance = v.real; }));
+  {
+    ParamKey comm;
+    comm.name = "bf_comm_step";
+    comm.shape = ParamShape::choice;
+    comm.choices = {"conic", "closed_form"};
+    comm.default_value = ParamValue::of_string("conic");
+    comm.meaning =
+        "the G-update of the communication step: the conic program, or its exact closed form";
+    comm.apply = [](const V& v, P& p) {
+      p.algorithm.bf_comm_step =
+          v.text == "closed_form" ? model::CommStep::closed_form : model::CommStep::conic;
+    };
+    k.push_back(std::move(comm));
+  }
+  k.push_back(count_key("bcd_max_iterations", closed(1, 1000), 8,
+                        "most beamforming/trajectory rounds of the BCD (proposed, a2c)",
+                        [](const V& v, P& p) { p.algorithm.bcd_max_iterations = as_int(v); }));
+  k.push_back(real_key("bcd_tolerance", above(0), 1e-3, "",
+                       "the BCD stops when the relative objective gain falls below this",
+                       [](const V& v, P& p) { p.algorithm.bcd_tolerance = v.real; }));
+  k.push_back(count_key("rl_episodes", closed(1, 1000000), 40,
+                        "training episodes of one trajectory step (DDPG or A2C)",
+                        [](const V& v, P& p) { p.algorithm.rl_episodes = as_int(v); }));
+  k.push_back(count_key("rl_hidden", closed(1, 4096), 256,
+                        "width of each of the two hidden layers of the trajectory networks",
+                        [](const V& v, P& p) { p.algorithm.rl_hidden = as_int(v); }));
   {
     std::vector<ParamValue> centres{reals({125, 125}), reals({250, 400}), reals({375, 125})};
     k.push_back(shaped_key("cluster_centres", ParamShape::centres, NumberRange{},

@@ -20,6 +20,7 @@ JobShapes SweepPlan::shapes(std::size_t index) const {
   JobShapes s;
   s.uavs = p.uavs;
   s.slots = p.slots;
+  s.users = p.total_users();
   s.targets = p.total_targets();
   s.history_capacity = algorithms::history_capacity(algorithms[j.algorithm], p);
   return s;

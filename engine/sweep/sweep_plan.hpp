@@ -31,6 +31,7 @@ struct JobSpec {
 struct JobShapes {
   int uavs = 0;
   int slots = 0;
+  int users = 0;             // V_total
   int targets = 0;           // K_total
   int history_capacity = 0;  // most entries JobResult::history may hold
 };

@@ -80,6 +80,8 @@ algorithms::JobResult make_result(const sweep::SweepPlan& plan, std::size_t inde
   r.crb_satisfaction = std::fmod(0.37 * i, 1.0);
   r.worst_crb_margin = -0.1 * i + 1e-3;
   r.violations = {1e-9 * i, 2e-9 * i, 0.5 + i, 0.25 * i, 1.0 / (i + 1.0), 3.0 * i};
+  r.rank_ratio = 1e-3 * i;
+  r.infeasible_pairs = static_cast<int>(index % 5);
   r.status = static_cast<algorithms::JobStatus>(index % 4);
   r.wall_time_s = 0.001 * (i + 1.0);
   const auto fill = [&](std::size_t n, double base) {
@@ -91,6 +93,8 @@ algorithms::JobResult make_result(const sweep::SweepPlan& plan, std::size_t inde
   r.trajectory = fill(static_cast<std::size_t>(s.uavs * (s.slots + 1) * 3), 100.0);
   r.slot_rates = fill(static_cast<std::size_t>(s.slots), 2.0);
   r.slot_crbs = fill(static_cast<std::size_t>(s.slots * s.targets), 1e-7);
+  r.users = fill(static_cast<std::size_t>(s.users * 2), 50.0);
+  r.targets = fill(static_cast<std::size_t>(s.targets * 2), 70.0);
   const auto capacity = static_cast<std::size_t>(s.history_capacity);
   r.history = fill(index % (capacity + 1), -5.0);
   return r;
@@ -114,12 +118,16 @@ void require_same_result(const algorithms::JobResult& a, const algorithms::JobRe
   REQUIRE(a.violations.altitude == b.violations.altitude);
   REQUIRE(a.violations.separation == b.violations.separation);
   REQUIRE(a.violations.endpoints == b.violations.endpoints);
+  REQUIRE(a.rank_ratio == b.rank_ratio);
+  REQUIRE(a.infeasible_pairs == b.infeasible_pairs);
   REQUIRE(a.status == b.status);
   REQUIRE(a.wall_time_s == b.wall_time_s);
   REQUIRE(a.energy_per_uav == b.energy_per_uav);
   REQUIRE(a.trajectory == b.trajectory);
   REQUIRE(a.slot_rates == b.slot_rates);
   REQUIRE(a.slot_crbs == b.slot_crbs);
+  REQUIRE(a.users == b.users);
+  REQUIRE(a.targets == b.targets);
   REQUIRE(a.history == b.history);
 }
 

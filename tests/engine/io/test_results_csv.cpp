@@ -77,11 +77,12 @@ TEST_CASE("export writes a header and one row per done job", "[io]") {
   REQUIRE(line ==
           "job,algorithm,realization,uavs,targets_per_uav,sum_rate,mean_spectral_efficiency,"
           "crb_satisfaction,worst_crb_margin,status,violation_power,violation_energy,"
-          "violation_speed,violation_altitude,violation_separation,violation_endpoints");
+          "violation_speed,violation_altitude,violation_separation,violation_endpoints,rank_ratio,"
+          "infeasible_pairs");
   for (std::size_t job : jobs) {
     REQUIRE(std::getline(in, line));
     const std::vector<std::string> f = parse_csv_line(line);
-    REQUIRE(f.size() == 16);
+    REQUIRE(f.size() == 18);
     const sweep::JobSpec spec = plan.job(job);
     const algorithms::JobResult r = make_result(plan, job);
     REQUIRE(f[0] == std::to_string(job));
@@ -94,6 +95,7 @@ TEST_CASE("export writes a header and one row per done job", "[io]") {
     REQUIRE(f[9] == algorithms::to_string(r.status));
     REQUIRE(std::strtod(f[12].c_str(), nullptr) == r.violations.speed);
     REQUIRE(std::strtod(f[15].c_str(), nullptr) == r.violations.endpoints);
+    REQUIRE(std::strtod(f[17].c_str(), nullptr) == r.infeasible_pairs);
   }
   REQUIRE_FALSE(std::getline(in, line));
 }

@@ -77,6 +77,13 @@ void check_same(const model::ScenarioParams& a, const model::ScenarioParams& b) 
   CHECK(a.energy.hover_velocity == b.energy.hover_velocity);
   CHECK(a.replay_size == b.replay_size);
   CHECK(a.batch_size == b.batch_size);
+  CHECK(a.algorithm.bf_max_iterations == b.algorithm.bf_max_iterations);
+  CHECK(a.algorithm.bf_tolerance == b.algorithm.bf_tolerance);
+  CHECK(a.algorithm.bf_comm_step == b.algorithm.bf_comm_step);
+  CHECK(a.algorithm.bcd_max_iterations == b.algorithm.bcd_max_iterations);
+  CHECK(a.algorithm.bcd_tolerance == b.algorithm.bcd_tolerance);
+  CHECK(a.algorithm.rl_episodes == b.algorithm.rl_episodes);
+  CHECK(a.algorithm.rl_hidden == b.algorithm.rl_hidden);
   REQUIRE(a.cluster_centres.size() == b.cluster_centres.size());
   for (std::size_t u = 0; u < a.cluster_centres.size(); ++u) {
     CHECK(a.cluster_centres[u].x == b.cluster_centres[u].x);
@@ -88,7 +95,7 @@ void check_same(const model::ScenarioParams& a, const model::ScenarioParams& b) 
 
 }  // namespace
 
-TEST_CASE("the registry holds exactly the keys of MODEL.md section 1 plus energy_preset",
+TEST_CASE("the registry holds exactly the keys of MODEL.md section 1, energy_preset and the algorithm settings",
           "[param_keys]") {
   const std::vector<std::string> model_table{"uavs",
                                              "antennas",
@@ -133,6 +140,9 @@ TEST_CASE("the registry holds exactly the keys of MODEL.md section 1 plus energy
   for (const auto& k : sweep::scenario_keys()) registry.push_back(k.name);
   std::vector<std::string> expected = model_table;
   expected.push_back("energy_preset");
+  for (const char* k : {"bf_max_iterations", "bf_tolerance", "bf_comm_step", "bcd_max_iterations",
+                        "bcd_tolerance", "rl_episodes", "rl_hidden"})
+    expected.push_back(k);
   std::sort(registry.begin(), registry.end());
   std::sort(expected.begin(), expected.end());
   CHECK(registry == expected);
