@@ -3,7 +3,8 @@
 isac_library(isac_model model Eigen3::Eigen)
 isac_library(isac_scenario scenario isac_model)
 isac_library(isac_trajectory trajectory isac_model isac_rl)
-isac_library(isac_algorithms algorithms isac_model isac_scenario isac_trajectory isac_conic)
+isac_library(isac_beamforming beamforming isac_model isac_conic)
+isac_library(isac_algorithms algorithms isac_model isac_scenario isac_trajectory isac_beamforming)
 isac_library(isac_sweep sweep isac_algorithms tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 isac_library(isac_io io isac_sweep hdf5::hdf5 nlohmann_json::nlohmann_json)
 
