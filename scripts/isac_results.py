@@ -7,6 +7,8 @@
         for row in r.jobs():                             # one dict per done job
             print(row["algorithm"], row["crb_threshold"], row["sum_rate"])
 """
+import math
+
 import h5py
 import numpy as np
 
@@ -27,6 +29,37 @@ SCALARS = (
 )
 ARRAYS = ("energy_per_uav", "trajectory", "slot_rates", "slot_crbs", "users", "targets", "history")
 STATUS = {0: "ok", 1: "crb_unmet", 2: "violated", 3: "failed"}
+
+
+# Two-sided 97.5% quantiles of Student's t for 1..30 degrees of freedom.
+_T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
+         2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+         2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
+
+
+def mean_ci(xs):
+    """Mean and half-width of the 95% t-interval (0 for a single value)."""
+    n = len(xs)
+    m = sum(xs) / n
+    if n < 2:
+        return m, 0.0
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1))
+    t = _T975[n - 2] if n - 1 <= 30 else 1.960
+    return m, t * sd / math.sqrt(n)
+
+
+# How the figures name and order the algorithms (the paper's legend).
+LABELS = {"proposed": "Proposed (BCD, DDPG)", "a2c": "BCD with A2C", "bfwot": "BFWOT",
+          "twobf": "TWOBF", "fixed": "fixed (straight line, fixed beams)"}
+ORDER = ["proposed", "a2c", "bfwot", "twobf", "fixed"]
+
+
+def label(algorithm):
+    return LABELS.get(algorithm, algorithm)
+
+
+def order_key(algorithm):
+    return ORDER.index(algorithm) if algorithm in ORDER else len(ORDER)
 
 
 def _text(values):

@@ -1,10 +1,10 @@
-"""Sum rate and CRB satisfaction against the CRB threshold, one line per
+"""Fig. 1(b) of the paper: sum rate against the CRB threshold, one line per
 algorithm (and per value of any other swept key), mean and 95% confidence
-interval over realizations: the layout of the paper's Fig. 1(b).
+interval over realizations; beside it, the share of (slot, target) pairs
+that meet their CRB.
 
 usage: /usr/bin/python3 scripts/plot_rate_vs_crb.py RESULTS.h5 OUT_STEM
 writes OUT_STEM.png and OUT_STEM.pdf"""
-import math
 import os
 import sys
 from collections import defaultdict
@@ -17,21 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import isac_results  # noqa: E402
-
-# Two-sided 97.5% quantiles of Student's t for 1..30 degrees of freedom.
-T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
-        2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
-        2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
-
-
-def mean_ci(xs):
-    n = len(xs)
-    m = sum(xs) / n
-    if n < 2:
-        return m, 0.0
-    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1))
-    t = T975[n - 2] if n - 1 <= 30 else 1.960
-    return m, t * sd / math.sqrt(n)
+from isac_results import mean_ci  # noqa: E402
 
 
 def main():
@@ -48,21 +34,26 @@ def main():
         sys.exit(f"{path}: crb_threshold is not swept in this file")
     others = [k for k in swept if k != "crb_threshold"]
     for row in rows:
-        label = row["algorithm"] + "".join(f", {k}={row[k]}" for k in others)
-        rate, sat = groups[label][float(row["crb_threshold"])]
+        key = (isac_results.order_key(row["algorithm"]), row["algorithm"],
+               tuple(row[k] for k in others))
+        rate, sat = groups[key][float(row["crb_threshold"])]
         rate.append(row["sum_rate"])
         sat.append(row["crb_satisfaction"])
 
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
-    for label, by_gamma in sorted(groups.items()):
+    for key in sorted(groups):
+        _, algorithm, values = key
+        by_gamma = groups[key]
+        name = isac_results.label(algorithm) + "".join(
+            f", {k}={v}" for k, v in zip(others, values))
         gammas = sorted(by_gamma)
         stats = [mean_ci(by_gamma[g][0]) for g in gammas]
         sats = [mean_ci(by_gamma[g][1]) for g in gammas]
         n = len(by_gamma[gammas[0]][0])
         ax1.errorbar(gammas, [s[0] for s in stats], yerr=[s[1] for s in stats], marker="o",
-                     capsize=3, label=f"{label} (n={n})")
+                     capsize=3, label=f"{name} (n={n})")
         ax2.errorbar(gammas, [s[0] for s in sats], yerr=[s[1] for s in sats], marker="o",
-                     capsize=3, label=label)
+                     capsize=3, label=name)
     ax1.set_xscale("log")
     ax1.set_xlabel("CRB threshold $\\Gamma$ (rad$^2$)")
     ax1.set_ylabel("sum rate over the horizon (bit/Hz)")

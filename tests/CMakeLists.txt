@@ -53,4 +53,9 @@ if(ISAC_SYSTEM_PYTHON)
            COMMAND ${ISAC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_eval.py
                    $<TARGET_FILE:isac> --cases 60 --seed 20261213)
   set_tests_properties("eval: agrees with the independent Python reference" PROPERTIES LABELS eval)
+  # The figure scripts on a small sweep of every algorithm.
+  add_test(NAME "scripts: every figure script draws a small sweep"
+           COMMAND ${ISAC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_plots.py
+                   $<TARGET_FILE:isac> fixed)
+  set_tests_properties("scripts: every figure script draws a small sweep" PROPERTIES LABELS scripts)
 endif()

@@ -1,0 +1,72 @@
+"""Runs a small sweep with `isac run` and every figure script on its results:
+each must exit 0 and write a PNG and a PDF that are real images, and the
+trajectory script must report a distance for every algorithm.
+
+usage: /usr/bin/python3 tests/scripts/check_plots.py ISAC_BINARY ALGORITHM [ALGORITHM ...]"""
+import os
+import subprocess
+import sys
+import tempfile
+
+SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts")
+
+# Small enough for seconds: few slots, few realizations, tiny networks.
+JOB = """realizations = 3
+seed = 11
+algorithms = [{algorithms}]
+slots = 6
+horizon = 6.0
+start = [0.0, 250.0, 150.0]
+end = [60.0, 250.0, 150.0]
+rl_episodes = 2
+rl_hidden = 16
+bcd_max_iterations = 2
+crb_threshold = [1e-6, 5e-6]
+p_max_dbm = [25.0, 30.0]
+"""
+
+
+def run(args):
+    done = subprocess.run(args, capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"{' '.join(args)} failed ({done.returncode}):\n{done.stderr}")
+    return done.stdout
+
+
+def check_figure(stem):
+    for ext, magic in (("png", b"\x89PNG"), ("pdf", b"%PDF")):
+        path = f"{stem}.{ext}"
+        with open(path, "rb") as f:
+            head = f.read(4)
+        if head != magic or os.path.getsize(path) < 1000:
+            sys.exit(f"{path}: not a {ext} image")
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    isac, algorithms = sys.argv[1], sys.argv[2:]
+    with tempfile.TemporaryDirectory() as tmp:
+        job = os.path.join(tmp, "job.toml")
+        with open(job, "w") as f:
+            f.write(JOB.format(algorithms=", ".join(f'"{a}"' for a in algorithms)))
+        results = os.path.join(tmp, "out.h5")
+        run([isac, "run", job, "-o", results, "--quiet", "--threads", "2"])
+        python = sys.executable
+        stem = os.path.join(tmp, "rate")
+        run([python, os.path.join(SCRIPTS, "plot_rate_vs_crb.py"), results, stem])
+        check_figure(stem)
+        stem = os.path.join(tmp, "convergence")
+        run([python, os.path.join(SCRIPTS, "plot_convergence.py"), results, stem, algorithms[0]])
+        check_figure(stem)
+        stem = os.path.join(tmp, "trajectories")
+        out = run([python, os.path.join(SCRIPTS, "plot_trajectories.py"), results, stem, "1"])
+        check_figure(stem)
+        for a in algorithms:
+            if f"{a}: mean UAV-to-own-user distance" not in out:
+                sys.exit(f"plot_trajectories.py printed no distance for {a}:\n{out}")
+    print("figures written and checked for", ", ".join(algorithms))
+
+
+if __name__ == "__main__":
+    main()
