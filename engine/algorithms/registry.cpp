@@ -3,7 +3,9 @@
 #include <array>
 #include <stdexcept>
 
+#include "engine/algorithms/bfwot.hpp"
 #include "engine/algorithms/fixed.hpp"
+#include "engine/algorithms/twobf.hpp"
 
 namespace isac::algorithms {
 
@@ -17,6 +19,9 @@ struct Entry {
 
 constexpr std::array kAlgorithms{
     Entry{"fixed", [](const model::ScenarioParams&) { return 1; }, run_fixed},
+    Entry{"bfwot", [](const model::ScenarioParams& p) { return p.algorithm.bf_max_iterations + 1; },
+          run_bfwot},
+    Entry{"twobf", [](const model::ScenarioParams&) { return 1; }, run_twobf},
 };
 
 const Entry& find(std::string_view name) {

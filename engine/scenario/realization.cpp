@@ -17,6 +17,8 @@ model::Point2 draw_in_disc(RandomStream& s, const model::Point2& centre, double 
 Realization make_realization(const model::ScenarioParams& p, std::uint64_t seed, int realization) {
   const auto r = static_cast<std::uint64_t>(realization);
   Realization out;
+  out.seed = seed;
+  out.index = realization;
   model::GroundNodes& nodes = out.nodes;
   // Local indices of each user/target within its UAV: they name the streams.
   std::vector<std::pair<int, int>> user_id, target_id;

@@ -10,6 +10,11 @@
 namespace isac::scenario {
 
 struct Realization {
+  // The key it was made from: algorithms that draw random numbers of their
+  // own (the learners' seeds) derive them from it, never from the thread or
+  // the job's position in a batch.
+  std::uint64_t seed = 0;
+  int index = 0;
   model::GroundNodes nodes;
   std::vector<model::SlotFading> slots;  // [N]; users and targets are static
 };

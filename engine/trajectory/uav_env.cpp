@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/model/energy.hpp"
+#include "engine/model/fixed_beams.hpp"
 #include "engine/model/geometry.hpp"
 #include "engine/trajectory/uav_env_projection.hpp"
 
@@ -55,6 +56,11 @@ int UavEnvironment::observation_size() const {
 }
 
 void UavEnvironment::set_beams(std::vector<model::SlotBeams> beams) {
+  if (settings_.fixed_beams_at_positions) {
+    if (!beams.empty())
+      throw std::invalid_argument("uav env: beams given with fixed_beams_at_positions");
+    return;
+  }
   if (static_cast<int>(beams.size()) != p_.slots)
     throw std::invalid_argument("uav env: beams have " + std::to_string(beams.size()) +
                                 " slots, expected slots = " + std::to_string(p_.slots));
@@ -74,8 +80,12 @@ void UavEnvironment::reset(rl::Rng&, rl::VectorRef<float> observation) {
 void UavEnvironment::evaluate(const std::vector<model::Vec3>& positions, int slot_index) {
   const model::SlotChannels ch =
       model::slot_channels(positions, nodes_, fading_[slot_index], link_);
-  metrics_ = model::evaluate_slot(ch, beams_[slot_index], nodes_, p_.uavs, p_.noise_power,
-                                  p_.slot_duration());
+  const bool at_positions = settings_.fixed_beams_at_positions;
+  if (at_positions)
+    slot_beams_ =
+        model::fixed_beams(ch, nodes_, p_.uavs, {p_.p_max, p_.noise_power, p_.crb_threshold});
+  const model::SlotBeams& beams = at_positions ? slot_beams_ : beams_[slot_index];
+  metrics_ = model::evaluate_slot(ch, beams, nodes_, p_.uavs, p_.noise_power, p_.slot_duration());
 }
 
 rl::StepResult UavEnvironment::step(const rl::ConstVectorRef<float>& action,

@@ -34,6 +34,12 @@ namespace isac::trajectory {
 struct UavEnvSettings {
   double penalty = 10.0;            // xi, per violated constraint
   double correction_penalty = 1.0;  // per a_max tau of projection correction
+  // TWOBF: instead of beams held fixed as vectors, every slot uses the fixed
+  // beams of MODEL.md 6 (model::fixed_beams: MRT and least-power steering)
+  // computed from the channels at the positions actually flown, the beams a
+  // TWOBF solution would transmit there. The constructor's beams must then be
+  // empty.
+  bool fixed_beams_at_positions = false;
 };
 
 // What the last step scored, term by term.
@@ -49,8 +55,9 @@ struct UavStepReport {
 
 class UavEnvironment final : public rl::Environment {
  public:
-  // fading and beams hold one entry per slot (N). Throws std::invalid_argument
-  // if the sizes disagree with p or o_f is not reachable from o_0.
+  // fading and beams hold one entry per slot (N; beams empty with
+  // fixed_beams_at_positions). Throws std::invalid_argument if the sizes
+  // disagree with p or o_f is not reachable from o_0.
   UavEnvironment(const model::ScenarioParams& p, model::GroundNodes nodes,
                  std::vector<model::SlotFading> fading, std::vector<model::SlotBeams> beams,
                  const UavEnvSettings& settings = {});
@@ -68,6 +75,8 @@ class UavEnvironment final : public rl::Environment {
   const model::Trajectory& trajectory() const { return trajectory_; }
   const UavStepReport& last_step() const { return report_; }
   int slot() const { return slot_; }
+  // Steps of one episode (N).
+  int episode_length() const { return p_.slots; }
 
  private:
   void observe(rl::VectorRef<float> observation) const;
@@ -86,6 +95,7 @@ class UavEnvironment final : public rl::Environment {
   model::Trajectory trajectory_;
   std::vector<double> energy_used_;  // [U], J
   model::SlotMetrics metrics_;       // of the last evaluated slot
+  model::SlotBeams slot_beams_;      // fixed_beams_at_positions: those of the last slot
   UavStepReport report_;
   int slot_ = 0;
 };

@@ -10,10 +10,10 @@
 namespace isac::rl {
 namespace {
 
-// Stream ids of agent b: initialisation, minibatch sampling, exploration.
-std::uint64_t stream(int agent, int purpose) {
-  return 4 * static_cast<std::uint64_t>(agent) + purpose;
-}
+// Stream purposes of one agent, offsets from its first stream id.
+constexpr std::uint64_t kInitStream = 0, kSampleStream = 1, kExploreStream = 2;
+// Stream ids per agent of the (seed, b) keying: 4 b + purpose.
+constexpr std::uint64_t kStreamsPerAgent = 4;
 
 MlpLayout actor_layout(int obs, int act, const DdpgConfig& c) {
   std::vector<int> w = c.actor_hidden;
@@ -47,30 +47,57 @@ struct DdpgAgents::Workspace {
   ParameterBank<float> grads_actor, grads_critic;  // one column each
 };
 
+namespace {
+
+std::vector<DdpgAgents::StreamKey> indexed_keys(int agents, std::uint64_t seed) {
+  if (agents <= 0) throw InvalidConfig("ddpg: agents must be positive");
+  std::vector<DdpgAgents::StreamKey> keys;
+  for (int b = 0; b < agents; ++b) keys.push_back({seed, kStreamsPerAgent * b});
+  return keys;
+}
+
+std::vector<DdpgAgents::StreamKey> own_keys(const std::vector<std::uint64_t>& seeds) {
+  std::vector<DdpgAgents::StreamKey> keys;
+  for (std::uint64_t s : seeds) keys.push_back({s, 0});
+  return keys;
+}
+
+}  // namespace
+
 DdpgAgents::DdpgAgents(int observation_size, int action_size, const DdpgConfig& config, int agents,
                        std::uint64_t seed)
+    : DdpgAgents(observation_size, action_size, config, indexed_keys(agents, seed)) {}
+
+DdpgAgents::DdpgAgents(int observation_size, int action_size, const DdpgConfig& config,
+                       const std::vector<std::uint64_t>& seeds)
+    : DdpgAgents(observation_size, action_size, config, own_keys(seeds)) {}
+
+DdpgAgents::DdpgAgents(int observation_size, int action_size, const DdpgConfig& config,
+                       const std::vector<StreamKey>& keys)
     : obs_size_(observation_size),
       act_size_(action_size),
-      agents_(agents),
+      agents_(static_cast<int>(keys.size())),
       config_(config),
       actor_net_(actor_layout(observation_size, action_size, config)),
       critic_net_(critic_layout(observation_size, action_size, config)) {
   config_.validate();
-  if (agents <= 0) throw InvalidConfig("ddpg: agents must be positive");
+  if (agents_ <= 0) throw InvalidConfig("ddpg: agents must be positive");
+  const int agents = agents_;
   const std::size_t pa = actor_net_.parameter_count();
   const std::size_t pc = critic_net_.parameter_count();
   actor_ = ParameterBank<float>(pa, agents);
   critic_ = ParameterBank<float>(pc, agents);
   for (int b = 0; b < agents; ++b) {
-    Rng init(seed, stream(b, 0));
+    const StreamKey& k = keys[b];
+    Rng init(k.seed, k.first_stream + kInitStream);
     initialize_parameters<float>(actor_net_.layout(), init, actor_.agent(b),
                                  config_.output_init_scale);
     initialize_parameters<float>(critic_net_.layout(), init, critic_.agent(b),
                                  config_.output_init_scale);
     replay_.emplace_back(config_.replay_size, observation_size, action_size);
     noise_.emplace_back(config_.noise, action_size);
-    sample_rng_.emplace_back(seed, stream(b, 1));
-    explore_rng_.emplace_back(seed, stream(b, 2));
+    sample_rng_.emplace_back(k.seed, k.first_stream + kSampleStream);
+    explore_rng_.emplace_back(k.seed, k.first_stream + kExploreStream);
     act_ws_.emplace_back(actor_net_.layout(), 1);
   }
   actor_target_ = actor_;

@@ -7,9 +7,9 @@
 // side. update() performs one gradient step of every agent, the agents spread
 // over OpenMP threads; each agent's step is a fixed sequence of minibatch
 // GEMMs on its own column and its own random streams (derived from the seed
-// and the agent index only), so agent b's result does not depend on B or on
-// the thread count. Nothing in update() allocates: minibatches, activations
-// and gradients live in per-thread workspaces made once.
+// and the agent index, or from the agent's own seed), so agent b's result
+// does not depend on B or on the thread count. Nothing in update() allocates: minibatches,
+// activations and gradients live in per-thread workspaces made once.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -25,8 +25,19 @@ namespace isac::rl {
 
 class DdpgAgents {
  public:
+  // Agent b's streams derive from (seed, b): its result depends on its index.
   DdpgAgents(int observation_size, int action_size, const DdpgConfig& config, int agents,
              std::uint64_t seed);
+  // One agent per seed, agent b's streams derived from seeds[b] alone, so an
+  // agent trains the same whichever batch it is in and at whatever position
+  // (the trajectory step of a job seeds its agent from the job).
+  DdpgAgents(int observation_size, int action_size, const DdpgConfig& config,
+             const std::vector<std::uint64_t>& seeds);
+  // Where one agent's random streams come from: Rng(seed, first_stream + purpose).
+  struct StreamKey {
+    std::uint64_t seed, first_stream;
+  };
+
   ~DdpgAgents();
   DdpgAgents(const DdpgAgents&) = delete;
   DdpgAgents& operator=(const DdpgAgents&) = delete;
@@ -68,6 +79,8 @@ class DdpgAgents {
 
  private:
   struct Workspace;
+  DdpgAgents(int observation_size, int action_size, const DdpgConfig& config,
+             const std::vector<StreamKey>& keys);
   void update_agent(int agent, Workspace& ws);
 
   int obs_size_, act_size_, agents_;

@@ -20,15 +20,20 @@ DdpgConfig small_config() {
   return c;
 }
 
-// Feeds agent b a deterministic stream of transitions that depends on b only.
-void feed(DdpgAgents& agents, int b, int count) {
+// Feeds agent `agent` the deterministic stream of transitions of data id b.
+void feed_as(DdpgAgents& agents, int agent, int b, int count) {
   Eigen::VectorXf o(4), n(4), a(2);
   for (int i = 0; i < count; ++i) {
     o << float(b), float(i) / count, std::sin(float(i)), 1.0f;
     n = o * 0.9f;
     a << std::cos(float(i + b)), 0.5f;
-    agents.remember(b, o, a, std::sin(0.1 * i) - 0.2 * b, n, i % 17 == 0);
+    agents.remember(agent, o, a, std::sin(0.1 * i) - 0.2 * b, n, i % 17 == 0);
   }
+}
+
+// Feeds agent b a deterministic stream of transitions that depends on b only.
+void feed(DdpgAgents& agents, int b, int count) {
+  feed_as(agents, b, b, count);
 }
 
 }  // namespace
@@ -56,6 +61,34 @@ TEST_CASE("agent b's DDPG result does not depend on the number of agents or thre
   feed(two, 1, 60);
   for (int k = 0; k < 20; ++k) two.update();
   CHECK((two.actor_parameters(1) - many.actor_parameters(1)).cwiseAbs().maxCoeff() == 0.0f);
+}
+
+TEST_CASE("an agent seeded on its own trains the same at any position of any batch") {
+  const DdpgConfig c = small_config();
+  DdpgAgents alone(4, 2, c, std::vector<std::uint64_t>{1234});
+  DdpgAgents batch(4, 2, c, std::vector<std::uint64_t>{7, 8, 1234});
+  batch.set_threads(2);
+  // The same transitions for the seeded agent in both batches.
+  feed(alone, 0, 60);
+  for (int b = 0; b < 2; ++b) feed(batch, b, 60);
+  feed_as(batch, 2, 0, 60);
+  for (int k = 0; k < 15; ++k) {
+    alone.update();
+    batch.update();
+  }
+  CHECK((alone.actor_parameters(0) - batch.actor_parameters(2)).cwiseAbs().maxCoeff() == 0.0f);
+  CHECK((alone.critic_parameters(0) - batch.critic_parameters(2)).cwiseAbs().maxCoeff() == 0.0f);
+  Eigen::VectorXf obs = Eigen::VectorXf::Constant(4, 0.3f), x(2), y(2);
+  alone.explore(0, obs, x);
+  batch.explore(2, obs, y);
+  CHECK(x == y);
+  // A lone agent with its own seed s is agent 0 of the (s, b) keying, so
+  // single-agent training (train_ddpg) keeps its streams.
+  DdpgAgents indexed(4, 2, c, 1, 1234);
+  CHECK((indexed.actor_parameters(0) -
+         DdpgAgents(4, 2, c, std::vector<std::uint64_t>{1234}).actor_parameters(0))
+            .cwiseAbs()
+            .maxCoeff() == 0.0f);
 }
 
 TEST_CASE("DDPG configuration errors name the key") {

@@ -12,66 +12,14 @@
 #include "engine/trajectory/uav_env.hpp"
 #include "engine/trajectory/uav_env_projection.hpp"
 #include "rl/ddpg/ddpg_trainer.hpp"
+#include "tests/engine/trajectory/uav_instance.hpp"
 
 using isac::model::Vec3;
+using isac::test::Instance;
+using isac::test::make_instance;
 using isac::trajectory::UavEnvironment;
 
 namespace {
-
-struct Instance {
-  isac::model::ScenarioParams p;
-  isac::model::GroundNodes nodes;
-  std::vector<isac::model::SlotFading> fading;
-  std::vector<isac::model::SlotBeams> beams;
-};
-
-std::complex<double> cn(isac::rl::Rng& r) {
-  return {r.normal() * std::sqrt(0.5), r.normal() * std::sqrt(0.5)};
-}
-
-// Users and targets around the default cluster centres, CN(0,1) fading, and
-// the fixed (TWOBF) beams of the straight-line trajectory in every slot.
-Instance make_instance(int slots, std::uint64_t seed) {
-  Instance in;
-  in.p.slots = slots;
-  in.p.horizon = slots;  // tau = 1 s
-  isac::rl::Rng r(seed);
-  const int m = in.p.antennas;
-  for (int u = 0; u < in.p.uavs; ++u) {
-    const auto c = in.p.cluster_centres[u];
-    for (int v = 0; v < in.p.users_per_uav[u]; ++v) {
-      in.nodes.users.push_back({c.x + r.uniform(-30, 30), c.y + r.uniform(-30, 30)});
-      in.nodes.user_uav.push_back(u);
-    }
-    for (int k = 0; k < in.p.targets_per_uav[u]; ++k) {
-      in.nodes.targets.push_back({c.x + r.uniform(-60, 60), c.y + r.uniform(-60, 60)});
-      in.nodes.target_uav.push_back(u);
-    }
-  }
-  const auto users = static_cast<Eigen::Index>(in.nodes.users.size());
-  const isac::model::Trajectory line = isac::trajectory::straight_line(in.p);
-  for (int n = 0; n < slots; ++n) {
-    isac::model::SlotFading f;
-    for (int u = 0; u < in.p.uavs; ++u) {
-      isac::model::CMatrix h(m, users);
-      for (Eigen::Index j = 0; j < users; ++j)
-        for (int i = 0; i < m; ++i) h(i, j) = cn(r);
-      f.nlos_user.push_back(h);
-    }
-    for (std::size_t k = 0; k < in.nodes.targets.size(); ++k) {
-      isac::model::CMatrix e(m, m);
-      for (int j = 0; j < m; ++j)
-        for (int i = 0; i < m; ++i) e(i, j) = cn(r);
-      f.nlos_echo.push_back(e);
-    }
-    const auto ch =
-        isac::model::slot_channels(line.at(n + 1), in.nodes, f, isac::model::link_constants(in.p));
-    in.beams.push_back(isac::model::fixed_beams(
-        ch, in.nodes, in.p.uavs, {in.p.p_max, in.p.noise_power, in.p.crb_threshold}));
-    in.fading.push_back(std::move(f));
-  }
-  return in;
-}
 
 // MODEL.md 6(b)'s action map, written out independently of the environment.
 Vec3 desired_waypoint(const Vec3& from, const float* a, const isac::model::ScenarioParams& p) {

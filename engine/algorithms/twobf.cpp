@@ -1,0 +1,26 @@
+#include "engine/algorithms/twobf.hpp"
+
+#include "engine/algorithms/agent_seed.hpp"
+#include "engine/algorithms/fixed.hpp"
+#include "engine/algorithms/solution_metrics.hpp"
+#include "engine/trajectory/trajectory_learner.hpp"
+
+namespace isac::algorithms {
+
+JobResult run_twobf(const model::ScenarioParams& p, const scenario::Realization& r) {
+  trajectory::UavEnvSettings env_settings;
+  env_settings.fixed_beams_at_positions = true;
+  trajectory::UavEnvironment env(p, r.nodes, r.slots, {}, env_settings);
+  trajectory::UavEnvironment* envs[] = {&env};
+  const std::uint64_t seed = agent_seed(r, "twobf", 0);
+  const model::Trajectory path =
+      trajectory::learn_trajectories_ddpg(envs, {&seed, 1}, trajectory::learner_settings(p))
+          .front()
+          .trajectory;
+  const std::vector<model::SlotChannels> channels = trajectory_channels(p, r, path);
+  JobResult out = score_solution(p, r, path, channels, fixed_slot_beams(p, r, channels));
+  out.history = {out.sum_rate};
+  return out;
+}
+
+}  // namespace isac::algorithms

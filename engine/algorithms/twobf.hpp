@@ -1,0 +1,14 @@
+#pragma once
+// `twobf` (trajectory without beamforming, MODEL.md 6): a DDPG trajectory
+// for the fixed beams of MODEL.md 6, which the environment recomputes from
+// the channels at the positions actually flown (UavEnvSettings::
+// fixed_beams_at_positions); the solution is that trajectory with those
+// beams. One trajectory step, seeded with agent_seed(r, "twobf", 0).
+#include "engine/algorithms/job_result.hpp"
+#include "engine/scenario/realization.hpp"
+
+namespace isac::algorithms {
+
+JobResult run_twobf(const model::ScenarioParams& p, const scenario::Realization& r);
+
+}  // namespace isac::algorithms

@@ -1,0 +1,55 @@
+#include <memory>
+#include <stdexcept>
+
+#include "engine/trajectory/greedy_record.hpp"
+#include "engine/trajectory/trajectory_learner.hpp"
+#include "rl/a2c/a2c_trainer.hpp"
+
+namespace isac::trajectory {
+namespace {
+
+// Synchronous A2C on a handful of copies of the environment; the values
+// follow rl/'s validated Pendulum settings where the problem allows
+// (docs/model.md, "Trajectory step and BCD").
+constexpr int kEnvironments = 4;
+constexpr int kRolloutSteps = 10;
+
+rl::A2cConfig a2c_config(const LearnerSettings& s) {
+  rl::A2cConfig c;
+  c.policy_hidden = {s.hidden, s.hidden};
+  c.value_hidden = {s.hidden, s.hidden};
+  c.environments = kEnvironments;
+  c.rollout_steps = kRolloutSteps;
+  c.gamma = 0.99;
+  c.gae_lambda = 0.95;
+  c.policy_lr = 7e-4;
+  c.value_lr = 7e-4;
+  c.value_coef = 0.5;
+  c.max_grad_norm = 0.5;
+  c.log_std_init = -0.5;
+  c.reward_scale = 0.1;  // slot sum rates of tens of bit/Hz; keeps values near 1
+  c.normalize_advantage = true;
+  return c;
+}
+
+}  // namespace
+
+LearnedTrajectory learn_trajectory_a2c(const UavEnvironment& env, std::uint64_t seed,
+                                       const LearnerSettings& s) {
+  if (s.episodes <= 0 || s.evaluations <= 0)
+    throw std::invalid_argument("trajectory step: episodes and evaluations must be positive");
+  std::vector<std::unique_ptr<rl::Environment>> envs;
+  for (int e = 0; e < kEnvironments; ++e) envs.push_back(std::make_unique<UavEnvironment>(env));
+  UavEnvironment eval_env(env);
+  GreedyRecord record(eval_env);
+  rl::A2cTrainSettings t;
+  t.steps = static_cast<long>(s.episodes) * env.episode_length();
+  const long rollout = static_cast<long>(kEnvironments) * kRolloutSteps;
+  t.eval_every = std::max(rollout, t.steps / s.evaluations);
+  t.eval_episodes = 1;
+  t.seed = seed;
+  rl::train_a2c(envs, record, a2c_config(s), t);
+  return {record.best_trajectory(), record.best_return()};
+}
+
+}  // namespace isac::trajectory

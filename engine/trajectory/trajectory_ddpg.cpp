@@ -1,0 +1,115 @@
+#include <chrono>
+#include <stdexcept>
+
+#include "engine/trajectory/greedy_record.hpp"
+#include "engine/trajectory/trajectory_learner.hpp"
+#include "rl/ddpg/ddpg_agents.hpp"
+#include "rl/evaluate.hpp"
+
+namespace isac::trajectory {
+
+LearnerSettings learner_settings(const model::ScenarioParams& p) {
+  LearnerSettings s;
+  s.episodes = p.algorithm.rl_episodes;
+  s.hidden = p.algorithm.rl_hidden;
+  s.replay_size = p.replay_size;
+  s.batch_size = p.batch_size;
+  return s;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+rl::DdpgConfig ddpg_config(const LearnerSettings& s) {
+  rl::DdpgConfig c;  // the UAV defaults of rl/ (lr, gamma, tau, Gaussian noise)
+  c.actor_hidden = {s.hidden, s.hidden};
+  c.critic_hidden = {s.hidden, s.hidden};
+  c.replay_size = s.replay_size;
+  c.batch_size = s.batch_size;
+  return c;
+}
+
+}  // namespace
+
+std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<UavEnvironment* const> envs,
+                                                       std::span<const std::uint64_t> seeds,
+                                                       const LearnerSettings& s, int threads,
+                                                       LearnerTiming* timing) {
+  const int agents = static_cast<int>(envs.size());
+  if (agents == 0 || seeds.size() != envs.size())
+    throw std::invalid_argument("trajectory step: one seed per environment, at least one");
+  if (s.episodes <= s.warmup_episodes || s.evaluations <= 0)
+    throw std::invalid_argument("trajectory step: episodes must exceed the warm-up episodes");
+  const int obs_size = envs[0]->observation_size(), act_size = envs[0]->action_size();
+  const int length = envs[0]->episode_length();
+  for (const UavEnvironment* e : envs)
+    if (e->observation_size() != obs_size || e->action_size() != act_size ||
+        e->episode_length() != length)
+      throw std::invalid_argument("trajectory step: batched environments differ in shape");
+
+  rl::DdpgAgents learners(obs_size, act_size, ddpg_config(s),
+                          std::vector<std::uint64_t>(seeds.begin(), seeds.end()));
+  learners.set_threads(threads);
+  std::vector<GreedyRecord> records;
+  records.reserve(agents);
+  for (UavEnvironment* e : envs) records.emplace_back(*e);
+  rl::MatrixX<float> obs(obs_size, agents), next(obs_size, agents), action(act_size, agents);
+  rl::Rng unused(0);  // the UAV environment's start is deterministic
+  const int every = std::max(1, s.episodes / s.evaluations);
+  LearnerTiming t;
+
+  for (int episode = 0; episode < s.episodes; ++episode) {
+    const bool warmup = episode < s.warmup_episodes;
+    for (int b = 0; b < agents; ++b) {
+      envs[b]->reset(unused, obs.col(b));
+      learners.reset_noise(b);
+    }
+    for (int k = 0; k < length; ++k) {
+      const auto step_start = Clock::now();
+      // Agents and environments are independent, so their order and thread
+      // do not matter.
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+      for (int b = 0; b < agents; ++b) {
+        if (warmup)
+          learners.random_action(b, action.col(b));
+        else
+          learners.explore(b, obs.col(b), action.col(b));
+        const rl::StepResult r = envs[b]->step(action.col(b), next.col(b));
+        learners.remember(b, obs.col(b), action.col(b), r.reward, next.col(b), r.terminal);
+      }
+      obs.swap(next);
+      t.env_s += seconds_since(step_start);
+      if (!warmup) {
+        const auto update_start = Clock::now();
+        learners.update();
+        t.update_s += seconds_since(update_start);
+      }
+    }
+    if (warmup || ((episode + 1) % every != 0 && episode + 1 != s.episodes)) continue;
+    const auto eval_start = Clock::now();
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+    for (int b = 0; b < agents; ++b) {
+      const rl::Policy greedy = [&](const rl::ConstVectorRef<float>& o, rl::VectorRef<float> a) {
+        learners.act(b, o, a);
+      };
+      rl::Rng rng(0);
+      rl::evaluate_policy(records[b], greedy, 1, rng);
+    }
+    t.env_s += seconds_since(eval_start);
+  }
+  if (timing) {
+    timing->update_s += t.update_s;
+    timing->env_s += t.env_s;
+  }
+  std::vector<LearnedTrajectory> out(agents);
+  for (int b = 0; b < agents; ++b)
+    out[b] = {records[b].best_trajectory(), records[b].best_return()};
+  return out;
+}
+
+}  // namespace isac::trajectory

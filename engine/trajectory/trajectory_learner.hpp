@@ -1,0 +1,52 @@
+#pragma once
+// The trajectory step of MODEL.md 6(b) (paper Algorithm 3): an agent learns
+// to fly one realization with the beams held fixed (the UavEnvironment), and
+// the greedy policy's trajectory is the result. DDPG is the proposed learner,
+// A2C the baseline's. Every agent is seeded explicitly by its caller.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/trajectory/uav_env.hpp"
+
+namespace isac::trajectory {
+
+struct LearnerSettings {
+  int episodes = 40;        // training episodes of N steps each
+  int hidden = 256;         // width of both hidden layers of every network
+  int replay_size = 1600;   // DDPG replay buffer (paper)
+  int batch_size = 32;      // DDPG minibatch (paper)
+  int warmup_episodes = 1;  // DDPG: uniformly random actions, no updates
+  int evaluations = 8;      // greedy episodes spread over training; the best is kept
+};
+
+// rl_episodes, rl_hidden, replay_size and batch_size of p.
+LearnerSettings learner_settings(const model::ScenarioParams& p);
+
+// Where the time of a trajectory step went (seconds).
+struct LearnerTiming {
+  double update_s = 0;  // gradient updates of the agents
+  double env_s = 0;     // environment steps, with the actions that drive them
+};
+
+struct LearnedTrajectory {
+  model::Trajectory trajectory;  // the best greedy episode's
+  double greedy_return = 0;      // its return (reward of the environment)
+};
+
+// B DDPG agents, agent b trained on *envs[b] with seeds[b], in lock-step
+// (one batched update of all agents per environment step, the agents spread
+// over `threads`). Agent b's result depends only on its environment and seed,
+// not on B or threads. All environments must have the same observation size
+// and episode length.
+std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<UavEnvironment* const> envs,
+                                                       std::span<const std::uint64_t> seeds,
+                                                       const LearnerSettings& s, int threads = 1,
+                                                       LearnerTiming* timing = nullptr);
+
+// A2C (Gaussian policy, value baseline) with the same budget of
+// episodes x N environment steps, spread over copies of env in lock-step.
+LearnedTrajectory learn_trajectory_a2c(const UavEnvironment& env, std::uint64_t seed,
+                                       const LearnerSettings& s);
+
+}  // namespace isac::trajectory

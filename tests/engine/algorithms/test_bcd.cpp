@@ -1,0 +1,145 @@
+// The BCD loop (engine/algorithms/bcd.*) driven by beam and trajectory steps
+// of known effect: a worse candidate is rejected and leaves the previous
+// solution untouched, better ones are accepted, the history never decreases
+// and stops at bcd_max_iterations + 1 entries.
+#include <catch2/catch.hpp>
+#include <cstring>
+
+#include "engine/algorithms/bcd.hpp"
+#include "engine/algorithms/fixed.hpp"
+#include "engine/algorithms/registry.hpp"
+#include "engine/algorithms/solution_metrics.hpp"
+#include "engine/trajectory/straight_line.hpp"
+
+using namespace isac;
+
+namespace {
+
+model::ScenarioParams small_params() {
+  model::ScenarioParams p;
+  p.slots = 10;
+  p.horizon = 10;
+  p.end = {100, 250, 150};
+  p.algorithm.bcd_max_iterations = 4;
+  return p;
+}
+
+// The fixed beams with a fraction of P_max: more power, more rate.
+beamforming::BeamformingResult fixed_beams_at(const model::ScenarioParams& p,
+                                              const scenario::Realization& r,
+                                              const std::vector<model::SlotChannels>& ch,
+                                              double fraction) {
+  model::ScenarioParams q = p;
+  q.p_max = fraction * p.p_max;
+  beamforming::BeamformingResult out;
+  out.beams = algorithms::fixed_slot_beams(q, r, ch);
+  return out;
+}
+
+// A beam step whose every call has 10% more power than the last (from half
+// of P_max): each candidate is better than the one before.
+algorithms::BeamStep rising_power(const model::ScenarioParams& p, const scenario::Realization& r) {
+  return [&p, &r, calls = 0](const model::Trajectory&,
+                             const std::vector<model::SlotChannels>& ch) mutable {
+    return fixed_beams_at(p, r, ch, 0.5 + 0.1 * calls++);
+  };
+}
+
+// The straight line with every UAV 10 m higher in the middle slots: feasible.
+model::Trajectory raised(const model::ScenarioParams& p) {
+  model::Trajectory t = trajectory::straight_line(p);
+  for (auto& path : t.uav)
+    for (int n = 2; n + 2 <= p.slots; ++n) path[n].z += 10;
+  return t;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("BCD: a candidate with a lower objective is rejected and the start is kept") {
+  const model::ScenarioParams p = small_params();
+  const scenario::Realization r = scenario::make_realization(p, 3, 0);
+  const model::Trajectory line = trajectory::straight_line(p);
+  // Beams at full power on the straight line, at a tenth of it anywhere else.
+  const algorithms::BeamStep beams = [&](const model::Trajectory& t,
+                                         const std::vector<model::SlotChannels>& ch) {
+    const bool straight = t.uav[0][3].z == line.uav[0][3].z;
+    return fixed_beams_at(p, r, ch, straight ? 1.0 : 0.1);
+  };
+  int rounds = 0;
+  const algorithms::TrajectoryStep step = [&](const model::Trajectory& current,
+                                              const std::vector<model::SlotBeams>&, int round) {
+    ++rounds;
+    CHECK(round == rounds);
+    CHECK(current.uav[1][4].z == line.uav[1][4].z);
+    return raised(p);
+  };
+  const algorithms::JobResult out = algorithms::run_bcd(p, r, beams, step);
+  const algorithms::JobResult fixed = algorithms::run_algorithm("fixed", p, r);
+  CHECK(rounds == 1);  // a rejected round ends the descent
+  REQUIRE(out.history.size() == 2);
+  CHECK(out.history[0] == out.history[1]);
+  CHECK(std::memcmp(&out.sum_rate, &fixed.sum_rate, sizeof(double)) == 0);
+  CHECK(same_bits(out.trajectory, fixed.trajectory));
+  CHECK(same_bits(out.slot_rates, fixed.slot_rates));
+}
+
+TEST_CASE("BCD: better candidates are accepted until the maximum count") {
+  const model::ScenarioParams p = small_params();
+  const scenario::Realization r = scenario::make_realization(p, 3, 1);
+  const algorithms::BeamStep beams = rising_power(p, r);
+  const algorithms::TrajectoryStep step = [&](const model::Trajectory&,
+                                              const std::vector<model::SlotBeams>&, int round) {
+    return round % 2 ? raised(p) : trajectory::straight_line(p);
+  };
+  algorithms::BcdTiming timing;
+  const algorithms::JobResult out = algorithms::run_bcd(p, r, beams, step, &timing);
+  REQUIRE(static_cast<int>(out.history.size()) == algorithms::bcd_history_capacity(p));
+  for (std::size_t k = 1; k < out.history.size(); ++k) CHECK(out.history[k] > out.history[k - 1]);
+  CHECK(out.sum_rate == out.history.back());
+  // The last accepted candidate (round 4: the straight line) is the solution.
+  const model::Trajectory line = trajectory::straight_line(p);
+  CHECK(out.trajectory[3 * 3 + 2] == line.uav[0][3].z);
+  CHECK(timing.beamforming_s > 0);
+  CHECK(timing.scoring_s > 0);
+}
+
+TEST_CASE("BCD: a gain below the tolerance ends the descent") {
+  model::ScenarioParams p = small_params();
+  p.algorithm.bcd_tolerance = 0.5;  // no 10% power step gains half the rate
+  const scenario::Realization r = scenario::make_realization(p, 3, 2);
+  const algorithms::BeamStep beams = rising_power(p, r);
+  const algorithms::TrajectoryStep step = [&](const model::Trajectory&,
+                                              const std::vector<model::SlotBeams>&,
+                                              int) { return raised(p); };
+  const algorithms::JobResult out = algorithms::run_bcd(p, r, beams, step);
+  REQUIRE(out.history.size() == 2);
+  CHECK(out.history[1] > out.history[0]);
+}
+
+TEST_CASE("twobf: a learned trajectory with the fixed beams, feasible and finite") {
+  model::ScenarioParams p = small_params();
+  p.algorithm.rl_episodes = 3;
+  p.algorithm.rl_hidden = 16;
+  for (int k = 0; k < 2; ++k) {
+    const scenario::Realization r = scenario::make_realization(p, 5, k);
+    const algorithms::JobResult out = algorithms::run_algorithm("twobf", p, r);
+    CHECK(std::isfinite(out.sum_rate));
+    CHECK(out.sum_rate > 0);
+    REQUIRE(out.history.size() == 1);
+    CHECK(out.history[0] == out.sum_rate);
+    CHECK(out.violations.speed <= algorithms::kLengthTolerance);
+    CHECK(out.violations.altitude <= algorithms::kLengthTolerance);
+    CHECK(out.violations.endpoints <= algorithms::kLengthTolerance);
+    CHECK(out.violations.separation <= algorithms::kLengthTolerance);
+    CHECK(out.violations.power <= algorithms::kRelativeTolerance);
+    // The same job again: bit-identical (the agent's seed is the job's).
+    const algorithms::JobResult again = algorithms::run_algorithm("twobf", p, r);
+    CHECK(same_bits(out.trajectory, again.trajectory));
+    // It learned its own trajectory: not the straight line of `fixed`.
+    CHECK_FALSE(same_bits(out.trajectory, algorithms::run_algorithm("fixed", p, r).trajectory));
+  }
+}
