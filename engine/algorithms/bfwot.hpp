@@ -1,0 +1,11 @@
+#pragma once
+// `bfwot` (beamforming without trajectory, MODEL.md 6): the FP beamforming of
+// engine/beamforming on the straight-line trajectory.
+#include "engine/algorithms/job_result.hpp"
+#include "engine/scenario/realization.hpp"
+
+namespace isac::algorithms {
+
+JobResult run_bfwot(const model::ScenarioParams& p, const scenario::Realization& r);
+
+}  // namespace isac::algorithms

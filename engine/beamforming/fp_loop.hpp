@@ -1,0 +1,42 @@
+#pragma once
+// The FP loop behind optimize_beams, with a hook that sees the state before
+// every step (used by `isac bf export-sdp` to write the conic step of one
+// slot and iteration, and by tests).
+#include <functional>
+
+#include "engine/beamforming/beamforming.hpp"
+#include "engine/beamforming/slot_problem.hpp"
+#include "solvers/conic/settings.hpp"
+
+namespace isac::beamforming {
+
+enum class StepKind { comm, sensing };
+
+// The state a step of one slot starts from: its data, the beams before the
+// step and the energy prices the step was finally solved with.
+struct StepTrace {
+  int iteration = 0;  // 0-based FP iteration
+  StepKind step = StepKind::comm;
+  int slot = 0;
+  const SlotProblem* problem = nullptr;
+  const ScaledBeams* beams = nullptr;
+  const Eigen::VectorXd* price = nullptr;
+};
+
+using StepObserver = std::function<void(const StepTrace&)>;
+
+struct FpOptions {
+  conic::Settings conic;  // tolerances of the conic comm step
+  StepObserver observer;  // may be empty
+};
+
+// The settings the loop uses by default (eps 1e-7: comm steps accurate well
+// beyond the objective's convergence tolerance).
+conic::Settings default_conic_settings();
+
+BeamformingResult run_fp(const model::ScenarioParams& p, const model::GroundNodes& nodes,
+                         const model::Trajectory& trajectory,
+                         const std::vector<model::SlotChannels>& channels,
+                         const std::vector<model::SlotBeams>* start, const FpOptions& options);
+
+}  // namespace isac::beamforming
