@@ -5,6 +5,7 @@
 
 #include "engine/algorithms/bfwot.hpp"
 #include "engine/algorithms/fixed.hpp"
+#include "engine/algorithms/learned_bcd.hpp"
 #include "engine/algorithms/twobf.hpp"
 
 namespace isac::algorithms {
@@ -22,6 +23,8 @@ constexpr std::array kAlgorithms{
     Entry{"bfwot", [](const model::ScenarioParams& p) { return p.algorithm.bf_max_iterations + 1; },
           run_bfwot},
     Entry{"twobf", [](const model::ScenarioParams&) { return 1; }, run_twobf},
+    Entry{"proposed", bcd_history_capacity, run_proposed},
+    Entry{"a2c", bcd_history_capacity, run_a2c},
 };
 
 const Entry& find(std::string_view name) {

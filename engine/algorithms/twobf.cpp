@@ -3,6 +3,7 @@
 #include "engine/algorithms/agent_seed.hpp"
 #include "engine/algorithms/fixed.hpp"
 #include "engine/algorithms/solution_metrics.hpp"
+#include "engine/trajectory/straight_line.hpp"
 #include "engine/trajectory/trajectory_learner.hpp"
 
 namespace isac::algorithms {
@@ -11,10 +12,11 @@ JobResult run_twobf(const model::ScenarioParams& p, const scenario::Realization&
   trajectory::UavEnvSettings env_settings;
   env_settings.fixed_beams_at_positions = true;
   trajectory::UavEnvironment env(p, r.nodes, r.slots, {}, env_settings);
-  trajectory::UavEnvironment* envs[] = {&env};
-  const std::uint64_t seed = agent_seed(r, "twobf", 0);
+  // Exploration starts around the BFWOT line, as in the first BCD round.
+  const model::Trajectory line = trajectory::straight_line(p);
+  const trajectory::TrajectoryTask task{&env, agent_seed(r, "twobf", 0), &line};
   const model::Trajectory path =
-      trajectory::learn_trajectories_ddpg(envs, {&seed, 1}, trajectory::learner_settings(p))
+      trajectory::learn_trajectories_ddpg({&task, 1}, trajectory::learner_settings(p))
           .front()
           .trajectory;
   const std::vector<model::SlotChannels> channels = trajectory_channels(p, r, path);

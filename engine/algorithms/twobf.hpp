@@ -3,7 +3,9 @@
 // for the fixed beams of MODEL.md 6, which the environment recomputes from
 // the channels at the positions actually flown (UavEnvSettings::
 // fixed_beams_at_positions); the solution is that trajectory with those
-// beams. One trajectory step, seeded with agent_seed(r, "twobf", 0).
+// beams. One trajectory step, seeded with agent_seed(r, "twobf", 0), with
+// the BFWOT straight line as its demonstration (as the first BCD round of
+// `proposed` has).
 #include "engine/algorithms/job_result.hpp"
 #include "engine/scenario/realization.hpp"
 

@@ -3,6 +3,7 @@
 
 #include "engine/trajectory/greedy_record.hpp"
 #include "engine/trajectory/trajectory_learner.hpp"
+#include "engine/trajectory/uav_env_projection.hpp"
 #include "rl/ddpg/ddpg_agents.hpp"
 #include "rl/evaluate.hpp"
 
@@ -34,15 +35,36 @@ rl::DdpgConfig ddpg_config(const LearnerSettings& s) {
   return c;
 }
 
+// Demonstration actions stay inside the open range of the tanh actor.
+constexpr float kDemoLimit = 0.97f;
+
+// The action that steers every UAV of env towards its demonstration
+// waypoint of the coming slot.
+void demonstration_action(const UavEnvironment& env, const model::Trajectory& demo,
+                          const model::ScenarioParams& p, rl::VectorRef<float> action) {
+  const int n = env.slot() + 1;
+  for (int u = 0; u < demo.uavs(); ++u)
+    waypoint_to_action(env.trajectory().uav[u].back(), demo.uav[u][n], p, kDemoLimit,
+                       action.data() + 3 * u);
+}
+
 }  // namespace
 
-std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<UavEnvironment* const> envs,
-                                                       std::span<const std::uint64_t> seeds,
+std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<const TrajectoryTask> tasks,
                                                        const LearnerSettings& s, int threads,
                                                        LearnerTiming* timing) {
-  const int agents = static_cast<int>(envs.size());
-  if (agents == 0 || seeds.size() != envs.size())
-    throw std::invalid_argument("trajectory step: one seed per environment, at least one");
+  const int agents = static_cast<int>(tasks.size());
+  if (agents == 0) throw std::invalid_argument("trajectory step: no task");
+  std::vector<UavEnvironment*> envs;
+  std::vector<std::uint64_t> seeds;
+  for (const TrajectoryTask& t : tasks) {
+    if (!t.env) throw std::invalid_argument("trajectory step: a task without environment");
+    if (t.demonstration && (t.demonstration->uavs() != t.env->params().uavs ||
+                            t.demonstration->slots() != t.env->episode_length()))
+      throw std::invalid_argument("trajectory step: demonstration does not fit the environment");
+    envs.push_back(t.env);
+    seeds.push_back(t.seed);
+  }
   if (s.episodes <= s.warmup_episodes || s.evaluations <= 0)
     throw std::invalid_argument("trajectory step: episodes must exceed the warm-up episodes");
   const int obs_size = envs[0]->observation_size(), act_size = envs[0]->action_size();
@@ -52,8 +74,7 @@ std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<UavEnvironment*
         e->episode_length() != length)
       throw std::invalid_argument("trajectory step: batched environments differ in shape");
 
-  rl::DdpgAgents learners(obs_size, act_size, ddpg_config(s),
-                          std::vector<std::uint64_t>(seeds.begin(), seeds.end()));
+  rl::DdpgAgents learners(obs_size, act_size, ddpg_config(s), seeds);
   learners.set_threads(threads);
   std::vector<GreedyRecord> records;
   records.reserve(agents);
@@ -75,7 +96,10 @@ std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<UavEnvironment*
       // do not matter.
 #pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
       for (int b = 0; b < agents; ++b) {
-        if (warmup)
+        const model::Trajectory* demo = tasks[b].demonstration;
+        if (warmup && demo)
+          demonstration_action(*envs[b], *demo, envs[b]->params(), action.col(b));
+        else if (warmup)
           learners.random_action(b, action.col(b));
         else
           learners.explore(b, obs.col(b), action.col(b));
@@ -90,7 +114,17 @@ std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<UavEnvironment*
         t.update_s += seconds_since(update_start);
       }
     }
-    if (warmup || ((episode + 1) % every != 0 && episode + 1 != s.episodes)) continue;
+    const bool warmup_done = episode + 1 == s.warmup_episodes;
+    if (warmup_done) {
+      const auto imitation_start = Clock::now();
+      // Serial: imitate() uses the agents' first workspace.
+      for (int b = 0; b < agents; ++b)
+        if (tasks[b].demonstration) learners.imitate(b, s.imitation_steps);
+      t.update_s += seconds_since(imitation_start);
+    }
+    // The first evaluation right after the warm-up sees the imitated policy.
+    if (!warmup_done && (warmup || ((episode + 1) % every != 0 && episode + 1 != s.episodes)))
+      continue;
     const auto eval_start = Clock::now();
 #pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
     for (int b = 0; b < agents; ++b) {

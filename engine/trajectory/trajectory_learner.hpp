@@ -12,12 +12,13 @@
 namespace isac::trajectory {
 
 struct LearnerSettings {
-  int episodes = 40;        // training episodes of N steps each
-  int hidden = 256;         // width of both hidden layers of every network
-  int replay_size = 1600;   // DDPG replay buffer (paper)
-  int batch_size = 32;      // DDPG minibatch (paper)
-  int warmup_episodes = 1;  // DDPG: uniformly random actions, no updates
-  int evaluations = 8;      // greedy episodes spread over training; the best is kept
+  int episodes = 40;          // training episodes of N steps each
+  int hidden = 256;           // width of both hidden layers of every network
+  int replay_size = 1600;     // DDPG replay buffer (paper)
+  int batch_size = 32;        // DDPG minibatch (paper)
+  int warmup_episodes = 1;    // DDPG: the demonstration or random actions, no updates
+  int imitation_steps = 200;  // DDPG: behaviour cloning of a demonstration after warm-up
+  int evaluations = 8;        // greedy episodes spread over training; the best is kept
 };
 
 // rl_episodes, rl_hidden, replay_size and batch_size of p.
@@ -34,13 +35,23 @@ struct LearnedTrajectory {
   double greedy_return = 0;      // its return (reward of the environment)
 };
 
-// B DDPG agents, agent b trained on *envs[b] with seeds[b], in lock-step
-// (one batched update of all agents per environment step, the agents spread
-// over `threads`). Agent b's result depends only on its environment and seed,
-// not on B or threads. All environments must have the same observation size
-// and episode length.
-std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<UavEnvironment* const> envs,
-                                                       std::span<const std::uint64_t> seeds,
+// One agent's task: its environment, its seed and optionally a trajectory
+// to start from. A demonstration is flown in the warm-up episodes (the
+// actions that track its waypoints, waypoint_to_action) instead of random
+// actions, and the actor then imitates those transitions
+// (DdpgAgents::imitate), so exploration starts around the demonstration: in
+// the BCD, the current trajectory.
+struct TrajectoryTask {
+  UavEnvironment* env = nullptr;
+  std::uint64_t seed = 0;
+  const model::Trajectory* demonstration = nullptr;
+};
+
+// B DDPG agents, agent b trained on tasks[b], in lock-step (one batched
+// update of all agents per environment step, the agents spread over
+// `threads`). Agent b's result depends only on its task, not on B or threads.
+// All environments must have the same observation size and episode length.
+std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<const TrajectoryTask> tasks,
                                                        const LearnerSettings& s, int threads = 1,
                                                        LearnerTiming* timing = nullptr);
 

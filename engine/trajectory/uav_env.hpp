@@ -75,6 +75,7 @@ class UavEnvironment final : public rl::Environment {
   const model::Trajectory& trajectory() const { return trajectory_; }
   const UavStepReport& last_step() const { return report_; }
   int slot() const { return slot_; }
+  const model::ScenarioParams& params() const { return p_; }
   // Steps of one episode (N).
   int episode_length() const { return p_.slots; }
 

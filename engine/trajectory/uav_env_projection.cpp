@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "engine/model/geometry.hpp"
 
@@ -48,6 +49,21 @@ struct FeasibleSet {
 bool endpoints_reachable(const model::ScenarioParams& p) {
   return model::distance(p.start, p.end) <=
          p.slots * p.speed_max_3d * p.slot_duration() * (1 - kMargin);
+}
+
+void waypoint_to_action(const Vec3& from, const Vec3& to, const model::ScenarioParams& p,
+                        float limit, float* action) {
+  const double dx = to.x - from.x, dy = to.y - from.y;
+  const double speed = std::hypot(dx, dy) / p.slot_duration();
+  const double axis = std::atan2(p.end.y - p.start.y, p.end.x - p.start.x);
+  // Heading relative to the axis, wrapped to (-pi, pi].
+  const double turn = std::remainder(std::atan2(dy, dx) - axis, 2 * std::numbers::pi);
+  const auto box = [limit](double unit_value) {
+    return static_cast<float>(std::clamp(2 * unit_value - 1, -double(limit), double(limit)));
+  };
+  action[0] = box((speed - p.speed_min) / (p.speed_max - p.speed_min));
+  action[1] = box(0.5 * (turn / p.heading_max + 1));
+  action[2] = box((to.z - p.altitude_min) / (p.altitude_max - p.altitude_min));
 }
 
 Vec3 action_to_waypoint(const Vec3& from, const float* action, const model::ScenarioParams& p) {

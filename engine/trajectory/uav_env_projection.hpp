@@ -22,6 +22,14 @@ namespace isac::trajectory {
 model::Vec3 action_to_waypoint(const model::Vec3& from, const float* action,
                                const model::ScenarioParams& p);
 
+// The inverse of action_to_waypoint: the action in [-limit, limit]^3 whose
+// desired waypoint from `from` is `to` when the step is in the action's
+// range, otherwise each component clipped (speed, heading relative to
+// o_0 -> o_f, altitude). limit < 1 keeps the action inside the open range of
+// a tanh policy, so a policy can learn it (demonstrations of a trajectory).
+void waypoint_to_action(const model::Vec3& from, const model::Vec3& to,
+                        const model::ScenarioParams& p, float limit, float* action);
+
 // The projected waypoint after `from`, with `slots_left` slots remaining after
 // this one (0: this step must end on o_f, which it returns exactly).
 model::Vec3 project_waypoint(const model::Vec3& from, const model::Vec3& desired, int slots_left,

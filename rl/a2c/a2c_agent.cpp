@@ -16,7 +16,8 @@ MlpLayout make_layout(int inputs, std::vector<int> hidden, int outputs, Activati
 }
 
 // Scales a gradient (split over two vectors) to at most max_norm.
-void clip_global_norm(double max_norm, VectorX<float>& a, VectorX<float>* b) {
+void clip_global_norm(double max_norm, Eigen::Map<VectorX<float>>& a,
+                      Eigen::Map<VectorX<float>>* b) {
   double sq = kernels::squared_norm(static_cast<std::size_t>(a.size()), a.data());
   if (b) sq += kernels::squared_norm(static_cast<std::size_t>(b->size()), b->data());
   const double norm = std::sqrt(sq);
@@ -44,27 +45,32 @@ A2cAgent::A2cAgent(int observation_size, int action_size, const A2cConfig& confi
       policy_net_(make_layout(observation_size, config.policy_hidden, action_size,
                               config.hidden_activation)),
       value_net_(make_layout(observation_size, config.value_hidden, 1, config.hidden_activation)),
+      policy_store_(policy_net_.parameter_count(), 4),
+      value_store_(value_net_.parameter_count(), 4),
+      log_std_store_(static_cast<std::size_t>(action_size), 4),
+      policy_(policy_store_.agent(0)),
+      policy_grad_(policy_store_.agent(1)),
+      policy_m_(policy_store_.agent(2)),
+      policy_v_(policy_store_.agent(3)),
+      value_(value_store_.agent(0)),
+      value_grad_(value_store_.agent(1)),
+      value_m_(value_store_.agent(2)),
+      value_v_(value_store_.agent(3)),
+      log_std_(log_std_store_.agent(0)),
+      log_std_grad_(log_std_store_.agent(1)),
+      log_std_m_(log_std_store_.agent(2)),
+      log_std_v_(log_std_store_.agent(3)),
       act_policy_ws_(policy_net_.layout(), config.environments),
       act_value_ws_(value_net_.layout(), config.environments),
       train_policy_ws_(policy_net_.layout(), config.environments * config.rollout_steps),
       train_value_ws_(value_net_.layout(), config.environments * config.rollout_steps),
       rng_(seed, 2) {
   Rng init(seed, 0);
-  policy_.setZero(policy_net_.parameter_count());
-  value_.setZero(value_net_.parameter_count());
+  // The banks start zero-filled: gradients and Adam moments need nothing more.
   // A small final policy layer starts every state near the same mean action.
   initialize_parameters<float>(policy_net_.layout(), init, policy_, 0.01);
   initialize_parameters<float>(value_net_.layout(), init, value_, 1.0);
-  log_std_ = VectorX<float>::Constant(action_size, static_cast<float>(config_.log_std_init));
-  policy_grad_.setZero(policy_.size());
-  value_grad_.setZero(value_.size());
-  log_std_grad_.setZero(action_size);
-  policy_m_.setZero(policy_.size());
-  policy_v_.setZero(policy_.size());
-  value_m_.setZero(value_.size());
-  value_v_.setZero(value_.size());
-  log_std_m_.setZero(action_size);
-  log_std_v_.setZero(action_size);
+  log_std_.setConstant(static_cast<float>(config_.log_std_init));
   const int n = config_.environments * config_.rollout_steps;
   returns_.setZero(1, n);
   advantages_.setZero(1, n);

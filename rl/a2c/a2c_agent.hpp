@@ -31,6 +31,9 @@ struct A2cLosses {
 class A2cAgent {
  public:
   A2cAgent(int observation_size, int action_size, const A2cConfig& config, std::uint64_t seed);
+  // The vectors below view the agent's own aligned storage.
+  A2cAgent(const A2cAgent&) = delete;
+  A2cAgent& operator=(const A2cAgent&) = delete;
 
   // Mean actions for a batch of observations (one column each).
   Eigen::Map<const MatrixX<float>> mean_action(const ConstMatrixRef<float>& obs);
@@ -40,16 +43,22 @@ class A2cAgent {
   Eigen::Map<const MatrixX<float>> value(const ConstMatrixRef<float>& obs);
   A2cLosses update(const Rollout& r);
 
-  const VectorX<float>& log_std() const { return log_std_; }
+  Eigen::Map<const VectorX<float>> log_std() const { return log_std_store_.agent(0); }
   long updates() const { return updates_; }
 
  private:
   A2cConfig config_;
   int act_size_;
   Mlp<float> policy_net_, value_net_;
-  VectorX<float> policy_, value_, log_std_;
-  VectorX<float> policy_grad_, value_grad_, log_std_grad_;
-  VectorX<float> policy_m_, policy_v_, value_m_, value_v_, log_std_m_, log_std_v_;
+  // Every vector the kernels read or write lives on a 64-byte boundary
+  // (aligned_matrix.hpp): with heap vectors the rounding of Adam and of the
+  // gradient norm depended on where malloc put them, so a job's A2C result
+  // changed from run to run. Columns: parameters, gradient, Adam m, Adam v.
+  ParameterBank<float> policy_store_, value_store_, log_std_store_;
+  using Vec = Eigen::Map<VectorX<float>>;
+  Vec policy_, policy_grad_, policy_m_, policy_v_;
+  Vec value_, value_grad_, value_m_, value_v_;
+  Vec log_std_, log_std_grad_, log_std_m_, log_std_v_;
   MlpWorkspace<float> act_policy_ws_, act_value_ws_;      // batch E
   MlpWorkspace<float> train_policy_ws_, train_value_ws_;  // batch T E
   MatrixX<float> returns_, advantages_, d_mean_, d_value_, bootstrap_;

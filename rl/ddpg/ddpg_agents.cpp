@@ -37,6 +37,7 @@ struct DdpgAgents::Workspace {
         critic_input(MatrixX<float>::Zero(obs + act, batch)),
         target(MatrixX<float>::Zero(1, batch)),
         dq(MatrixX<float>::Zero(1, batch)),
+        daction(MatrixX<float>::Zero(act, batch)),
         grads_actor(actor.parameter_count(), 1),
         grads_critic(critic.parameter_count(), 1) {}
 
@@ -44,6 +45,7 @@ struct DdpgAgents::Workspace {
   MlpWorkspace<float> actor, critic;
   MatrixX<float> critic_input;  // [obs; action] stacked
   MatrixX<float> target, dq;
+  MatrixX<float> daction;                          // imitation: dL/dmu
   ParameterBank<float> grads_actor, grads_critic;  // one column each
 };
 
@@ -144,6 +146,25 @@ void DdpgAgents::remember(int agent, const ConstVectorRef<float>& obs,
                           const ConstVectorRef<float>& action, double reward,
                           const ConstVectorRef<float>& next_obs, bool terminal) {
   replay_[agent].add(obs, action, reward, next_obs, terminal);
+}
+
+void DdpgAgents::imitate(int b, int steps) {
+  if (replay_[b].size() == 0 || steps <= 0) return;
+  Workspace& ws = *workspaces_[0];
+  const float scale = 2.0f / config_.batch_size;
+  const std::size_t n = actor_.parameters();
+  for (long k = 1; k <= steps; ++k) {
+    replay_[b].sample(sample_rng_[b], ws.sample);
+    const auto a = actor_net_.forward(actor_.agent(b), ws.sample.obs, ws.actor);
+    ws.daction = scale * (a - ws.sample.action);
+    actor_net_.backward(actor_.agent(b), ws.daction, ws.actor, ws.grads_actor.agent(0), false);
+    // tau = 1: the target follows the actor exactly.
+    kernels::adam_soft_step({config_.actor_lr, 0.9, 0.999, 1e-8, k}, 1.0, n, actor_.agent(b).data(),
+                            ws.grads_actor.agent(0).data(), actor_m_.agent(b).data(),
+                            actor_v_.agent(b).data(), actor_target_.agent(b).data());
+  }
+  actor_m_.agent(b).setZero();
+  actor_v_.agent(b).setZero();
 }
 
 void DdpgAgents::update() {

@@ -65,6 +65,14 @@ class DdpgAgents {
                 double reward, const ConstVectorRef<float>& next_obs, bool terminal);
   const ReplayBuffer& replay(int agent) const { return replay_[agent]; }
 
+  // Behaviour cloning of agent b's actor: `steps` Adam steps (actor_lr) on
+  // the mean squared error between mu(obs) and the stored actions of
+  // minibatches drawn from its replay buffer, which should then hold
+  // demonstration transitions only. Afterwards the target actor equals the
+  // actor and the actor's Adam moments restart, so the updates that follow
+  // are ordinary DDPG from a policy that flies the demonstration.
+  void imitate(int agent, int steps);
+
   // One gradient step (target, critic step, actor step, soft updates) of
   // every agent whose replay buffer is not empty.
   void update();

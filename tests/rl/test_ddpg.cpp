@@ -91,6 +91,35 @@ TEST_CASE("an agent seeded on its own trains the same at any position of any bat
             .maxCoeff() == 0.0f);
 }
 
+TEST_CASE("imitation fits the actor to the stored actions") {
+  DdpgConfig c = small_config();
+  c.actor_lr = 3e-3;
+  DdpgAgents agents(4, 2, c, std::vector<std::uint64_t>{5});
+  feed(agents, 0, 30);
+  // Squared error of both action components over the stored states, and the
+  // largest error of the second, constant one (easy to fit).
+  const auto error = [&](double& constant_part) {
+    double e = 0;
+    constant_part = 0;
+    Eigen::VectorXf o(4), a(2), mu(2);
+    for (int i = 0; i < 30; ++i) {
+      o << 0.0f, float(i) / 30, std::sin(float(i)), 1.0f;
+      a << std::cos(float(i)), 0.5f;
+      agents.act(0, o, mu);
+      e += (mu - a).squaredNorm();
+      constant_part = std::max(constant_part, double(std::abs(mu[1] - a[1])));
+    }
+    return e;
+  };
+  double constant_before = 0, constant_after = 0;
+  const double before = error(constant_before);
+  agents.imitate(0, 600);
+  CHECK(error(constant_after) < 0.5 * before);
+  CHECK(constant_before > 0.3);
+  CHECK(constant_after < 0.05);
+  CHECK(agents.updates(0) == 0);  // not a DDPG update
+}
+
 TEST_CASE("DDPG configuration errors name the key") {
   DdpgConfig c;
   c.tau = 0;

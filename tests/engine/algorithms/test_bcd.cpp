@@ -1,7 +1,9 @@
 // The BCD loop (engine/algorithms/bcd.*) driven by beam and trajectory steps
 // of known effect: a worse candidate is rejected and leaves the previous
 // solution untouched, better ones are accepted, the history never decreases
-// and stops at bcd_max_iterations + 1 entries.
+// and stops at bcd_max_iterations + 1 entries. Then `twobf`, `proposed` and
+// `a2c` end to end on small instances: finite, monotone from the BFWOT start,
+// (8e)-(8h) on their trajectories, bit-identical repeats.
 #include <catch2/catch.hpp>
 #include <cstring>
 
@@ -34,6 +36,21 @@ beamforming::BeamformingResult fixed_beams_at(const model::ScenarioParams& p,
   beamforming::BeamformingResult out;
   out.beams = algorithms::fixed_slot_beams(q, r, ch);
   return out;
+}
+
+// Small enough for the fast suite: every learner and beamforming setting cut.
+model::ScenarioParams small_learned_params() {
+  model::ScenarioParams p;
+  p.slots = 10;
+  p.horizon = 10;
+  p.end = {100, 250, 150};
+  p.crb_threshold = 5e-6;
+  p.algorithm.bcd_max_iterations = 2;
+  p.algorithm.bf_max_iterations = 3;
+  p.algorithm.bf_comm_step = model::CommStep::closed_form;
+  p.algorithm.rl_episodes = 3;
+  p.algorithm.rl_hidden = 16;
+  return p;
 }
 
 // A beam step whose every call has 10% more power than the last (from half
@@ -141,5 +158,33 @@ TEST_CASE("twobf: a learned trajectory with the fixed beams, feasible and finite
     CHECK(same_bits(out.trajectory, again.trajectory));
     // It learned its own trajectory: not the straight line of `fixed`.
     CHECK_FALSE(same_bits(out.trajectory, algorithms::run_algorithm("fixed", p, r).trajectory));
+  }
+}
+
+TEST_CASE("proposed and a2c: finite, monotone from the BFWOT start, feasible, repeatable") {
+  const model::ScenarioParams p = small_learned_params();
+  for (const char* name : {"proposed", "a2c"}) {
+    for (int k = 0; k < 2; ++k) {
+      INFO(name << ", realization " << k);
+      const scenario::Realization r = scenario::make_realization(p, 8, k);
+      const algorithms::JobResult out = algorithms::run_algorithm(name, p, r);
+      REQUIRE(std::isfinite(out.sum_rate));
+      REQUIRE(!out.history.empty());
+      CHECK(static_cast<int>(out.history.size()) <= algorithms::history_capacity(name, p));
+      for (std::size_t i = 1; i < out.history.size(); ++i)
+        CHECK(out.history[i] >= out.history[i - 1]);
+      CHECK(out.history.back() == out.sum_rate);
+      // history[0] is the BFWOT solution's objective.
+      CHECK(out.history.front() == algorithms::run_algorithm("bfwot", p, r).sum_rate);
+      for (double x : out.slot_rates) CHECK(std::isfinite(x));
+      for (double x : out.trajectory) CHECK(std::isfinite(x));
+      CHECK(out.violations.speed <= algorithms::kLengthTolerance);
+      CHECK(out.violations.altitude <= algorithms::kLengthTolerance);
+      CHECK(out.violations.endpoints <= algorithms::kLengthTolerance);
+      CHECK(out.violations.separation <= algorithms::kLengthTolerance);
+      const algorithms::JobResult again = algorithms::run_algorithm(name, p, r);
+      CHECK(same_bits(out.history, again.history));
+      CHECK(same_bits(out.trajectory, again.trajectory));
+    }
   }
 }

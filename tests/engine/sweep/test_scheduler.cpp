@@ -55,6 +55,18 @@ void require_identical(const algorithms::JobResult& a, const algorithms::JobResu
   CHECK(same_bits(a.history, b.history));
 }
 
+// Runs every job of the plan on 1 thread into `one` and on 2 into `two`
+// (opt.threads is set here; opt is left on 2).
+void run_on_one_and_two_threads(const sweep::SweepPlan& plan, sweep::SchedulerOptions& opt,
+                                MemorySink& one, MemorySink& two) {
+  opt.threads = 1;
+  sweep::run_sweep(plan, {}, one, opt, nullptr);
+  opt.threads = 2;
+  sweep::run_sweep(plan, {}, two, opt, nullptr);
+  REQUIRE(one.rows.size() == plan.job_count());
+  REQUIRE(two.rows.size() == plan.job_count());
+}
+
 }  // namespace
 
 TEST_CASE("job order is (point, realization, algorithm), algorithm fastest") {
@@ -77,12 +89,7 @@ TEST_CASE("results are bit-identical for 1 and 2 threads and for any subset") {
   MemorySink one, two, part;
   sweep::SchedulerOptions opt;
   opt.batch_size = 4;
-  opt.threads = 1;
-  sweep::run_sweep(plan, {}, one, opt, nullptr);
-  opt.threads = 2;
-  sweep::run_sweep(plan, {}, two, opt, nullptr);
-  REQUIRE(one.rows.size() == plan.job_count());
-  REQUIRE(two.rows.size() == plan.job_count());
+  run_on_one_and_two_threads(plan, opt, one, two);
   CHECK(one.batches > 1);
 
   std::vector<bool> done(plan.job_count(), false);
@@ -98,6 +105,31 @@ TEST_CASE("results are bit-identical for 1 and 2 threads and for any subset") {
   // trajectory under each threshold, so only the beams (and rates) differ.
   CHECK(one.rows.at(0).trajectory == one.rows.at(6).trajectory);
   CHECK(one.rows.at(0).sum_rate != one.rows.at(6).sum_rate);
+}
+
+TEST_CASE("learned algorithms give bit-identical results on 1 and 2 threads") {
+  // Their agents are seeded from (seed, realization, algorithm, round), so
+  // neither the thread nor the order in which jobs run can change a bit.
+  sweep::SweepPlan plan = small_plan();
+  plan.realizations = 2;
+  plan.algorithms = {"twobf", "proposed", "a2c"};
+  plan.points.resize(2);
+  for (sweep::ParameterPoint& pt : plan.points) {
+    pt.params.end = {100, 250, 150};
+    pt.params.algorithm.rl_episodes = 3;
+    pt.params.algorithm.rl_hidden = 16;
+    pt.params.algorithm.bcd_max_iterations = 2;
+    pt.params.algorithm.bf_max_iterations = 3;
+    pt.params.algorithm.bf_comm_step = model::CommStep::closed_form;
+  }
+  MemorySink one, two;
+  sweep::SchedulerOptions opt;
+  opt.batch_size = 3;
+  run_on_one_and_two_threads(plan, opt, one, two);
+  for (const auto& [i, r] : one.rows) {
+    INFO("job " << i << ": " << plan.algorithms[plan.job(i).algorithm]);
+    require_identical(r, two.rows.at(i));
+  }
 }
 
 TEST_CASE("a stop request ends the sweep early and keeps what was written") {

@@ -9,6 +9,7 @@
 #include "engine/model/trajectory.hpp"
 #include "engine/trajectory/greedy_record.hpp"
 #include "engine/trajectory/trajectory_learner.hpp"
+#include "engine/trajectory/uav_env_projection.hpp"
 #include "rl/evaluate.hpp"
 #include "tests/engine/trajectory/uav_instance.hpp"
 
@@ -53,14 +54,14 @@ TEST_CASE("a DDPG agent batched with other jobs' agents learns the trajectory it
   const Instance a = make_instance(10, 1, 100), b = make_instance(10, 2, 100);
   UavEnvironment env_a(a.p, a.nodes, a.fading, a.beams), env_b(b.p, b.nodes, b.fading, b.beams);
   const auto s = small_settings();
-  UavEnvironment* alone[] = {&env_a};
-  const std::uint64_t seed_alone[] = {77};
+  const model::Trajectory line = trajectory::straight_line(a.p);
+  const trajectory::TrajectoryTask alone[] = {{&env_a, 77, &line}};
   trajectory::LearnerTiming timing;
-  const auto solo = trajectory::learn_trajectories_ddpg(alone, seed_alone, s, 1, &timing);
-  // Agent of job a second in a batch of two, on two threads.
-  UavEnvironment* batch[] = {&env_b, &env_a};
-  const std::uint64_t seeds[] = {5, 77};
-  const auto both = trajectory::learn_trajectories_ddpg(batch, seeds, s, 2);
+  const auto solo = trajectory::learn_trajectories_ddpg(alone, s, 1, &timing);
+  // Agent of job a second in a batch of two, on two threads, next to an
+  // agent without demonstration.
+  const trajectory::TrajectoryTask batch[] = {{&env_b, 5, nullptr}, {&env_a, 77, &line}};
+  const auto both = trajectory::learn_trajectories_ddpg(batch, s, 2);
   REQUIRE(both.size() == 2);
   CHECK(same_bits(solo[0].trajectory, both[1].trajectory));
   CHECK(std::memcmp(&solo[0].greedy_return, &both[1].greedy_return, sizeof(double)) == 0);
@@ -69,9 +70,9 @@ TEST_CASE("a DDPG agent batched with other jobs' agents learns the trajectory it
   check_feasible(solo[0].trajectory, a.p);
   check_feasible(both[0].trajectory, b.p);
   // Another seed is another agent.
-  const std::uint64_t other[] = {78};
-  CHECK_FALSE(same_bits(trajectory::learn_trajectories_ddpg(alone, other, s)[0].trajectory,
-                        solo[0].trajectory));
+  const trajectory::TrajectoryTask other[] = {{&env_a, 78, &line}};
+  CHECK_FALSE(
+      same_bits(trajectory::learn_trajectories_ddpg(other, s)[0].trajectory, solo[0].trajectory));
 }
 
 TEST_CASE("the greedy record keeps the most feasible, then highest-return episode") {
@@ -150,15 +151,33 @@ TEST_CASE("with fixed beams at the positions flown, the reward uses the fixed be
   }
 }
 
+TEST_CASE("waypoint_to_action inverts the action map inside the box, clips outside") {
+  const model::ScenarioParams p;
+  rl::Rng rng(3);
+  const model::Vec3 from{120, 240, 170};
+  for (int i = 0; i < 200; ++i) {
+    float a[3], back[3];
+    for (float& x : a) x = float(rng.uniform(-0.95, 0.95));
+    const model::Vec3 to = trajectory::action_to_waypoint(from, a, p);
+    trajectory::waypoint_to_action(from, to, p, 0.97f, back);
+    for (int k = 0; k < 3; ++k) CHECK(back[k] == Approx(a[k]).margin(1e-5));
+  }
+  float a[3];
+  trajectory::waypoint_to_action(from, {from.x - 50, from.y, 300}, p, 0.97f, a);
+  CHECK(a[0] == 0.97f);            // 50 m/s: beyond the fastest speed
+  CHECK(std::abs(a[1]) == 0.97f);  // backwards: beyond the widest heading
+  CHECK(a[2] == 0.97f);            // above the ceiling
+}
+
 TEST_CASE("trajectory step settings are refused when they cannot train") {
   const Instance a = make_instance(10, 1, 100);
   UavEnvironment env(a.p, a.nodes, a.fading, a.beams);
-  UavEnvironment* envs[] = {&env};
-  const std::uint64_t seed[] = {1};
+  const trajectory::TrajectoryTask task[] = {{&env, 1, nullptr}};
   auto s = small_settings();
   s.episodes = 1;  // only the warm-up episode
-  CHECK_THROWS_AS(trajectory::learn_trajectories_ddpg(envs, seed, s), std::invalid_argument);
-  const std::uint64_t two_seeds[] = {1, 2};
-  CHECK_THROWS_AS(trajectory::learn_trajectories_ddpg(envs, two_seeds, small_settings()),
+  CHECK_THROWS_AS(trajectory::learn_trajectories_ddpg(task, s), std::invalid_argument);
+  const model::Trajectory wrong = trajectory::straight_line(make_instance(12, 1, 100).p);
+  const trajectory::TrajectoryTask misfit[] = {{&env, 1, &wrong}};
+  CHECK_THROWS_AS(trajectory::learn_trajectories_ddpg(misfit, small_settings()),
                   std::invalid_argument);
 }

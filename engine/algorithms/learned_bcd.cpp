@@ -1,0 +1,45 @@
+#include "engine/algorithms/learned_bcd.hpp"
+
+#include "engine/algorithms/agent_seed.hpp"
+
+namespace isac::algorithms {
+
+JobResult run_learned_bcd(const model::ScenarioParams& p, const scenario::Realization& r,
+                          TrajectoryLearner learner, LearnedBcdTiming* timing) {
+  const char* name = learner == TrajectoryLearner::ddpg ? "proposed" : "a2c";
+  const trajectory::LearnerSettings settings = trajectory::learner_settings(p);
+  trajectory::LearnerTiming learner_time;
+  const BeamStep beam_step = [&](const model::Trajectory& path,
+                                 const std::vector<model::SlotChannels>& channels) {
+    return beamforming::optimize_beams(p, r.nodes, path, channels);
+  };
+  const TrajectoryStep trajectory_step =
+      [&](const model::Trajectory& current, const std::vector<model::SlotBeams>& beams, int round) {
+        // Every round trains a fresh agent on the current beams: the task changed.
+        trajectory::UavEnvironment env(p, r.nodes, r.slots, beams);
+        const std::uint64_t seed = agent_seed(r, name, round);
+        if (learner == TrajectoryLearner::a2c)
+          return trajectory::learn_trajectory_a2c(env, seed, settings).trajectory;
+        // Exploration starts around the current trajectory (its demonstration).
+        const trajectory::TrajectoryTask task{&env, seed, &current};
+        return trajectory::learn_trajectories_ddpg({&task, 1}, settings, 1, &learner_time)
+            .front()
+            .trajectory;
+      };
+  JobResult out = run_bcd(p, r, beam_step, trajectory_step, timing ? &timing->bcd : nullptr);
+  if (timing) {
+    timing->learner.update_s += learner_time.update_s;
+    timing->learner.env_s += learner_time.env_s;
+  }
+  return out;
+}
+
+JobResult run_proposed(const model::ScenarioParams& p, const scenario::Realization& r) {
+  return run_learned_bcd(p, r, TrajectoryLearner::ddpg);
+}
+
+JobResult run_a2c(const model::ScenarioParams& p, const scenario::Realization& r) {
+  return run_learned_bcd(p, r, TrajectoryLearner::a2c);
+}
+
+}  // namespace isac::algorithms
