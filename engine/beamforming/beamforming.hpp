@@ -28,6 +28,8 @@ struct BeamformingResult {
   double rank_ratio = 0;     // largest lambda2/lambda1 of the extracted covariances
   int infeasible_pairs = 0;  // (slot, UAV) pairs whose CRBs cannot all be met within P_max
   int conic_solves = 0;
+  long conic_iterations = 0;  // summed over every conic solve
+  int fp_iterations = 0;      // FP iterations run (history.size() - 1)
   BeamformingTiming timing;
 };
 

@@ -7,6 +7,10 @@
 
 namespace isac::beamforming {
 
+namespace {
+constexpr double kSignalFloor = 0.1;  // relative to the slot's strongest S0
+}
+
 CommProgram comm_program(const SlotProblem& sp, const CommWeights& cw) {
   CommProgram out;
   out.users = active_users(sp);
@@ -35,15 +39,18 @@ CommProgram comm_program(const SlotProblem& sp, const CommWeights& cw) {
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(static_cast<std::size_t>(count) * (3 * block + 2));
   Eigen::VectorXd gain(block);
+  const double signal_floor = std::max(kSignalFloor * cw.signal.maxCoeff(), 1e-300);
   for (int j = 0; j < count; ++j) {
     const int v = out.users[j];
     const int u = sp.user_uav[v];
     const int col = j * block;
     const int tau = count * block + j;
-    // The scale of t_v: its current optimum t0 = sqrt((1 + chi) S0); a user
-    // without signal yet is scaled by a tiny reference so the row stays finite.
+    // The scale of t_v: its current optimum t0 = sqrt((1 + chi) S0). A user
+    // the FP is switching off (S0 -> 0) would make the row 1/S0 large and
+    // slow the solver down by an order of magnitude, so S0 is floored at a
+    // fraction of the slot's strongest signal (any positive scale is exact).
     const auto h = sp.channel[u].col(v);
-    const double s0 = std::max(cw.signal[v], 1e-12 * h.squaredNorm());
+    const double s0 = std::max(cw.signal[v], signal_floor);
     const double t0 = std::sqrt((1 + cw.chi[v]) * s0);
     hvec_into(h * h.adjoint() / s0, gain);
     const Eigen::VectorXd cost = hvec(cw.cost[u]) + cw.price[u] * identity;

@@ -17,8 +17,10 @@ namespace isac::beamforming {
 
 conic::Settings default_conic_settings() {
   conic::Settings s;
-  s.eps_abs = 1e-7;
-  s.eps_rel = 1e-7;
+  s.eps_abs = 1e-6;
+  s.eps_rel = 1e-6;
+  s.warm_start = true;
+  s.max_iters = 20000;
   return s;
 }
 
@@ -26,8 +28,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Power (P_max units) below which an extracted beam is numerically zero.
-constexpr double kNegligiblePower = 1e-6;
+// Power (P_max units) below which an extracted beam's lambda2/lambda1 is
+// not recorded: the solver's eps 1e-6 leaves eigenvalues of order 1e-6 in
+// every covariance, so a beam the FP is switching off (trace 1e-5..1e-4)
+// shows a ratio of 1e-2..1 that says nothing about the relaxation.
+constexpr double kNegligiblePower = 1e-3;
 
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -148,6 +153,7 @@ class FpRun {
     const conic::Summary& s = comm_solvers_[n].solve(program.problem, options_.conic, symbolic_);
     result_.timing.conic_s += since(t0);
     ++result_.conic_solves;
+    result_.conic_iterations += s.iterations;
     if (s.status != conic::Status::solved && s.status != conic::Status::inaccurate) return;
     t0 = Clock::now();
     const std::vector<model::CMatrix> g =
@@ -156,8 +162,6 @@ class FpRun {
     for (int v : program.users) {
       const RankOne r = rank_one(g[v]);
       out.user.col(v) = r.vector;
-      // A user the step switches off keeps a solver-noise matrix whose
-      // eigenvalue ratio means nothing; only beams with power count.
       if (r.vector.squaredNorm() > kNegligiblePower) ratio = std::max(ratio, r.ratio);
     }
     fit_user_power(sp, out);
@@ -203,6 +207,7 @@ BeamformingResult run_fp(const model::ScenarioParams& p, const model::GroundNode
     const double before = result.history.back();
     const double after = FpRun::total(objectives);
     result.history.push_back(after);
+    ++result.fp_iterations;
     if (!(after - before > p.algorithm.bf_tolerance * std::max(std::abs(before), 1e-300))) break;
   }
   result.rank_ratio = run.rank_ratio();

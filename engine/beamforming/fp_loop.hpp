@@ -30,8 +30,10 @@ struct FpOptions {
   StepObserver observer;  // may be empty
 };
 
-// The settings the loop uses by default (eps 1e-7: comm steps accurate well
-// beyond the objective's convergence tolerance).
+// The settings the loop uses by default: eps 1e-6 (comm steps accurate well
+// beyond the FP tolerance; every step is checked on the true objective
+// anyway), warm starts across FP iterations (72 against 112 iterations per
+// solve cold on a default realization), at most 20000 iterations.
 conic::Settings default_conic_settings();
 
 BeamformingResult run_fp(const model::ScenarioParams& p, const model::GroundNodes& nodes,

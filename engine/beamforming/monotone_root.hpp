@@ -7,7 +7,7 @@
 namespace isac::beamforming {
 
 struct RootSettings {
-  double relative_tolerance = 1e-12;  // on the bracket [lo, hi] of mu
+  double relative_tolerance = 1e-10;  // on the bracket [lo, hi] of mu
   int max_evaluations = 200;
 };
 

@@ -32,7 +32,8 @@ void SymbolicCache::add(const conic::SparseMatrix& a,
 
 const conic::Summary& WarmSolver::solve(const conic::ConicProblem& problem,
                                         const conic::Settings& settings, SymbolicCache& cache) {
-  const bool reuse = ready_ && same_cone(solver_.problem().cone, problem.cone) &&
+  const bool reuse = settings.warm_start && ready_ &&
+                     same_cone(solver_.problem().cone, problem.cone) &&
                      same_pattern(solver_.problem().a, problem.a);
   if (!reuse) {
     conic::Settings cold = settings;
@@ -48,6 +49,12 @@ const conic::Summary& WarmSolver::solve(const conic::ConicProblem& problem,
   conic::Settings warm = settings;
   warm.warm_start = true;
   solver_.update_settings(warm);
+  const conic::Summary& s = solver_.solve();
+  if (s.status == conic::Status::solved || s.status == conic::Status::inaccurate) return s;
+  // A warm start that went astray: the same problem from a cold start.
+  conic::Settings cold = settings;
+  cold.warm_start = false;
+  solver_.setup(problem, cold, cache.find(problem.a));
   return solver_.solve();
 }
 

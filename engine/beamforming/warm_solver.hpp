@@ -28,8 +28,9 @@ bool same_pattern(const conic::SparseMatrix& a, const conic::SparseMatrix& b);
 
 class WarmSolver {
  public:
-  // Solves `problem`; warm when the previous problem had the same sparsity
-  // and the same cone. Returns the summary; solution() has the point.
+  // Solves `problem`; with settings.warm_start, warm when the previous
+  // problem had the same sparsity and the same cone; otherwise a cold setup
+  // that still shares the symbolic analysis. Returns the summary; solution() has the point.
   const conic::Summary& solve(const conic::ConicProblem& problem, const conic::Settings& settings,
                               SymbolicCache& cache);
   const conic::ConicSolution& solution() const { return solver_.solution(); }

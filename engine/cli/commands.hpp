@@ -12,5 +12,6 @@ void add_summary_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_sdp_command(CLI::App& app);
 void add_rl_command(CLI::App& app);
+void add_bf_command(CLI::App& app);
 
 }  // namespace isac::cli

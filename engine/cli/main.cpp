@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   isac::cli::add_eval_command(app);
   isac::cli::add_rl_command(app);
   isac::cli::add_sdp_command(app);
+  isac::cli::add_bf_command(app);
   isac::cli::add_run_command(app);
   isac::cli::add_summary_command(app);
   isac::cli::add_export_command(app);
