@@ -3,8 +3,8 @@
 // communication step, warm starts, and batched throughput on 1 and 2 threads.
 //
 //   build/bench_conic isac [COUNT]     ISAC-shaped instances, default and large shapes
-//   build/bench_conic sdplib [NAMES]   SDPLIB problems (data/sdplib, run from the repository root)
-//   build/bench_conic batch [COUNT]    same-sparsity batch on 1 and 2 threads
+//   build/bench_conic sdplib [--eps E] [--limit S] [NAMES]  SDPLIB (data/sdplib, from the
+//   repository root) build/bench_conic batch [COUNT]    same-sparsity batch on 1 and 2 threads
 //   build/bench_conic write [COUNT] [PREFIX]  write ISAC-shaped .dat-s files
 #include <omp.h>
 #include <sys/wait.h>
@@ -301,13 +301,21 @@ int main(int argc, char** argv) {
   } else if (mode == "batch") {
     bench_batch(argc > 2 ? std::atoi(argv[2]) : 400, eps);
   } else if (mode == "sdplib") {
-    std::vector<std::string> names(argv + 2, argv + argc);
+    // Optional leading --eps E (default 1e-7) and --limit SECONDS (default 55).
+    int first = 2;
+    double sdplib_eps = eps, limit_s = 55.0;
+    while (first + 1 < argc &&
+           (std::string(argv[first]) == "--eps" || std::string(argv[first]) == "--limit")) {
+      (std::string(argv[first]) == "--eps" ? sdplib_eps : limit_s) = std::atof(argv[first + 1]);
+      first += 2;
+    }
+    std::vector<std::string> names(argv + first, argv + argc);
     if (names.empty())
       names = {"arch0",  "control1", "control2", "control3", "gpp100",   "gpp124-1",
                "hinf1",  "hinf2",    "mcp100",   "mcp124-1", "mcp250-1", "qap5",
                "qap6",   "ss30",     "theta1",   "theta2",   "truss1",   "truss2",
                "truss3", "truss4",   "truss5",   "hinf12"};
-    bench_sdplib(names, eps, 55.0);
+    bench_sdplib(names, sdplib_eps, limit_s);
   } else {
     std::fprintf(stderr, "usage: bench_conic isac|batch|sdplib [...]\n");
     return 2;

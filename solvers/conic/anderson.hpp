@@ -16,6 +16,10 @@ class AndersonAccelerator {
   // least-squares system is singular.
   bool step(const Eigen::VectorXd& x, const Eigen::VectorXd& fx, Eigen::VectorXd& next);
   void reset();
+  // Forgets the previous point but keeps the recorded differences: a warm
+  // re-solve of a slightly changed problem starts with the secant information
+  // of the previous map, which still describes the new one well.
+  void restart_sequence() { has_previous_ = false; }
 
  private:
   int memory_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
@@ -47,8 +48,12 @@ int largest_psd_block(const ConeSpec& cone) {
 
 // The eigen solver is built in place: assigning a sized but never-computed
 // SelfAdjointEigenSolver reads its uninitialized `info` (UBSan reports it).
-ConeWorkspace::ConeWorkspace(const ConeSpec& cone) : eigen_(largest_psd_block(cone)) {
+ConeWorkspace::ConeWorkspace(const ConeSpec& cone)
+    : eigen_(largest_psd_block(cone)),
+      lapack_(largest_psd_block(cone) >= kLapackMinOrder ? largest_psd_block(cone) : 0) {
   const int largest = largest_psd_block(cone);
+  // Start each block on the positive side: SDP solutions are often low rank.
+  hints_.assign(cone.psd.size() + 1, 0);
   matrix_.resize(largest, largest);
   scratch_.resize(largest, largest);
   factor_.resize(largest, largest);
@@ -134,7 +139,9 @@ void project_fixed(Eigen::Ref<Eigen::VectorXd> z, ConeWorkspace& work) {
 
 }  // namespace
 
-void project_psd(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work) {
+namespace {
+
+void project_psd_block(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work, int block) {
   switch (n) {
     case 1:
       z[0] = std::max(z[0], 0.0);
@@ -169,11 +176,18 @@ void project_psd(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work) {
     default:
       break;
   }
+  if (n >= kLapackMinOrder && work.lapack().project(z, n, work.positives_hint(block))) return;
   auto m = work.matrix().topLeftCorner(n, n);
   svec_to_matrix(z, n, m);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eig = work.eigen_solver();
   eig.compute(m);
   rebuild(eig.eigenvalues(), eig.eigenvectors(), m, n, z, work);
+}
+
+}  // namespace
+
+void project_psd(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work) {
+  project_psd_block(z, n, work, std::numeric_limits<int>::max());
 }
 
 namespace {
@@ -256,9 +270,9 @@ void project_all(const ConeSpec& cone, Eigen::Ref<Eigen::VectorXd> z, ConeWorksp
     project_soc(z.segment(row, q));
     row += q;
   }
-  for (int n : cone.psd) {
-    const int rows = psd_rows(n);
-    project_psd(z.segment(row, rows), n, work);
+  for (std::size_t b = 0; b < cone.psd.size(); ++b) {
+    const int rows = psd_rows(cone.psd[b]);
+    project_psd_block(z.segment(row, rows), cone.psd[b], work, static_cast<int>(b));
     row += rows;
   }
   for (int n : cone.hpsd) {

@@ -7,11 +7,14 @@
 // of two such vectors equals the trace inner product. A Hermitian block of
 // order n occupies n^2 rows: column by column, the real diagonal entry, then
 // sqrt(2) Re and sqrt(2) Im of each entry below it (inner product Re tr(XY)).
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+
+#include "solvers/conic/psd_lapack.hpp"
 
 namespace isac::conic {
 
@@ -42,6 +45,11 @@ class ConeWorkspace {
   Eigen::MatrixXd& factor() { return factor_; }
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eigen_solver() { return eigen_; }
   Eigen::VectorXd& values() { return values_; }
+  LapackPsdProjector& lapack() { return lapack_; }
+  // Positive-eigenvalue count of PSD block `block` at its last projection
+  // (the side LAPACK computes); the slot past the last block serves
+  // project_psd calls made outside a cone.
+  int& positives_hint(int block) { return hints_[std::min<std::size_t>(block, hints_.size() - 1)]; }
 
  private:
   Eigen::MatrixXd matrix_;
@@ -49,6 +57,8 @@ class ConeWorkspace {
   Eigen::MatrixXd factor_;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen_;
   Eigen::VectorXd values_;
+  LapackPsdProjector lapack_;
+  std::vector<int> hints_;
 };
 
 // Euclidean projection of z onto the dual cone K* (in place). K* equals K
@@ -62,6 +72,8 @@ void project_cone(const ConeSpec& cone, Eigen::Ref<Eigen::VectorXd> z, ConeWorks
 // Single-cone projections, exposed for testing against brute force.
 void project_soc(Eigen::Ref<Eigen::VectorXd> z);
 void project_psd(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work);
+// Blocks of at least this order go to LAPACK's partial eigen solver.
+inline constexpr int kLapackMinOrder = 20;
 void project_hpsd(Eigen::Ref<Eigen::VectorXd> z, int n);
 
 // Distance-free membership test with tolerance, used by certificate checks.

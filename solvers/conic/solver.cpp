@@ -68,6 +68,11 @@ struct Solver::Workspace {
 
   void refactor() {
     kkt->factor(settings.rho_x, dy);
+    solve_p();
+  }
+
+  // p = Q^-1 h depends on the scaled b and c but needs no new factorization.
+  void solve_p() {
     p.resize(n + m);
     p.head(n) = c_hat;
     p.tail(m) = b_hat;
@@ -75,10 +80,44 @@ struct Solver::Workspace {
     hp = c_hat.dot(p.head(n)) + b_hat.dot(p.tail(m));
   }
 
-  void scale_vectors() {
-    if (settings.normalize) choose_vector_scales(problem.b, problem.c, scaling);
+  // With fresh_scales the b and c scale factors are chosen for the current
+  // data; without, the previous ones are kept (a warm re-solve stays in the
+  // scaled space its iterate and acceleration memory live in).
+  void scale_vectors(bool fresh_scales = true) {
+    if (settings.normalize && fresh_scales) choose_vector_scales(problem.b, problem.c, scaling);
     b_hat = problem.b.cwiseProduct(scaling.row) * scaling.b_scale;
     c_hat = problem.c.cwiseProduct(scaling.col) * scaling.c_scale;
+  }
+
+  // Data changed by update_* since the last solve: applied at the next solve,
+  // when it is known whether that solve is warm. A cold solve equilibrates the
+  // new data from scratch (its result does not depend on earlier solves); a
+  // warm one keeps the equilibration, the dual scale and the Anderson memory
+  // of the previous solve, so that its state remains meaningful.
+  bool matrix_stale = false;
+  bool vectors_stale = false;
+  bool can_continue = false;  // w and the memory belong to a finished solve
+
+  void apply_updates(bool warm) {
+    const bool fresh = !warm;
+    if (matrix_stale) {
+      if (fresh)
+        scaling = ruiz_scaling(problem.a, problem.cone,
+                               settings.normalize ? settings.normalize_passes : 0);
+      a_hat = scale_matrix(problem.a, scaling);
+      kkt->set_matrix_values(a_hat);
+    }
+    if (matrix_stale || vectors_stale) scale_vectors(fresh);
+    const bool rescale = fresh && scale != settings.scale;
+    if (rescale) {
+      scale = settings.scale;
+      set_weights();
+    }
+    if (matrix_stale || rescale)
+      refactor();
+    else if (vectors_stale)
+      solve_p();
+    matrix_stale = vectors_stale = false;
   }
 
   // One application of the splitting map: tw = T(w), leaving the projected
@@ -133,7 +172,10 @@ struct Solver::Workspace {
     ++summary.refactorizations;
   }
 
-  const Summary& run(const ConicSolution* start);
+  // start: the warm point, or null for a cold solve. continue_previous: the
+  // warm point is the previous solution of this solver, so its last iterate
+  // and acceleration memory carry over.
+  const Summary& run(const ConicSolution* start, bool continue_previous = false);
 };
 
 Solver::Solver() = default;
@@ -181,8 +223,7 @@ void Solver::update_b(const Eigen::VectorXd& b) {
                                 std::to_string(ws.m));
   if (!b.allFinite()) throw std::invalid_argument("update_b: b has a non-finite entry");
   ws.problem.b = b;
-  ws.scale_vectors();
-  ws.refactor();  // p depends on the scaled b
+  ws.vectors_stale = true;
 }
 
 void Solver::update_c(const Eigen::VectorXd& c) {
@@ -192,8 +233,7 @@ void Solver::update_c(const Eigen::VectorXd& c) {
                                 std::to_string(ws.n));
   if (!c.allFinite()) throw std::invalid_argument("update_c: c has a non-finite entry");
   ws.problem.c = c;
-  ws.scale_vectors();
-  ws.refactor();
+  ws.vectors_stale = true;
 }
 
 void Solver::update_matrix(const SparseMatrix& a) {
@@ -210,12 +250,7 @@ void Solver::update_matrix(const SparseMatrix& a) {
   candidate.a = a;
   candidate.validate();
   ws.problem.a = a;
-  ws.scaling =
-      ruiz_scaling(a, ws.problem.cone, ws.settings.normalize ? ws.settings.normalize_passes : 0);
-  ws.a_hat = scale_matrix(a, ws.scaling);
-  ws.scale_vectors();
-  ws.kkt->set_matrix_values(ws.a_hat);
-  ws.refactor();
+  ws.matrix_stale = true;
 }
 
 void Solver::update_settings(const Settings& settings) {
@@ -241,7 +276,7 @@ const Summary& Solver::solve() {
   Workspace& ws = ready();
   if (ws.settings.warm_start && ws.has_solution) {
     const ConicSolution start = ws.solution;
-    return ws.run(&start);
+    return ws.run(&start, ws.can_continue);
   }
   return ws.run(nullptr);
 }
@@ -256,7 +291,7 @@ const Summary& Solver::solve(const ConicSolution& start) {
   return ws.run(&start);
 }
 
-const Summary& Solver::Workspace::run(const ConicSolution* start) {
+const Summary& Solver::Workspace::run(const ConicSolution* start, bool continue_previous) {
   const auto clock_start = Clock::now();
   const double setup_ms = summary.setup_ms;
   summary = Summary{};
@@ -264,18 +299,19 @@ const Summary& Solver::Workspace::run(const ConicSolution* start) {
   const int dim = n + m;
   // A cold solve starts from the configured scale so that its result does
   // not depend on earlier solves; a warm one keeps the scale it adapted to.
-  if (!start && scale != settings.scale) {
-    scale = settings.scale;
-    set_weights();
-    refactor();
-  }
-  if (start) {
-    warm_point(*start);
+  apply_updates(start != nullptr);
+  if (continue_previous) {
+    // w is the last iterate of the previous solve, in the same scaled space.
+    accel->restart_sequence();
   } else {
-    w.setZero();
-    w[dim] = 1.0;
+    if (start) {
+      warm_point(*start);
+    } else {
+      w.setZero();
+      w[dim] = 1.0;
+    }
+    accel->reset();
   }
-  accel->reset();
 
   Eigen::VectorXd x, y, s;
   IterateQuality quality;
@@ -392,6 +428,7 @@ const Summary& Solver::Workspace::run(const ConicSolution* start) {
   }
   summary.status = status;
   has_solution = status == Status::solved || status == Status::inaccurate;
+  can_continue = has_solution && w.allFinite() && w[dim] > 0.0;
   summary.solve_ms = ms_since(clock_start);
   return summary;
 }
