@@ -301,9 +301,10 @@ int main(int argc, char** argv) {
   } else if (mode == "batch") {
     bench_batch(argc > 2 ? std::atoi(argv[2]) : 400, eps);
   } else if (mode == "sdplib") {
-    // Optional leading --eps E (default 1e-7) and --limit SECONDS (default 55).
+    // Optional leading --eps E (default 1e-6: the criterion is the objective
+    // within 1e-5) and --limit SECONDS (default 55).
     int first = 2;
-    double sdplib_eps = eps, limit_s = 55.0;
+    double sdplib_eps = 1e-6, limit_s = 55.0;
     while (first + 1 < argc &&
            (std::string(argv[first]) == "--eps" || std::string(argv[first]) == "--limit")) {
       (std::string(argv[first]) == "--eps" ? sdplib_eps : limit_s) = std::atof(argv[first + 1]);

@@ -1,12 +1,14 @@
 #pragma once
-// Projection of a large symmetric block onto the PSD cone with LAPACK's
-// dsyevr (MRRR), computing only the eigenpairs of one sign: the positive ones
+// Projection of a large symmetric block onto the PSD cone: Eigen's
+// tridiagonalization, then LAPACK's MRRR (dstemr) for only the eigenpairs of
+// one sign, mapped back by the Householder reflectors: the positive ones
 // when they were the minority at the last projection of this block, else the
 // negative ones (X+ = X - X-). For the large, low-rank blocks of SDPLIB this
 // skips most of the eigenvector work that a full decomposition does.
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 namespace isac::conic {
 
@@ -22,8 +24,9 @@ class LapackPsdProjector {
   bool project(Eigen::Ref<Eigen::VectorXd> z, int n, int& positives);
 
  private:
-  Eigen::MatrixXd matrix_, lower_, vectors_, factor_;
-  Eigen::VectorXd values_;
+  Eigen::MatrixXd matrix_, vectors_, factor_;
+  Eigen::Tridiagonalization<Eigen::MatrixXd> tridiagonal_;
+  Eigen::VectorXd diagonal_, off_diagonal_, values_;
   std::vector<double> work_;
   std::vector<int> iwork_, support_;
 };

@@ -320,6 +320,8 @@ const Summary& Solver::Workspace::run(const ConicSolution* start, bool continue_
   double last_residual = std::numeric_limits<double>::infinity();
   int last_scale_change = 0;
   int scale_interval = kScaleMinInterval;
+  const double b_norm = problem.b.size() ? problem.b.lpNorm<Eigen::Infinity>() : 0.0;
+  const double c_norm = problem.c.size() ? problem.c.lpNorm<Eigen::Infinity>() : 0.0;
   int iter = 0;
   for (; iter < settings.max_iters; ++iter) {
     apply_map(w);
@@ -365,8 +367,12 @@ const Summary& Solver::Workspace::run(const ConicSolution* start, bool continue_
         std::isfinite(quality.primal_residual)) {
       // Balance the distances to the primal and dual tolerances: a relatively
       // large primal residual asks for a larger scale (less weight on y).
-      const double ratio = (quality.primal_residual / quality.primal_tolerance) /
-                           (quality.dual_residual / quality.dual_tolerance);
+      // The residuals are measured against the data norms only: the
+      // termination tolerances also grow with the iterate norms, and with
+      // them runaway iterates hid a growing primal residual and drove the
+      // scale to its floor (control1, hinf1).
+      const double ratio =
+          (quality.primal_residual / (1.0 + b_norm)) / (quality.dual_residual / (1.0 + c_norm));
       const double factor = std::clamp(std::sqrt(ratio), 1.0 / kScaleMaxStep, kScaleMaxStep);
       if (std::isfinite(factor) && (factor > kScaleTrigger || factor < 1.0 / kScaleTrigger)) {
         w = tw;

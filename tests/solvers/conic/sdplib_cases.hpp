@@ -24,7 +24,10 @@ struct SdplibCase {
 inline void solve_sdplib(const SdplibCase& c) {
   const std::string path = std::string(ISAC_DATA_DIR) + "/sdplib/" + c.name + ".dat-s";
   Settings settings;
-  settings.eps_abs = settings.eps_rel = 1e-7;
+  // The criterion is the objective within 1e-5 of the optimum; residuals and
+  // gap at 1e-6 (relative) meet it with margin, and each further decade costs
+  // a first-order method thousands of iterations on the harder problems.
+  settings.eps_abs = settings.eps_rel = 1e-6;
   settings.time_limit_s = 55.0;
   Solver solver;
   solver.setup(to_conic(read_sdpa(path)), settings);
