@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake
-  libeigen3-dev libsuitesparse-dev libhdf5-dev
+  libeigen3-dev libsuitesparse-dev liblapack-dev libhdf5-dev
   libcli11-dev catch2 libtomlplusplus-dev nlohmann-json3-dev
   coinor-csdp
   python3-matplotlib python3-h5py python3-numpy
