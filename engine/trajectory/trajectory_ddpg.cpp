@@ -35,8 +35,9 @@ rl::DdpgConfig ddpg_config(const LearnerSettings& s) {
   return c;
 }
 
-// Demonstration actions stay inside the open range of the tanh actor.
-constexpr float kDemoLimit = 0.97f;
+// The demonstration is flown with the full action box, so that it
+// reproduces the trajectory (BFWOT flies at speed_min, an edge of the box).
+constexpr float kDemoLimit = 1.0f;
 
 // The action that steers every UAV of env towards its demonstration
 // waypoint of the coming slot.
@@ -86,8 +87,14 @@ std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<const Trajector
 
   for (int episode = 0; episode < s.episodes; ++episode) {
     const bool warmup = episode < s.warmup_episodes;
+    // The demonstration's own episode is a candidate too: the step never
+    // returns worse (in the environment's return) than what it started from.
+    const auto episode_env = [&](int b) -> rl::Environment& {
+      if (warmup && tasks[b].demonstration) return records[b];
+      return *envs[b];
+    };
     for (int b = 0; b < agents; ++b) {
-      envs[b]->reset(unused, obs.col(b));
+      episode_env(b).reset(unused, obs.col(b));
       learners.reset_noise(b);
     }
     for (int k = 0; k < length; ++k) {
@@ -103,7 +110,7 @@ std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<const Trajector
           learners.random_action(b, action.col(b));
         else
           learners.explore(b, obs.col(b), action.col(b));
-        const rl::StepResult r = envs[b]->step(action.col(b), next.col(b));
+        const rl::StepResult r = episode_env(b).step(action.col(b), next.col(b));
         learners.remember(b, obs.col(b), action.col(b), r.reward, next.col(b), r.terminal);
       }
       obs.swap(next);

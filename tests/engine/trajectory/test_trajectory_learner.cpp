@@ -69,10 +69,12 @@ TEST_CASE("a DDPG agent batched with other jobs' agents learns the trajectory it
   CHECK(timing.env_s > 0);
   check_feasible(solo[0].trajectory, a.p);
   check_feasible(both[0].trajectory, b.p);
-  // Another seed is another agent.
-  const trajectory::TrajectoryTask other[] = {{&env_a, 78, &line}};
-  CHECK_FALSE(
-      same_bits(trajectory::learn_trajectories_ddpg(other, s)[0].trajectory, solo[0].trajectory));
+  // Another seed is another agent (without a demonstration, which may win
+  // the step for any seed).
+  const trajectory::TrajectoryTask seed77[] = {{&env_a, 77, nullptr}};
+  const trajectory::TrajectoryTask seed78[] = {{&env_a, 78, nullptr}};
+  CHECK_FALSE(same_bits(trajectory::learn_trajectories_ddpg(seed77, s)[0].trajectory,
+                        trajectory::learn_trajectories_ddpg(seed78, s)[0].trajectory));
 }
 
 TEST_CASE("the greedy record keeps the most feasible, then highest-return episode") {
