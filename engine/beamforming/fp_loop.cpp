@@ -48,6 +48,10 @@ class FpRun {
     for (const model::SlotChannels& ch : channels)
       problems_.push_back(make_slot_problem(p, nodes, ch));
     allowance_ = energy_allowance(p, trajectory.uav);
+    settled_.assign(channels.size(), false);
+    // With every UAV able to spend full power in every slot, (8d) cannot bind
+    // and the slots are independent problems.
+    independent_ = (allowance_.array() >= static_cast<double>(channels.size())).all();
     comm_solvers_.resize(channels.size());
     slot_ratio_.assign(channels.size(), 0.0);
     for (const SlotProblem& sp : problems_)
@@ -89,6 +93,7 @@ class FpRun {
     const PricedStep run = [&](const Eigen::VectorXd& price) {
       std::vector<ScaledBeams> out = beams;
       for (std::size_t n = 0; n < problems_.size(); ++n) {
+        if (settled_[n]) continue;
         if (kind == StepKind::comm)
           comm_step(n, beams[n], price, out[n], ratio[n]);
         else
@@ -122,6 +127,17 @@ class FpRun {
     }
     beams = std::move(mixed);
     objectives = std::move(mixed_objectives);
+  }
+
+  // A slot whose FP iteration gained less than `tolerance` (relative) is
+  // converged; when the slots are independent it is not stepped again (its
+  // next step would start from the same state and gain as little).
+  void settle(const std::vector<double>& before, const std::vector<double>& after,
+              double tolerance) {
+    if (!independent_) return;
+    for (std::size_t n = 0; n < before.size(); ++n)
+      if (!(after[n] - before[n] > tolerance * std::max(std::abs(before[n]), 1e-300)))
+        settled_[n] = true;
   }
 
   double rank_ratio() const {
@@ -187,6 +203,8 @@ class FpRun {
   std::vector<WarmSolver> comm_solvers_;
   SymbolicCache symbolic_;
   std::vector<double> slot_ratio_;
+  std::vector<bool> settled_;
+  bool independent_ = false;
 };
 
 }  // namespace
@@ -202,8 +220,10 @@ BeamformingResult run_fp(const model::ScenarioParams& p, const model::GroundNode
   std::vector<double> objectives = run.slot_objectives(beams);
   result.history.push_back(FpRun::total(objectives));
   for (int it = 0; it < p.algorithm.bf_max_iterations; ++it) {
+    const std::vector<double> previous = objectives;
     run.step(it, StepKind::comm, beams, objectives);
     run.step(it, StepKind::sensing, beams, objectives);
+    run.settle(previous, objectives, p.algorithm.bf_tolerance);
     const double before = result.history.back();
     const double after = FpRun::total(objectives);
     result.history.push_back(after);

@@ -1,10 +1,11 @@
-// bfwot against fixed on the points of experiments/quick.toml (a few
-// realizations each here; test_bfwot_slow.cpp runs more).
+// bfwot against fixed on the points of experiments/quick.toml: one
+// realization per point here (a few seconds of bfwot each);
+// test_bfwot_slow.cpp runs six.
 #include <catch2/catch.hpp>
 
 #include "bfwot_vs_fixed.hpp"
 
 TEST_CASE("bfwot beats fixed in rate and CRB satisfaction on quick.toml's points",
           "[beamforming][bfwot]") {
-  isac::beamforming::test::compare_bfwot_with_fixed(2);
+  isac::beamforming::test::compare_bfwot_with_fixed(1);
 }

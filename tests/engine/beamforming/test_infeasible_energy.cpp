@@ -12,11 +12,12 @@ using namespace isac::beamforming;
 
 TEST_CASE("infeasible CRBs: detected, best effort, no NaN, never below fixed", "[beamforming]") {
   model::ScenarioParams p = test::small_params(4);
-  p.crb_threshold = 1e-8;  // far below what P_max can reach for most targets
+  p.crb_threshold = 1.5e-7;  // some pairs reachable within P_max, some not
   const test::Case c = test::make_case(p, 0);
   const BeamformingResult bf =
       optimize_beams(c.params, c.realization.nodes, c.trajectory, c.channels);
   CHECK(bf.infeasible_pairs > 0);
+  CHECK(bf.infeasible_pairs < p.uavs * p.slots);
   const test::Violations v = test::check_constraints(c, bf.beams);
   CHECK(v.finite);
   CHECK(v.power <= 1e-7);
@@ -49,6 +50,7 @@ TEST_CASE("a binding energy budget is met exactly and the FP still gains", "[bea
   for (model::CommStep comm : {model::CommStep::conic, model::CommStep::closed_form}) {
     model::ScenarioParams p = test::small_params(4);
     p.algorithm.bf_comm_step = comm;
+    p.algorithm.bf_max_iterations = 5;  // each step runs ~40 times in the price search
     const test::Case loose = test::make_case(p, 2);
     // Flight energy plus 40 % of full power in every slot.
     const Eigen::VectorXd full = energy_allowance(p, loose.trajectory.uav);
