@@ -1,7 +1,7 @@
 // A small change of the data re-solved from the previous solution must take
 // fewer iterations than a cold solve and reach the same optimum. (The issue's
-// target of a third of the cold iterations is not met: docs/performance.md
-// gives the measured ratios.)
+// target of a third of the cold iterations is met only for the smallest
+// changes: docs/performance.md gives the measured ratios.)
 #include <random>
 
 #include <catch2/catch.hpp>
