@@ -1,21 +1,56 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds, runs the quick sweep
-# (experiments/quick.toml) and writes its figure and tables to results/.
+# The main job: reproduces Fig. 1 (a)-(c) of the paper. Installs what is
+# missing, builds `isac`, runs the figure job files of one preset and draws
+# the figures.
+#
+#   scripts/reproduce.sh           quick preset (minutes on 2 cores) -> results/
+#   scripts/reproduce.sh paper     full-scale preset (hours)         -> results/paper/
+#
+# An interrupted run resumes where it stopped when started again; a job file
+# edited since its results were written is run afresh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+preset=${1:-quick}
+case "$preset" in
+  quick) out=results ;;
+  paper) out=results/paper ;;
+  *) echo "usage: scripts/reproduce.sh [quick|paper]" >&2; exit 2 ;;
+esac
 
 scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release --target isac
 
-mkdir -p results
-build/isac run experiments/quick.toml -o results/quick.h5 --force
-build/isac summary results/quick.h5 | tee results/quick_summary.txt
-build/isac export results/quick.h5 --csv > results/quick.csv
-/usr/bin/python3 scripts/plot_rate_vs_crb.py results/quick.h5 results/fig_rate_vs_crb >/dev/null
+mkdir -p "$out"
+python=/usr/bin/python3
+figures=(fig_trajectories fig_rate_vs_crb fig_convergence)
+
+run_figure() {  # job file -> results file, resuming a finished or interrupted one
+  local job=$1 h5=$2
+  if [[ -e $h5 ]]; then
+    build/isac run "$job" -o "$h5" --resume && return 0
+    echo "reproduce: $h5 does not match $job any more; running it afresh" >&2
+  fi
+  build/isac run "$job" -o "$h5" --force
+}
+
+for fig in "${figures[@]}"; do
+  echo "== $fig ($preset preset: experiments/$preset/$fig.toml)" >&2
+  run_figure "experiments/$preset/$fig.toml" "$out/$fig.h5"
+  build/isac summary "$out/$fig.h5" > "$out/${fig}_summary.txt"
+  build/isac export "$out/$fig.h5" --csv > "$out/$fig.csv"
+done
+
+"$python" scripts/plot_trajectories.py "$out/fig_trajectories.h5" "$out/fig_trajectories" \
+  > "$out/fig_trajectories_distances.txt"
+"$python" scripts/plot_rate_vs_crb.py "$out/fig_rate_vs_crb.h5" "$out/fig_rate_vs_crb" >/dev/null
+"$python" scripts/plot_convergence.py "$out/fig_convergence.h5" "$out/fig_convergence" >/dev/null
 
 echo
-echo "results/quick.h5             all results (docs/results-format.md)"
-echo "results/quick_summary.txt    mean and 95% CI per parameter point"
-echo "results/quick.csv            one row per job"
-echo "results/fig_rate_vs_crb.png  sum rate and CRB satisfaction vs CRB threshold (also .pdf)"
+echo "Figures of the paper's Fig. 1 ($preset preset):"
+echo "  $out/fig_trajectories.png   (a) UAV trajectories, DDPG vs A2C (also .pdf)"
+echo "  $out/fig_rate_vs_crb.png    (b) sum rate vs CRB threshold (also .pdf)"
+echo "  $out/fig_convergence.png    (c) BCD objective vs iteration for three P_max (also .pdf)"
+echo "Tables: $out/<figure>_summary.txt (mean and 95% CI per point), $out/<figure>.csv (one row"
+echo "per job), $out/fig_trajectories_distances.txt; raw results: $out/<figure>.h5"

@@ -56,6 +56,6 @@ if(ISAC_SYSTEM_PYTHON)
   # The figure scripts on a small sweep of every algorithm.
   add_test(NAME "scripts: every figure script draws a small sweep"
            COMMAND ${ISAC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_plots.py
-                   $<TARGET_FILE:isac> fixed)
+                   $<TARGET_FILE:isac> proposed a2c bfwot twobf fixed)
   set_tests_properties("scripts: every figure script draws a small sweep" PROPERTIES LABELS scripts)
 endif()

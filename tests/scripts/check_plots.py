@@ -21,6 +21,8 @@ end = [60.0, 250.0, 150.0]
 rl_episodes = 2
 rl_hidden = 16
 bcd_max_iterations = 2
+bf_comm_step = "closed_form"
+bf_max_iterations = 5
 crb_threshold = [1e-6, 5e-6]
 p_max_dbm = [25.0, 30.0]
 """
