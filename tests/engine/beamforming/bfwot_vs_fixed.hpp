@@ -1,6 +1,6 @@
 #pragma once
 // bfwot >= fixed in sum rate and CRB satisfaction, realization by
-// realization, at every point of experiments/quick.toml (read from the
+// realization, at every point of experiments/quick/fig_rate_vs_crb.toml (read from the
 // source tree, so the test follows that file). Header-only: the fast and the
 // slow test programs each compile it.
 #include <catch2/catch.hpp>
@@ -13,7 +13,7 @@ namespace isac::beamforming::test {
 
 inline void compare_bfwot_with_fixed(int realizations) {
   const sweep::SweepPlan plan = sweep::load_job_file(
-      std::string(ISAC_SOURCE_DIR) + "/experiments/quick.toml", algorithms::algorithm_names());
+      std::string(ISAC_SOURCE_DIR) + "/experiments/quick/fig_rate_vs_crb.toml", algorithms::algorithm_names());
   REQUIRE(!plan.points.empty());
   const int count = std::min(realizations, plan.realizations);
   for (std::size_t i = 0; i < plan.points.size(); ++i) {
