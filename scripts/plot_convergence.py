@@ -15,6 +15,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 import isac_results  # noqa: E402
 from isac_results import mean_ci  # noqa: E402
@@ -47,6 +48,7 @@ def main():
                          for k, v in zip(swept, values)) or isac_results.label(algorithm)
         ax.errorbar(range(length), [s[0] for s in stats], yerr=[s[1] for s in stats],
                     marker="o", capsize=3, label=f"{name} (n={len(runs)})")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_xlabel("BCD iteration (0 = BFWOT start)")
     ax.set_ylabel("objective: sum rate over the horizon (bit/Hz)")
     ax.grid(True, alpha=0.3)
