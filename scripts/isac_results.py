@@ -62,6 +62,13 @@ def order_key(algorithm):
     return ORDER.index(algorithm) if algorithm in ORDER else len(ORDER)
 
 
+def save_figure(fig, stem):
+    """Writes STEM.png and STEM.pdf, the two formats every figure comes in."""
+    fig.tight_layout()
+    for ext in ("png", "pdf"):
+        fig.savefig(f"{stem}.{ext}", dpi=150)
+
+
 def _text(values):
     return [v.decode() if isinstance(v, bytes) else str(v) for v in values]
 

@@ -54,9 +54,7 @@ def main():
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     ax.set_title(f"Convergence of {isac_results.label(algorithm)}")
-    fig.tight_layout()
-    for ext in ("png", "pdf"):
-        fig.savefig(f"{stem}.{ext}", dpi=150)
+    isac_results.save_figure(fig, stem)
     print(f"{stem}.png")
 
 

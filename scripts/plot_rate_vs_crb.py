@@ -65,9 +65,7 @@ def main():
     ax2.set_ylim(0, 1.05)
     ax2.grid(True, which="both", alpha=0.3)
     fig.suptitle("Sum rate vs CRB threshold (mean and 95% CI over realizations)")
-    fig.tight_layout()
-    for ext in ("png", "pdf"):
-        fig.savefig(f"{stem}.{ext}", dpi=150)
+    isac_results.save_figure(fig, stem)
     print(f"{stem}.png")
 
 

@@ -94,9 +94,7 @@ def main():
     ax3d.set_ylabel("y (m)")
     ax3d.set_zlabel("altitude (m)")
     fig.suptitle(f"UAV trajectories, realization {realization}")
-    fig.tight_layout()
-    for ext in ("png", "pdf"):
-        fig.savefig(f"{stem}.{ext}", dpi=150)
+    isac_results.save_figure(fig, stem)
     for algorithm in sorted(distances, key=isac_results.order_key):
         d = distances[algorithm]
         m, ci = isac_results.mean_ci(d)
