@@ -43,8 +43,8 @@ struct JobResult {
   std::vector<double> trajectory;      // [U][N+1][3]
   std::vector<double> slot_rates;      // [N] sum rate of each slot (bit/Hz)
   std::vector<double> slot_crbs;       // [N][K_total] (rad^2)
-  std::vector<double> users;            // [V_total][2] ground positions (m)
-  std::vector<double> targets;          // [K_total][2] ground positions (m)
+  std::vector<double> users;           // [V_total][2] ground positions (m)
+  std::vector<double> targets;         // [K_total][2] ground positions (m)
   std::vector<double> history;         // objective per iteration, length <= history capacity
 };
 

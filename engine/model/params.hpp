@@ -31,13 +31,13 @@ struct EnergyConstants {
 enum class CommStep { conic, closed_form };
 
 struct AlgorithmSettings {
-  int bf_max_iterations = 20;             // FP iterations (communication + sensing step)
-  double bf_tolerance = 1e-4;             // stop when the relative objective gain is below
+  int bf_max_iterations = 20;               // FP iterations (communication + sensing step)
+  double bf_tolerance = 1e-4;               // stop when the relative objective gain is below
   CommStep bf_comm_step = CommStep::conic;  // the G-update: conic program or its closed form
-  int bcd_max_iterations = 8;             // beamforming/trajectory rounds of `proposed`, `a2c`
-  double bcd_tolerance = 1e-3;            // stop when the relative objective gain is below
-  int rl_episodes = 40;                   // training episodes of one trajectory step
-  int rl_hidden = 256;                    // width of each of the two hidden layers
+  int bcd_max_iterations = 8;               // beamforming/trajectory rounds of `proposed`, `a2c`
+  double bcd_tolerance = 1e-3;              // stop when the relative objective gain is below
+  int rl_episodes = 40;                     // training episodes of one trajectory step
+  int rl_hidden = 256;                      // width of each of the two hidden layers
 };
 
 struct ScenarioParams {

@@ -12,8 +12,9 @@
 namespace isac::beamforming::test {
 
 inline void compare_bfwot_with_fixed(int realizations) {
-  const sweep::SweepPlan plan = sweep::load_job_file(
-      std::string(ISAC_SOURCE_DIR) + "/experiments/quick/fig_rate_vs_crb.toml", algorithms::algorithm_names());
+  const sweep::SweepPlan plan =
+      sweep::load_job_file(std::string(ISAC_SOURCE_DIR) + "/experiments/quick/fig_rate_vs_crb.toml",
+                           algorithms::algorithm_names());
   REQUIRE(!plan.points.empty());
   const int count = std::min(realizations, plan.realizations);
   for (std::size_t i = 0; i < plan.points.size(); ++i) {

@@ -3,6 +3,7 @@
 
 #include "bfwot_vs_fixed.hpp"
 
-TEST_CASE("bfwot beats fixed on 6 realizations of every quick Fig. 1(b) point", "[beamforming][slow]") {
+TEST_CASE("bfwot beats fixed on 6 realizations of every quick Fig. 1(b) point",
+          "[beamforming][slow]") {
   isac::beamforming::test::compare_bfwot_with_fixed(6);
 }

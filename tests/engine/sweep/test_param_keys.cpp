@@ -95,8 +95,10 @@ void check_same(const model::ScenarioParams& a, const model::ScenarioParams& b) 
 
 }  // namespace
 
-TEST_CASE("the registry holds exactly the keys of MODEL.md section 1, energy_preset and the algorithm settings",
-          "[param_keys]") {
+TEST_CASE(
+    "the registry holds exactly the keys of MODEL.md section 1, energy_preset and the algorithm "
+    "settings",
+    "[param_keys]") {
   const std::vector<std::string> model_table{"uavs",
                                              "antennas",
                                              "users_per_uav",
