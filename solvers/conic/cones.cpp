@@ -100,19 +100,27 @@ void project_psd2(Eigen::Ref<Eigen::VectorXd> z) {
 
 namespace {
 
+// Eigenvalues come sorted ascending. Returns how many are negative; when the
+// answer makes the projection trivial (none: z is already in the cone; all:
+// it projects to zero) it is applied to z here, and the caller stops.
+template <class Values>
+int leading_negatives(const Values& lambda, int n, Eigen::Ref<Eigen::VectorXd> z, bool& done) {
+  int negatives = 0;
+  while (negatives < n && lambda[negatives] < 0.0) ++negatives;
+  done = negatives == 0 || negatives == n;
+  if (negatives == n) z.setZero();
+  return negatives;
+}
+
 // Rebuilds the projection from an eigen decomposition of m (n x n) into z,
 // from the smaller eigenspace: X+ = X - X- when few eigenvalues are negative,
 // as a symmetric rank-k update (only lower triangles are read).
 template <class Values, class Vectors, class Mat>
 void rebuild(const Values& lambda, const Vectors& v, const Mat& m, int n,
              Eigen::Ref<Eigen::VectorXd> z, ConeWorkspace& work) {
-  int negatives = 0;
-  while (negatives < n && lambda[negatives] < 0.0) ++negatives;
-  if (negatives == 0) return;
-  if (negatives == n) {
-    z.setZero();
-    return;
-  }
+  bool done = false;
+  const int negatives = leading_negatives(lambda, n, z, done);
+  if (done) return;
   const int positives = n - negatives;
   auto out = work.scratch().topLeftCorner(n, n);
   auto factor = work.factor().topLeftCorner(n, std::min(negatives, positives));
@@ -205,13 +213,9 @@ void project_hermitian(Eigen::Ref<Eigen::VectorXd> z, int n) {
   }
   const Eigen::SelfAdjointEigenSolver<Matrix> eig(h);
   const auto& lambda = eig.eigenvalues();
-  int negatives = 0;
-  while (negatives < n && lambda[negatives] < 0.0) ++negatives;
-  if (negatives == 0) return;
-  if (negatives == n) {
-    z.setZero();
-    return;
-  }
+  bool done = false;
+  const int negatives = leading_negatives(lambda, n, z, done);
+  if (done) return;
   const int positives = n - negatives;
   Matrix out(n, n);
   if (negatives <= positives) {
