@@ -54,6 +54,7 @@ class FpRun {
     independent_ = (allowance_.array() >= static_cast<double>(channels.size())).all();
     comm_solvers_.resize(channels.size());
     slot_ratio_.assign(channels.size(), 0.0);
+    slot_gain_.assign(channels.size(), 1.0);
     for (const SlotProblem& sp : problems_)
       for (bool f : sp.frozen) result_.infeasible_pairs += f ? 1 : 0;
   }
@@ -134,6 +135,8 @@ class FpRun {
   // next step would start from the same state and gain as little).
   void settle(const std::vector<double>& before, const std::vector<double>& after,
               double tolerance) {
+    for (std::size_t n = 0; n < before.size(); ++n)
+      slot_gain_[n] = std::abs(after[n] - before[n]) / std::max(std::abs(before[n]), 1e-300);
     if (!independent_) return;
     for (std::size_t n = 0; n < before.size(); ++n)
       if (!(after[n] - before[n] > tolerance * std::max(std::abs(before[n]), 1e-300)))
@@ -151,6 +154,20 @@ class FpRun {
   }
 
  private:
+  // Inexact FP: a slot far from its fixed point gains more from a cheap step
+  // than from an exact one, so its comm step is solved to a tolerance that
+  // follows its last relative gain, down to options_.conic's own as it
+  // converges (the steps that decide the end point are accurate ones).
+  conic::Settings step_settings(std::size_t n) const {
+    conic::Settings s = options_.conic;
+    if (options_.inexact_factor > 0) {
+      const double eps = std::clamp(options_.inexact_factor * slot_gain_[n], s.eps_abs,
+                                    std::max(s.eps_abs, options_.loosest_eps));
+      s.eps_abs = s.eps_rel = eps;
+    }
+    return s;
+  }
+
   void comm_step(std::size_t n, const ScaledBeams& now, const Eigen::VectorXd& price,
                  ScaledBeams& out, double& ratio) {
     const SlotProblem& sp = problems_[n];
@@ -166,7 +183,7 @@ class FpRun {
     const CommProgram program = comm_program(sp, cw);
     if (program.users.empty()) return;
     t0 = Clock::now();
-    const conic::Summary& s = comm_solvers_[n].solve(program.problem, options_.conic, symbolic_);
+    const conic::Summary& s = comm_solvers_[n].solve(program.problem, step_settings(n), symbolic_);
     result_.timing.conic_s += since(t0);
     ++result_.conic_solves;
     result_.conic_iterations += s.iterations;
@@ -203,6 +220,7 @@ class FpRun {
   std::vector<WarmSolver> comm_solvers_;
   SymbolicCache symbolic_;
   std::vector<double> slot_ratio_;
+  std::vector<double> slot_gain_;
   std::vector<bool> settled_;
   bool independent_ = false;
 };

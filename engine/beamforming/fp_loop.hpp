@@ -26,14 +26,19 @@ struct StepTrace {
 using StepObserver = std::function<void(const StepTrace&)>;
 
 struct FpOptions {
-  conic::Settings conic;  // tolerances of the conic comm step
+  conic::Settings conic;  // the conic comm step's settings; its eps is the tightest used
+  // A slot's comm step is solved to eps = inexact_factor x (its last FP
+  // iteration's relative gain), clamped to [conic.eps_abs, loosest_eps];
+  // inexact_factor 0 solves every step to conic.eps_abs.
+  double inexact_factor = 0.01;
+  double loosest_eps = 1e-3;
   StepObserver observer;  // may be empty
 };
 
-// The settings the loop uses by default: eps 1e-6 (comm steps accurate well
-// beyond the FP tolerance; every step is checked on the true objective
-// anyway), warm starts across FP iterations (72 against 112 iterations per
-// solve cold on a default realization), at most 20000 iterations.
+// The settings the loop uses by default: eps 1e-6 at the tightest (the steps
+// of a converging slot are accurate well beyond the FP tolerance; every step
+// is checked on the true objective anyway), warm starts across FP iterations (72 against 112
+// iterations per solve cold on a default realization), at most 20000 iterations.
 conic::Settings default_conic_settings();
 
 BeamformingResult run_fp(const model::ScenarioParams& p, const model::GroundNodes& nodes,

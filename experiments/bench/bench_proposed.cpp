@@ -3,7 +3,7 @@
 //
 //   build/bench_proposed [--jobs N] [--episodes E] [--hidden H] [--bcd K]
 //                        [--slots N] [--bf K] [--closed-form] [--out DIR]
-//                        [--skip-sweep] [--skip-batch]
+//                        [--skip-jobs] [--skip-sweep] [--skip-batch]
 //
 // 1. Per job, one thread, `--jobs` realizations: seconds of CPU time in
 //    beamforming, DDPG updates, environment steps (with the actions that
@@ -64,7 +64,7 @@ struct Options {
   int jobs = 4;
   model::ScenarioParams p;
   std::string dir = "/tmp";
-  bool sweep = true, batch = true;
+  bool jobs_table = true, sweep = true, batch = true;
 };
 
 Options parse(int argc, char** argv) {
@@ -95,6 +95,8 @@ Options parse(int argc, char** argv) {
       o.p.algorithm.bf_comm_step = model::CommStep::closed_form;
     else if (a == "--bf")
       o.p.algorithm.bf_max_iterations = next();
+    else if (a == "--skip-jobs")
+      o.jobs_table = false;
     else if (a == "--skip-sweep")
       o.sweep = false;
     else if (a == "--skip-batch")
@@ -222,7 +224,7 @@ int main(int argc, char** argv) {
       o.p.uavs, o.p.slots, a.rl_episodes, a.rl_hidden, a.bcd_max_iterations, a.bf_max_iterations,
       a.bf_comm_step == model::CommStep::conic ? "conic" : "closed form", o.p.replay_size,
       o.p.batch_size);
-  per_job(o);
+  if (o.jobs_table) per_job(o);
   if (o.sweep) sweep_throughput(o);
   if (o.batch) batching(o);
   return 0;

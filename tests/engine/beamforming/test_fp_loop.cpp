@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/beamforming/beamforming.hpp"
+#include "engine/beamforming/fp_loop.hpp"
 #include "fixtures.hpp"
 
 using namespace isac;
@@ -28,4 +29,38 @@ TEST_CASE("FP objective never decreases and the beams meet (8b)-(8d)", "[beamfor
     CHECK(bf.rank_ratio < 1e-2);
     CHECK(bf.conic_solves > 0);
   }
+}
+
+TEST_CASE("inexact comm steps cost fewer solver iterations and reach the exact FP's rate",
+          "[beamforming]") {
+  // Both runs stop at bf_max_iterations (20) on these realizations, at FP
+  // points that differ by a few percent either way; on average the inexact
+  // run is measured at +0.3 %.
+  constexpr int kRealizations = 8;
+  double mean_change = 0;
+  for (int r = 0; r < kRealizations; ++r) {
+    const test::Case c = test::make_case(test::small_params(8), r);
+    FpOptions exact;
+    exact.conic = default_conic_settings();
+    exact.inexact_factor = 0;
+    FpOptions inexact;
+    inexact.conic = default_conic_settings();
+    const BeamformingResult a =
+        run_fp(c.params, c.realization.nodes, c.trajectory, c.channels, nullptr, exact);
+    const BeamformingResult b =
+        run_fp(c.params, c.realization.nodes, c.trajectory, c.channels, nullptr, inexact);
+    INFO("realization " << r);
+    const double per_solve_exact = double(a.conic_iterations) / a.conic_solves;
+    const double per_solve_inexact = double(b.conic_iterations) / b.conic_solves;
+    CHECK(per_solve_inexact < 0.6 * per_solve_exact);
+    const double change = (b.history.back() - a.history.back()) / a.history.back();
+    CHECK(std::abs(change) < 0.05);
+    mean_change += change / kRealizations;
+    for (std::size_t i = 1; i < b.history.size(); ++i) CHECK(b.history[i] >= b.history[i - 1]);
+    const test::Violations v = test::check_constraints(c, b.beams);
+    CHECK(v.crb <= 1e-7);
+    CHECK(v.power <= 1e-7);
+    CHECK(v.energy <= 1e-7);
+  }
+  CHECK(mean_change > -2e-3);
 }
