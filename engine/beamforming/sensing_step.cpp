@@ -42,15 +42,27 @@ model::CMatrix least_power_sensing(const SlotProblem& sp, int target) {
 namespace {
 
 // The rank-one minimizers of tr(C I_k) s.t. tr(Q_k I_k) >= need_k for
-// C = W + d I, for every target of one UAV, in W's eigenbasis.
+// C = W + d I, for every target of one UAV. Everything lives in W's
+// eigenbasis V, where C is diagonal: the multiplier search evaluates the
+// power many times, and there each evaluation is one small eigen problem of
+// D^-1/2 (V' Q_k V) D^-1/2. N is the antenna count when it is a small
+// compile-time order (fixed-size Eigen types, no allocation), else Dynamic.
+template <int N>
 class UavSensing {
  public:
+  using Matrix = Eigen::Matrix<std::complex<double>, N, N>;
+  using Vector = Eigen::Matrix<std::complex<double>, N, 1>;
+  using RealVector = Eigen::Matrix<double, N, 1>;
+
   UavSensing(const SlotProblem& sp, const SensingWeights& sw, int uav)
-      : sp_(sp), eig_(sw.cost[uav]) {
+      : sp_(sp), eig_(Matrix(sw.cost[uav])) {
+    const Matrix& v = eig_.eigenvectors();
     for (int k = 0; k < sp.targets(); ++k)
-      if (sp.target_uav[k] == uav) targets_.push_back(k);
-    base_ =
-        eig_.eigenvalues().cwiseMax(0.0) + Eigen::VectorXd::Constant(sp.antennas, sw.price[uav]);
+      if (sp.target_uav[k] == uav) {
+        targets_.push_back(k);
+        rotated_.push_back(v.adjoint() * Matrix(sp.fisher[k]) * v);
+      }
+    base_ = eig_.eigenvalues().cwiseMax(0.0) + RealVector::Constant(sp.antennas, sw.price[uav]);
     // A floor keeps C positive definite when W is singular (few users with
     // signal): among the minimizers it then picks the least power.
     floor_ = 1e-13 * (base_.maxCoeff() + 1.0);
@@ -58,48 +70,48 @@ class UavSensing {
 
   const std::vector<int>& targets() const { return targets_; }
 
-  // Beam of target index j for multiplier mu; its power in `power`.
-  model::CMatrix beam(std::size_t j, double mu, double& power) const {
-    const Eigen::VectorXd root =
-        (base_ + Eigen::VectorXd::Constant(base_.size(), mu)).cwiseMax(floor_).cwiseSqrt();
-    const model::CMatrix& v = eig_.eigenvectors();
-    // C^{-1/2} = V diag(1/root) V^H; M = C^{-1/2} Q C^{-1/2}.
-    const model::CMatrix half = v * root.cwiseInverse().asDiagonal() * v.adjoint();
-    const int k = targets_[j];
-    const Eigen::SelfAdjointEigenSolver<model::CMatrix> top(half * sp_.fisher[k] * half);
+  // Power of target index j's beam for multiplier mu; the beam itself, in
+  // the antenna basis, when `beam` is given.
+  double power(std::size_t j, double mu, model::CMatrix* beam = nullptr) const {
+    const RealVector inv_root = (base_ + RealVector::Constant(base_.size(), mu))
+                                    .cwiseMax(floor_)
+                                    .cwiseSqrt()
+                                    .cwiseInverse();
+    const Matrix m = inv_root.asDiagonal() * rotated_[j] * inv_root.asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Matrix> top(m);
     const int n = sp_.antennas;
     const double lambda = top.eigenvalues()[n - 1];
-    const model::CVector x = half * top.eigenvectors().col(n - 1);
-    power = sp_.need[k] * x.squaredNorm() / lambda;
-    return (sp_.need[k] / lambda) * (x * x.adjoint());
+    // x = C^-1/2 y in the eigenbasis; V is unitary, so its norm is the beam's.
+    const Vector x = inv_root.cwiseProduct(top.eigenvectors().col(n - 1));
+    const double need = sp_.need[targets_[j]];
+    if (beam) {
+      const Vector antenna = eig_.eigenvectors() * x;
+      *beam = (need / lambda) * (antenna * antenna.adjoint());
+    }
+    return need * x.squaredNorm() / lambda;
   }
 
   double total_power(double mu) const {
-    double total = 0, p = 0;
-    for (std::size_t j = 0; j < targets_.size(); ++j) {
-      beam(j, mu, p);
-      total += p;
-    }
+    double total = 0;
+    for (std::size_t j = 0; j < targets_.size(); ++j) total += power(j, mu);
     return total;
   }
 
  private:
   const SlotProblem& sp_;
-  Eigen::SelfAdjointEigenSolver<model::CMatrix> eig_;
+  Eigen::SelfAdjointEigenSolver<Matrix> eig_;
   std::vector<int> targets_;
-  Eigen::VectorXd base_;
+  std::vector<Matrix> rotated_;  // V' Q_k V per target
+  RealVector base_;
   double floor_ = 0;
 };
 
-}  // namespace
-
-std::vector<model::CMatrix> sensing_step_closed_form(const SlotProblem& sp,
-                                                     const SensingWeights& sw,
-                                                     const std::vector<model::CMatrix>& current) {
-  std::vector<model::CMatrix> out = current;
+template <int N>
+void sensing_step_uavs(const SlotProblem& sp, const SensingWeights& sw,
+                       std::vector<model::CMatrix>& out) {
   for (int u = 0; u < sp.uavs; ++u) {
     if (sp.frozen[u]) continue;
-    const UavSensing uav(sp, sw, u);
+    const UavSensing<N> uav(sp, sw, u);
     if (uav.targets().empty()) continue;
     double least = 0;
     for (int k : uav.targets()) least += sp.need[k];
@@ -110,9 +122,29 @@ std::vector<model::CMatrix> sensing_step_closed_form(const SlotProblem& sp,
     const double scale = sw.cost[u].trace().real() + sw.price[u] + 1.0;
     const double mu = least_feasible_multiplier([&](double m) { return uav.total_power(m); },
                                                 sw.budget[u], scale);
-    double p = 0;
-    for (std::size_t j = 0; j < uav.targets().size(); ++j)
-      out[uav.targets()[j]] = uav.beam(j, mu, p);
+    for (std::size_t j = 0; j < uav.targets().size(); ++j) uav.power(j, mu, &out[uav.targets()[j]]);
+  }
+}
+
+}  // namespace
+
+std::vector<model::CMatrix> sensing_step_closed_form(const SlotProblem& sp,
+                                                     const SensingWeights& sw,
+                                                     const std::vector<model::CMatrix>& current) {
+  std::vector<model::CMatrix> out = current;
+  switch (sp.antennas) {
+    case 2:
+      sensing_step_uavs<2>(sp, sw, out);
+      break;
+    case 3:
+      sensing_step_uavs<3>(sp, sw, out);
+      break;
+    case 4:
+      sensing_step_uavs<4>(sp, sw, out);
+      break;
+    default:
+      sensing_step_uavs<Eigen::Dynamic>(sp, sw, out);
+      break;
   }
   return out;
 }
