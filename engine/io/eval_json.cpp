@@ -75,7 +75,14 @@ class Reader {
     return a;
   }
 
-  static std::string idx(std::size_t i) { return "[" + std::to_string(i) + "]"; }
+  // Appended in place: `"[" + std::to_string(i)` trips GCC 12's false
+  // -Wrestrict warning on a temporary's memcpy.
+  static std::string idx(std::size_t i) {
+    std::string out = std::to_string(i);
+    out.insert(out.begin(), '[');
+    out.push_back(']');
+    return out;
+  }
 
   static std::string type_of(const json& j) {
     if (j.is_null()) return "null";
