@@ -3,9 +3,12 @@
 // convergence, one thread: the conic comm step and the closed-form comm step
 // in the same run, each with its time split.
 //
-//   build/bench_beamforming [REALIZATIONS] [REPEAT]
+//   build/bench_beamforming [REALIZATIONS] [REPEAT] [FP_MAX]
 //     REALIZATIONS (default 1): realizations 0..R-1 of seed 2026
 //     REPEAT (default 3): runs per realization and path; the best time is kept
+//     FP_MAX (default 200): bf_max_iterations; the FP stops earlier, when an
+//       iteration gains less than bf_tolerance (1e-4), i.e. at convergence.
+//       20 is the job files' default cap.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -44,7 +47,7 @@ void print(const char* name, int realization, const Run& r) {
   const double rest = b.timing.total_s - b.timing.conic_s - b.timing.closed_form_s;
   std::printf(
       "%-11s r=%d total %7.3f s | conic %7.3f s  closed form %6.3f s  bookkeeping %6.3f s | "
-      "FP iterations %2d  conic solves %5d (%.0f iterations each) | sum rate %.4f (start %.4f) "
+      "FP iterations %3d  conic solves %5d (%.0f iterations each) | sum rate %.4f (start %.4f) "
       "rank ratio %.2e infeasible pairs %d\n",
       name, realization, b.timing.total_s, b.timing.conic_s, b.timing.closed_form_s, rest,
       b.fp_iterations, b.conic_solves,
@@ -58,6 +61,7 @@ int main(int argc, char** argv) {
   const int realizations = argc > 1 ? std::max(1, std::atoi(argv[1])) : 1;
   const int repeat = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
   model::ScenarioParams p;  // the defaults of MODEL.md
+  p.algorithm.bf_max_iterations = argc > 3 ? std::max(1, std::atoi(argv[3])) : 200;
   for (int r = 0; r < realizations; ++r) {
     const scenario::Realization real = scenario::make_realization(p, 2026, r);
     p.algorithm.bf_comm_step = model::CommStep::conic;
