@@ -31,7 +31,7 @@ struct EnergyConstants {
 enum class CommStep { conic, closed_form };
 
 struct AlgorithmSettings {
-  int bf_max_iterations = 20;               // FP iterations (communication + sensing step)
+  int bf_max_iterations = 100;              // FP iterations (communication + sensing step), a cap
   double bf_tolerance = 1e-4;               // stop when the relative objective gain is below
   CommStep bf_comm_step = CommStep::conic;  // the G-update: conic program or its closed form
   int bcd_max_iterations = 8;               // beamforming/trajectory rounds of `proposed`, `a2c`

@@ -265,8 +265,9 @@ std::vector<ParamKey> build_keys() {
                         [](const V& v, P& p) { p.replay_size = as_int(v); }));
   k.push_back(count_key("batch_size", closed(1, 1000000), 32, "DDPG batch size",
                         [](const V& v, P& p) { p.batch_size = as_int(v); }));
-  k.push_back(count_key("bf_max_iterations", closed(1, 10000), 20,
-                        "most fractional-programming iterations of one beamforming step",
+  k.push_back(count_key("bf_max_iterations", closed(1, 10000), 100,
+                        "most fractional-programming iterations of one beamforming step (a cap: "
+                        "on default realizations the FP meets bf_tolerance after 30-60)",
                         [](const V& v, P& p) { p.algorithm.bf_max_iterations = as_int(v); }));
   k.push_back(real_key("bf_tolerance", above(0), 1e-4, "",
                        "beamforming stops when the relative objective gain falls below this",

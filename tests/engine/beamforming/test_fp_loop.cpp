@@ -33,9 +33,9 @@ TEST_CASE("FP objective never decreases and the beams meet (8b)-(8d)", "[beamfor
 
 TEST_CASE("inexact comm steps cost fewer solver iterations and reach the exact FP's rate",
           "[beamforming]") {
-  // Both runs stop at bf_max_iterations (20) on these realizations, at FP
-  // points that differ by a few percent either way; on average the inexact
-  // run is measured at +0.3 %.
+  // Both runs converge (bf_tolerance), at FP points that differ by a few
+  // percent either way (measured -4.3 % .. +2.7 %, mean +0.3 %): the FP is a
+  // local method and the path decides which stationary point it reaches.
   constexpr int kRealizations = 8;
   double mean_change = 0;
   for (int r = 0; r < kRealizations; ++r) {
