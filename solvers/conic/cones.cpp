@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "solvers/conic/hpsd_closed_form.hpp"
 #include "solvers/conic/psd_vector.hpp"
 
 namespace isac::conic {
@@ -75,25 +76,13 @@ void project_soc(Eigen::Ref<Eigen::VectorXd> z) {
 
 namespace {
 
-// The 2x2 case in closed form: with eigenvalues lo < 0 < hi, the projection is
-// hi * v v' and X - lo I = (hi - lo) v v'.
+// The 2x2 case in closed form (shared with the Hermitian one).
 void project_psd2(Eigen::Ref<Eigen::VectorXd> z) {
-  const double a = z[0];
-  const double b = z[1] / kSqrt2;
-  const double c = z[2];
-  const double mean = 0.5 * (a + c);
-  const double radius = std::hypot(0.5 * (a - c), b);
-  const double hi = mean + radius;
-  const double lo = mean - radius;
-  if (lo >= 0.0) return;
-  if (hi <= 0.0) {
-    z.setZero();
-    return;
-  }
-  const double factor = hi / (hi - lo);
-  z[0] = factor * (a - lo);
-  z[1] = factor * b * kSqrt2;
-  z[2] = factor * (c - lo);
+  const Psd2Projection p = psd2_projection(z[0], std::abs(z[1]) / kSqrt2, z[2]);
+  if (p.factor == 1.0 && p.shift == 0.0) return;
+  z[0] = p.factor * (z[0] - p.shift);
+  z[1] *= p.factor;
+  z[2] = p.factor * (z[2] - p.shift);
 }
 
 }  // namespace
@@ -244,10 +233,10 @@ void project_hpsd(Eigen::Ref<Eigen::VectorXd> z, int n) {
   }
   switch (n) {
     case 2:
-      project_hermitian<Eigen::Matrix2cd>(z, n);
+      project_hpsd2_closed(z);
       return;
     case 3:
-      project_hermitian<Eigen::Matrix3cd>(z, n);
+      if (!project_hpsd3_closed(z)) project_hermitian<Eigen::Matrix3cd>(z, n);
       return;
     case 4:
       project_hermitian<Eigen::Matrix4cd>(z, n);

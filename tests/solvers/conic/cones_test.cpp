@@ -170,15 +170,7 @@ TEST_CASE("Hermitian projection agrees with the PSD projection of the real embed
   std::normal_distribution<double> g;
   for (int n : {2, 3, 4, 6}) {
     const Eigen::MatrixXcd h = test::random_hermitian(n, rng, g);
-    Eigen::VectorXd z(n * n);
-    int k = 0;
-    for (int j = 0; j < n; ++j) {
-      z[k++] = h(j, j).real();
-      for (int i = j + 1; i < n; ++i) {
-        z[k++] = kSqrt2 * h(i, j).real();
-        z[k++] = kSqrt2 * h(i, j).imag();
-      }
-    }
+    Eigen::VectorXd z = test::pack_hermitian(h);
     project_hpsd(z, n);
     Eigen::MatrixXd e(2 * n, 2 * n);
     e << h.real(), -h.imag(), h.imag(), h.real();
@@ -190,7 +182,7 @@ TEST_CASE("Hermitian projection agrees with the PSD projection of the real embed
     project_psd(ez, 2 * n, work);
     Eigen::MatrixXd ep(2 * n, 2 * n);
     svec_to_matrix(ez, 2 * n, ep);
-    k = 0;
+    int k = 0;
     for (int j = 0; j < n; ++j) {
       CHECK(z[k++] == Approx(ep(j, j)).margin(1e-12));
       for (int i = j + 1; i < n; ++i) {

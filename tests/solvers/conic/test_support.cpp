@@ -14,6 +14,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "solvers/conic/psd_vector.hpp"
+
 namespace isac::conic::test {
 
 namespace {
@@ -110,6 +112,20 @@ Eigen::MatrixXcd random_hermitian(int n, std::mt19937& rng, std::normal_distribu
     }
   }
   return h;
+}
+
+Eigen::VectorXd pack_hermitian(const Eigen::MatrixXcd& h) {
+  const auto n = static_cast<int>(h.rows());
+  Eigen::VectorXd z(n * n);
+  int k = 0;
+  for (int j = 0; j < n; ++j) {
+    z[k++] = h(j, j).real();
+    for (int i = j + 1; i < n; ++i) {
+      z[k++] = kSqrt2 * h(i, j).real();
+      z[k++] = kSqrt2 * h(i, j).imag();
+    }
+  }
+  return z;
 }
 
 SdpaProblem random_feasible_embedded_sdpa(const std::vector<int>& orders, int m,

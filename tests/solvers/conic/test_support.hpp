@@ -23,10 +23,13 @@ CsdpResult run_csdp(const SdpaProblem& problem, const std::string& tag);
 // so that the optimum is attained with zero gap.
 SdpaProblem random_feasible_sdpa(const std::vector<int>& blocks, int m, std::mt19937& rng);
 
-// As random_feasible_sdpa, but every block of order 2n is the real embedding
 // A random Hermitian n x n matrix: N(0,1) diagonal, CN entries above it.
 Eigen::MatrixXcd random_hermitian(int n, std::mt19937& rng, std::normal_distribution<double>& g);
 
+// The cone rows of a Hermitian block (layout of cones.hpp).
+Eigen::VectorXd pack_hermitian(const Eigen::MatrixXcd& h);
+
+// As random_feasible_sdpa, but every block of order 2n is the real embedding
 // [[A, -B], [B, A]] of a Hermitian matrix in every F_i.
 SdpaProblem random_feasible_embedded_sdpa(const std::vector<int>& orders, int m, std::mt19937& rng);
 

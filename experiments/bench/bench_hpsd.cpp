@@ -1,0 +1,87 @@
+// Microbenchmark of the Hermitian PSD projections of the beamforming block
+// orders: nanoseconds per project_hpsd call, next to Eigen's eigen solver of
+// the same fixed size alone (what the 3x3 path used before its closed form).
+//
+//   build/bench_hpsd [CALLS]
+#include <chrono>
+#include <complex>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+
+#include "solvers/conic/cones.hpp"
+#include "solvers/conic/psd_vector.hpp"
+
+namespace {
+
+using namespace isac::conic;
+using Clock = std::chrono::steady_clock;
+
+// Random Hermitian matrices (mixed-sign spectra: the projection is never
+// trivial).
+template <int N>
+std::vector<Eigen::Matrix<std::complex<double>, N, N>> matrices(int count, std::mt19937& rng) {
+  std::normal_distribution<double> g;
+  std::vector<Eigen::Matrix<std::complex<double>, N, N>> out(count);
+  for (auto& h : out) {
+    const Eigen::Matrix<std::complex<double>, N, N> m =
+        Eigen::Matrix<std::complex<double>, N, N>::NullaryExpr(
+            [&] { return std::complex<double>(g(rng), g(rng)); });
+    h = 0.5 * (m + m.adjoint());
+  }
+  return out;
+}
+
+template <int N>
+Eigen::VectorXd pack(const Eigen::Matrix<std::complex<double>, N, N>& h) {
+  Eigen::VectorXd z(N * N);
+  int k = 0;
+  for (int j = 0; j < N; ++j) {
+    z[k++] = h(j, j).real();
+    for (int i = j + 1; i < N; ++i) {
+      z[k++] = kSqrt2 * h(i, j).real();
+      z[k++] = kSqrt2 * h(i, j).imag();
+    }
+  }
+  return z;
+}
+
+template <int N>
+void bench(int calls, std::mt19937& rng) {
+  const int distinct = 1000;
+  const auto hs = matrices<N>(distinct, rng);
+  std::vector<Eigen::VectorXd> packed;
+  for (const auto& h : hs) packed.push_back(pack<N>(h));
+  Eigen::VectorXd z(N * N);
+  double sink = 0.0;
+  auto start = Clock::now();
+  for (int c = 0; c < calls; ++c) {
+    z = packed[c % distinct];
+    project_hpsd(z, N);
+    sink += z[0];
+  }
+  const double ours = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+  start = Clock::now();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<std::complex<double>, N, N>> eig;
+  for (int c = 0; c < calls; ++c) {
+    eig.compute(hs[c % distinct]);
+    sink += eig.eigenvalues()[0];
+  }
+  const double eigen = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+  std::printf("order %d: project_hpsd %.0f ns/call, Eigen eigen solver alone %.0f ns/call (%g)\n",
+              N, ours / calls, eigen / calls, sink);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int calls = argc > 1 ? std::atoi(argv[1]) : 200000;
+  std::mt19937 rng(7);
+  bench<2>(calls, rng);
+  bench<3>(calls, rng);
+  bench<8>(calls / 10, rng);
+  return 0;
+}
