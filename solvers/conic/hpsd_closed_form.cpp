@@ -49,6 +49,7 @@ double squared_norm(const Vector3c& v) {
 }  // namespace
 
 bool project_hpsd3_closed(Eigen::Ref<Eigen::VectorXd> z) {
+  constexpr double kAcceptedError = 1e-11;
   // Lower triangle h10 = d, h20 = e, h21 = f; diagonal a, b, c.
   const double a = z[0];
   const double b = z[5];
@@ -105,9 +106,11 @@ bool project_hpsd3_closed(Eigen::Ref<Eigen::VectorXd> z) {
   // The eigenvalue of the lone sign: its gap to the others is at least its
   // own magnitude, so the eigenvector's error times |l| stays ~eps ||X||.
   const double l = negatives == 1 ? smallest : largest;
-  // The projection inherits this eigenvalue's error: it must be at rounding
-  // level (it is not when l sits in a sign-split pair near zero).
-  if ((negatives == 1 ? err_smallest : err_largest) > 1024.0 * kEps * scale) return false;
+  // The projection inherits this eigenvalue's error. Accepted up to
+  // kAcceptedError ||X||, far below any tolerance a first-order solver runs
+  // at: the beamforming iterates often put l next to a small eigenvalue of
+  // the other sign (bounds of 2e-13..3e-12 ||X||), and the fallback costs 5x.
+  if ((negatives == 1 ? err_smallest : err_largest) > kAcceptedError * scale) return false;
   const Vector3c r0{a - l, std::conj(d), std::conj(e)};
   const Vector3c r1{d, b - l, std::conj(f)};
   const Vector3c r2{e, f, c - l};

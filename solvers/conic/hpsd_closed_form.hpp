@@ -24,8 +24,9 @@ void project_hpsd2_closed(Eigen::Ref<Eigen::VectorXd> z);
 // Eigenvalues from the characteristic cubic (trigonometric method) and one
 // eigenvector only: that of the eigenvalue whose sign the other two do not
 // share. Returns false, leaving z untouched, when the cubic cannot certify
-// the sign of every eigenvalue (one of them within its error bound of zero);
-// the caller then uses a general eigen solver.
+// the sign of every eigenvalue (one of them within its error bound of zero)
+// or bound the result's error by 1e-11 ||X||; the caller then uses a
+// general eigen solver.
 bool project_hpsd3_closed(Eigen::Ref<Eigen::VectorXd> z);
 
 }  // namespace isac::conic

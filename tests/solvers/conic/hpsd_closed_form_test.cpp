@@ -62,8 +62,8 @@ void check_projection(const Case& c, Eigen::VectorXd z) {
   const auto n = static_cast<int>(c.x.rows());
   project_hpsd(z, n);
   const Eigen::VectorXd expected = test::pack_hermitian(c.projection);
-  // Rounding of X itself is ~eps ||X||; the projection may not add more
-  // than a small multiple of it.
+  // Rounding of X itself is ~eps ||X||; the closed form promises 1e-11
+  // ||X||, and on these spectra it either does far better or declines.
   const double scale = c.x.norm();
   INFO("X =\n" << c.x << "\nexpected\n" << c.projection);
   CHECK((z - expected).norm() <= 1e-13 * scale + 1e-300);
@@ -119,6 +119,14 @@ TEST_CASE("3x3 closed form serves random matrices and declines only uncertain si
     }
   }
   CHECK(served >= trials - 5);
+  // A sign-split pair well above that level, as the beamforming iterates
+  // have (spectrum taken from one): served, and within the promised 1e-11.
+  for (int t = 0; t < 20; ++t) {
+    const Case near = make_case(Eigen::Vector3d(-9.747e-4, 6.451e-4, 3.541e-1), rng);
+    Eigen::VectorXd w = test::pack_hermitian(near.x);
+    REQUIRE(project_hpsd3_closed(w));
+    CHECK((w - test::pack_hermitian(near.projection)).norm() <= 1e-11 * near.x.norm());
+  }
   // A sign-split pair at 1e-9 next to an eigenvalue of 1: the cubic cannot
   // resolve the pair (its error is ~sqrt(eps)), so the closed form declines.
   const Case split = make_case(Eigen::Vector3d(1.0, 1e-9, -1e-9), rng);
