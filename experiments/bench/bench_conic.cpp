@@ -3,6 +3,7 @@
 // communication step, warm starts, and batched throughput on 1 and 2 threads.
 //
 //   build/bench_conic isac [COUNT]     ISAC-shaped instances, default and large shapes
+//   build/bench_conic warm [COUNT]     only the warm-start part of `isac`
 //   build/bench_conic sdplib [--eps E] [--limit S] [NAMES]  SDPLIB (data/sdplib, from the
 //   repository root) build/bench_conic batch [COUNT]    same-sparsity batch on 1 and 2 threads
 //   build/bench_conic write [COUNT] [PREFIX]  write ISAC-shaped .dat-s files
@@ -287,6 +288,9 @@ int main(int argc, char** argv) {
     const int count = argc > 2 ? std::atoi(argv[2]) : 41;
     bench_isac(count, eps);
     for (double change : {1e-2, 1e-3, 1e-4}) bench_warm(std::min(count, 21), eps, change);
+  } else if (mode == "warm") {
+    const int count = argc > 2 ? std::atoi(argv[2]) : 21;
+    for (double change : {1e-2, 1e-3, 1e-4}) bench_warm(count, eps, change);
   } else if (mode == "write") {
     // Writes ISAC-shaped instances as .dat-s files for other solvers.
     const int count = argc > 2 ? std::atoi(argv[2]) : 5;

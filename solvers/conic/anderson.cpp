@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
-
 namespace isac::conic {
 
 AndersonAccelerator::AndersonAccelerator(int dim, int memory, double regularization, int type)
@@ -53,30 +50,31 @@ bool AndersonAccelerator::step(const Eigen::VectorXd& x, const Eigen::VectorXd& 
     next = fx;
     return false;
   }
-  Eigen::MatrixXd system = gram_.topLeftCorner(used, used);
-  const double trace = system.trace();
+  system_ = gram_.topLeftCorner(used, used);
+  const double trace = system_.trace();
   if (trace == 0.0 || !std::isfinite(trace)) {
     next = fx;
     return false;
   }
-  system.diagonal().array() += regularization_ * std::abs(trace);
-  const Eigen::VectorXd rhs = left().leftCols(used).transpose() * g_;
-  Eigen::VectorXd gamma;
+  system_.diagonal().array() += regularization_ * std::abs(trace);
+  rhs_.noalias() = left().leftCols(used).transpose() * g_;
   if (type_ == 1) {
-    gamma = system.partialPivLu().solve(rhs);
+    lu_.compute(system_);
+    gamma_ = lu_.solve(rhs_);
   } else {
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(system);
-    if (ldlt.info() != Eigen::Success) {
+    ldlt_.compute(system_);
+    if (ldlt_.info() != Eigen::Success) {
       next = fx;
       return false;
     }
-    gamma = ldlt.solve(rhs);
+    gamma_ = ldlt_.solve(rhs_);
   }
-  if (!gamma.allFinite()) {
+  if (!gamma_.allFinite()) {
     next = fx;
     return false;
   }
-  next = fx - delta_f_.leftCols(used) * gamma;
+  next = fx;
+  next.noalias() -= delta_f_.leftCols(used) * gamma_;
   return true;
 }
 

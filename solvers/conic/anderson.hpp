@@ -3,7 +3,9 @@
 // differences S of iterates and Y of residuals g = x - T(x), the next point is
 // T(x) - (S - Y) gamma, where gamma solves (Y'Y) gamma = Y'g (type II, a least
 // squares fit) or (S'Y) gamma = S'g (type I, a secant condition).
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 namespace isac::conic {
 
@@ -34,6 +36,13 @@ class AndersonAccelerator {
   Eigen::MatrixXd delta_g_;
   Eigen::MatrixXd delta_x_;
   Eigen::MatrixXd gram_;  // (type II: Y, type I: S)' Y, kept current column by column
+  // Scratch of step(), kept so that an iteration allocates nothing once the
+  // memory is full (malloc and free showed in the beamforming profile).
+  Eigen::MatrixXd system_;
+  Eigen::VectorXd rhs_;
+  Eigen::VectorXd gamma_;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   const Eigen::MatrixXd& left() const { return type_ == 1 ? delta_x_ : delta_g_; }
 };
 
