@@ -37,10 +37,15 @@ bool AndersonAccelerator::step(const Eigen::VectorXd& x, const Eigen::VectorXd& 
     ++count_;
     const int used = std::min(count_, memory_);
     const Eigen::MatrixXd& l = left();
-    for (int k = 0; k < used; ++k) {
-      gram_(k, col) = l.col(k).dot(delta_g_.col(col));
-      gram_(col, k) = l.col(col).dot(delta_g_.col(k));
-    }
+    // The new column and row of L'Y as matrix-vector products (one pass
+    // over the history instead of 2 * used dot products); for type II the
+    // matrix is Y'Y, symmetric, and the row is the column.
+    gram_.col(col).head(used).noalias() = l.leftCols(used).transpose() * delta_g_.col(col);
+    if (type_ == 1)
+      gram_.row(col).head(used).noalias() =
+          (delta_g_.leftCols(used).transpose() * l.col(col)).transpose();
+    else
+      gram_.row(col).head(used) = gram_.col(col).head(used).transpose();
   }
   prev_f_ = fx;
   prev_g_ = g_;
