@@ -93,9 +93,10 @@ bool project_hpsd3_closed(Eigen::Ref<Eigen::VectorXd> z) {
   const double err_largest = 2.0 * p * (std::abs(std::sin(phi)) + dphi) * dphi + floor;
   const double err_smallest = 2.0 * p * (std::abs(std::sin(phi + kThird)) + dphi) * dphi + floor;
   const double err_middle = err_largest + err_smallest + floor;
-  // Every sign must be certain.
-  if (std::abs(largest) <= err_largest || std::abs(middle) <= err_middle ||
-      std::abs(smallest) <= err_smallest)
+  // Every sign must be certain (written so that a NaN, from p^3 underflowing
+  // on a tiny block, also declines).
+  if (!(std::abs(largest) > err_largest && std::abs(middle) > err_middle &&
+        std::abs(smallest) > err_smallest))
     return false;
   const int negatives = (smallest < 0.0) + (middle < 0.0) + (largest < 0.0);
   if (negatives == 0) return true;

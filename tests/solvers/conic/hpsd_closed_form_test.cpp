@@ -51,7 +51,7 @@ std::vector<Eigen::Vector3d> adversarial_spectra() {
       {-1.0, -2.0, -3.0},        {1.0, 2.0, 3.0},           {2.0, 2.0, 2.0},
       {0.0, 0.0, 0.0},           {1e8, -1.0, 1e-8},         {1e8, 1e8, -1e-6},
       {1e-6, 1e8, 1e8},          {1.0, -1.0, 0.0},          {3.0, 1e-7, -1e-7},
-      {1e-300, -1e-300, 1e-300}, {4.0, 4.0 - 1e-15, -1e-14}};
+      {1e-300, -1e-300, 1e-300}, {1e-110, -2e-110, 3e-110}, {4.0, 4.0 - 1e-15, -1e-14}};
   std::vector<Eigen::Vector3d> spectra;
   for (const auto& l : base)
     for (double factor : {1.0, -1.0, 1e-6, 1e6}) spectra.push_back(factor * l);
