@@ -15,8 +15,11 @@ option(ISAC_BUILD_BENCH "Build the benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra)
 if(ISAC_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # UBSan only prints by default, and ctest hides a passing test's output:
+  # make undefined behaviour abort so that it fails the test.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED CONFIG)
