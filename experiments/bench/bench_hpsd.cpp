@@ -36,25 +36,11 @@ std::vector<Eigen::Matrix<std::complex<double>, N, N>> matrices(int count, std::
 }
 
 template <int N>
-Eigen::VectorXd pack(const Eigen::Matrix<std::complex<double>, N, N>& h) {
-  Eigen::VectorXd z(N * N);
-  int k = 0;
-  for (int j = 0; j < N; ++j) {
-    z[k++] = h(j, j).real();
-    for (int i = j + 1; i < N; ++i) {
-      z[k++] = kSqrt2 * h(i, j).real();
-      z[k++] = kSqrt2 * h(i, j).imag();
-    }
-  }
-  return z;
-}
-
-template <int N>
 void bench(int calls, std::mt19937& rng) {
   const int distinct = 1000;
   const auto hs = matrices<N>(distinct, rng);
   std::vector<Eigen::VectorXd> packed;
-  for (const auto& h : hs) packed.push_back(pack<N>(h));
+  for (const auto& h : hs) packed.push_back(hermitian_to_vector(h));
   Eigen::VectorXd z(N * N);
   double sink = 0.0;
   auto start = Clock::now();

@@ -18,5 +18,8 @@ void svec_to_matrix(const Eigen::Ref<const Eigen::VectorXd>& v, int n,
 // Packs the lower triangle of the symmetric matrix m into v.
 void matrix_to_svec(const Eigen::Ref<const Eigen::MatrixXd>& m, int n,
                     Eigen::Ref<Eigen::VectorXd> v);
+// The n^2 rows of a Hermitian PSD block (cones.hpp) holding the n x n
+// Hermitian matrix h (its lower triangle is read).
+Eigen::VectorXd hermitian_to_vector(const Eigen::Ref<const Eigen::MatrixXcd>& h);
 
 }  // namespace isac::conic

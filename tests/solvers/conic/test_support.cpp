@@ -115,17 +115,7 @@ Eigen::MatrixXcd random_hermitian(int n, std::mt19937& rng, std::normal_distribu
 }
 
 Eigen::VectorXd pack_hermitian(const Eigen::MatrixXcd& h) {
-  const auto n = static_cast<int>(h.rows());
-  Eigen::VectorXd z(n * n);
-  int k = 0;
-  for (int j = 0; j < n; ++j) {
-    z[k++] = h(j, j).real();
-    for (int i = j + 1; i < n; ++i) {
-      z[k++] = kSqrt2 * h(i, j).real();
-      z[k++] = kSqrt2 * h(i, j).imag();
-    }
-  }
-  return z;
+  return hermitian_to_vector(h);
 }
 
 SdpaProblem random_feasible_embedded_sdpa(const std::vector<int>& orders, int m,
