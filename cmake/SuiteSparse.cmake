@@ -7,3 +7,13 @@ add_library(SuiteSparse::ldl INTERFACE IMPORTED)
 target_include_directories(SuiteSparse::ldl INTERFACE ${SUITESPARSE_INCLUDE_DIR})
 target_link_libraries(SuiteSparse::ldl INTERFACE ${SUITESPARSE_LDL_LIBRARY}
   ${SUITESPARSE_AMD_LIBRARY} ${SUITESPARSE_CONFIG_LIBRARY})
+
+# KLU (sparse LU) factors the refinement's unsymmetric Newton systems.
+find_library(SUITESPARSE_KLU_LIBRARY klu REQUIRED)
+find_library(SUITESPARSE_BTF_LIBRARY btf REQUIRED)
+find_library(SUITESPARSE_COLAMD_LIBRARY colamd REQUIRED)
+add_library(SuiteSparse::klu INTERFACE IMPORTED)
+target_include_directories(SuiteSparse::klu INTERFACE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(SuiteSparse::klu INTERFACE ${SUITESPARSE_KLU_LIBRARY}
+  ${SUITESPARSE_BTF_LIBRARY} ${SUITESPARSE_COLAMD_LIBRARY} ${SUITESPARSE_AMD_LIBRARY}
+  ${SUITESPARSE_CONFIG_LIBRARY})

@@ -149,6 +149,8 @@ double relative(double a, double b) {
 Settings bench_settings(double eps) {
   Settings s;
   s.eps_abs = s.eps_rel = eps;
+  if (const char* v = std::getenv("BENCH_BLOCK")) s.refine_max_block_rows = std::atoi(v);
+  if (const char* v = std::getenv("BENCH_REFINE")) s.refine_steps = std::atoi(v);
   return s;
 }
 
@@ -202,33 +204,63 @@ void bench_isac(int count, double eps) {
   }
 }
 
+// One warm re-solve of `next` after a solve of `prob`, with and without the
+// Newton refinement, against cold solves of `next` (with and without).
+struct WarmTrial {
+  Summary warm, cold;
+};
+
+WarmTrial warm_trial(const ConicProblem& prob, const ConicProblem& next, Settings settings) {
+  WarmTrial trial;
+  Solver solver;
+  solver.setup(prob, settings);
+  solver.solve();
+  solver.update_matrix(next.a);
+  solver.update_b(next.b);
+  solver.update_c(next.c);
+  settings.warm_start = true;
+  settings.verbose = std::getenv("BENCH_TRACE") != nullptr;
+  solver.update_settings(settings);
+  trial.warm = solver.solve();
+  settings.warm_start = settings.verbose = false;
+  Solver cold;
+  cold.setup(next, settings);
+  trial.cold = cold.solve();
+  return trial;
+}
+
 void bench_warm(int count, double eps, double change) {
   std::printf(
       "Warm start after a %.0e relative change of the weights psi, k (default shape, same "
       "sparsity: update_matrix/update_b/update_c, then a warm solve)\n",
       change);
-  std::vector<double> ratio;
-  for (int i = 0; i < count; ++i) {
-    std::mt19937 rng(777 + i), again(777 + i), perturbation(5 + i);
-    const ConicProblem prob = to_conic(isac_shaped(kDefault, rng));
-    const ConicProblem next = to_conic(isac_shaped(kDefault, again, change, &perturbation));
-    Settings settings = bench_settings(eps);
-    Solver solver;
-    solver.setup(prob, settings);
-    solver.solve();
-    solver.update_matrix(next.a);
-    solver.update_b(next.b);
-    solver.update_c(next.c);
-    settings.warm_start = true;
-    solver.update_settings(settings);
-    const int warm = solver.solve().iterations;
-    Solver cold;
-    cold.setup(next, bench_settings(eps));
-    const int cold_iters = cold.solve().iterations;
-    ratio.push_back(static_cast<double>(warm) / cold_iters);
+  for (const bool refine : {true, false}) {
+    std::vector<double> iterations, time, steps, warm_ms, cold_ms;
+    for (int i = 0; i < count; ++i) {
+      std::mt19937 rng(777 + i), again(777 + i), perturbation(5 + i);
+      const ConicProblem prob = to_conic(isac_shaped(kDefault, rng));
+      const ConicProblem next = to_conic(isac_shaped(kDefault, again, change, &perturbation));
+      Settings settings = bench_settings(eps);
+      if (!refine) settings.refine_steps = 0;
+      const WarmTrial t = warm_trial(prob, next, settings);
+      if (std::getenv("BENCH_TRACE")) {
+        std::printf("    warm: %s\n", t.warm.brief().c_str());
+        std::printf("    cold: %s\n", t.cold.brief().c_str());
+      }
+      iterations.push_back(static_cast<double>(t.warm.iterations) / t.cold.iterations);
+      time.push_back(t.warm.solve_ms / (t.cold.setup_ms + t.cold.solve_ms));
+      steps.push_back(t.warm.refinement_steps);
+      warm_ms.push_back(t.warm.solve_ms);
+      cold_ms.push_back(t.cold.setup_ms + t.cold.solve_ms);
+    }
+    std::printf(
+        "  %-18s median warm/cold: iterations %.2f (max %.2f), time %.2f (max %.2f); "
+        "median warm %.3f ms (%g Newton steps), cold %.3f ms; %d instances\n",
+        refine ? "with refinement" : "without refinement", median(iterations),
+        *std::max_element(iterations.begin(), iterations.end()), median(time),
+        *std::max_element(time.begin(), time.end()), median(warm_ms), median(steps),
+        median(cold_ms), count);
   }
-  std::printf("  median warm/cold iterations %.2f (max %.2f) over %d instances\n", median(ratio),
-              *std::max_element(ratio.begin(), ratio.end()), count);
 }
 
 void bench_batch(int count, double eps) {

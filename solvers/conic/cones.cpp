@@ -192,14 +192,7 @@ namespace {
 template <class Matrix>
 void project_hermitian(Eigen::Ref<Eigen::VectorXd> z, int n) {
   Matrix h(n, n);
-  int k = 0;
-  for (int j = 0; j < n; ++j) {
-    h(j, j) = z[k++];
-    for (int i = j + 1; i < n; ++i, k += 2) {
-      h(i, j) = std::complex<double>(z[k], z[k + 1]) / kSqrt2;
-      h(j, i) = std::conj(h(i, j));
-    }
-  }
+  vector_to_hermitian(z, n, h);
   const Eigen::SelfAdjointEigenSolver<Matrix> eig(h);
   const auto& lambda = eig.eigenvalues();
   bool done = false;
@@ -214,14 +207,7 @@ void project_hermitian(Eigen::Ref<Eigen::VectorXd> z, int n) {
     const auto v = eig.eigenvectors().rightCols(positives);
     out = v * lambda.tail(positives).asDiagonal() * v.adjoint();
   }
-  k = 0;
-  for (int j = 0; j < n; ++j) {
-    z[k++] = out(j, j).real();
-    for (int i = j + 1; i < n; ++i, k += 2) {
-      z[k] = out(i, j).real() * kSqrt2;
-      z[k + 1] = out(i, j).imag() * kSqrt2;
-    }
-  }
+  hermitian_to_rows(out, n, z);
 }
 
 }  // namespace

@@ -27,14 +27,7 @@ void matrix_to_svec(const Eigen::Ref<const Eigen::MatrixXd>& m, int n,
 Eigen::VectorXd hermitian_to_vector(const Eigen::Ref<const Eigen::MatrixXcd>& h) {
   const auto n = static_cast<int>(h.rows());
   Eigen::VectorXd z(n * n);
-  int k = 0;
-  for (int j = 0; j < n; ++j) {
-    z[k++] = h(j, j).real();
-    for (int i = j + 1; i < n; ++i) {
-      z[k++] = kSqrt2 * h(i, j).real();
-      z[k++] = kSqrt2 * h(i, j).imag();
-    }
-  }
+  hermitian_to_rows(h, n, z);
   return z;
 }
 

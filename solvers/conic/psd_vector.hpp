@@ -1,6 +1,8 @@
 #pragma once
 // Packing of symmetric matrices into the scaled lower-triangle vectors the PSD
 // cone rows hold (see cones.hpp).
+#include <complex>
+
 #include <Eigen/Core>
 
 namespace isac::conic {
@@ -21,5 +23,31 @@ void matrix_to_svec(const Eigen::Ref<const Eigen::MatrixXd>& m, int n,
 // The n^2 rows of a Hermitian PSD block (cones.hpp) holding the n x n
 // Hermitian matrix h (its lower triangle is read).
 Eigen::VectorXd hermitian_to_vector(const Eigen::Ref<const Eigen::MatrixXcd>& h);
+
+// Templates over the matrix type, so that the fixed-size blocks of the
+// projections keep fixed-size loops.
+template <class Matrix>
+void vector_to_hermitian(const Eigen::Ref<const Eigen::VectorXd>& z, int n, Matrix& h) {
+  int k = 0;
+  for (int j = 0; j < n; ++j) {
+    h(j, j) = z[k++];
+    for (int i = j + 1; i < n; ++i, k += 2) {
+      h(i, j) = std::complex<double>(z[k], z[k + 1]) / kSqrt2;
+      h(j, i) = std::conj(h(i, j));
+    }
+  }
+}
+
+template <class Matrix>
+void hermitian_to_rows(const Matrix& h, int n, Eigen::Ref<Eigen::VectorXd> z) {
+  int k = 0;
+  for (int j = 0; j < n; ++j) {
+    z[k++] = h(j, j).real();
+    for (int i = j + 1; i < n; ++i, k += 2) {
+      z[k] = kSqrt2 * h(i, j).real();
+      z[k + 1] = kSqrt2 * h(i, j).imag();
+    }
+  }
+}
 
 }  // namespace isac::conic

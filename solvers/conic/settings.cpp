@@ -38,6 +38,10 @@ void Settings::validate() const {
   require(std::isfinite(acceleration_safeguard) && acceleration_safeguard > 0.0,
           "acceleration_safeguard", acceleration_safeguard, "> 0");
   require(check_interval >= 1, "check_interval", check_interval, ">= 1");
+  require(refine_steps >= 0, "refine_steps", refine_steps, ">= 0");
+  require(refine_max_block_rows >= 1, "refine_max_block_rows", refine_max_block_rows, ">= 1");
+  require(std::isfinite(refine_trigger) && refine_trigger >= 1.0, "refine_trigger", refine_trigger,
+          ">= 1");
 }
 
 }  // namespace isac::conic

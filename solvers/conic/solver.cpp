@@ -12,6 +12,7 @@
 #include "solvers/conic/cones.hpp"
 #include "solvers/conic/equilibration.hpp"
 #include "solvers/conic/kkt_system.hpp"
+#include "solvers/conic/refinement.hpp"
 #include "solvers/conic/termination.hpp"
 
 namespace isac::conic {
@@ -55,6 +56,10 @@ struct Solver::Workspace {
   Eigen::VectorXd s_hat;
   double kappa = 0.0;
   std::optional<AndersonAccelerator> accel;
+  // The refinement's residual map and factorization keep their pattern and
+  // analysis across the solves of this problem.
+  std::optional<ResidualMap> residual_map;
+  SparseLu newton_lu;
   ConicSolution solution;
   bool has_solution = false;
   Summary summary;
@@ -159,6 +164,70 @@ struct Solver::Workspace {
     w[dim] = 1.0;
   }
 
+  // The embedding point z = u - v of the current projected iterate.
+  Eigen::VectorXd embedding_point() const {
+    const int dim = n + m;
+    Eigen::VectorXd z = u;
+    z.segment(n, m) -= s_hat;
+    z[dim] = u[dim] - kappa;
+    return z;
+  }
+
+  // The embedding point of a candidate solution, in the scaled space.
+  Eigen::VectorXd embedding_point(const ConicSolution& start) const {
+    Eigen::VectorXd z(n + m + 1);
+    z.head(n) = start.x.cwiseQuotient(scaling.col) * scaling.b_scale;
+    z.segment(n, m) = start.y.cwiseQuotient(scaling.row) * scaling.c_scale -
+                      start.s.cwiseProduct(scaling.row) * scaling.b_scale;
+    z[n + m] = 1.0;
+    return z;
+  }
+
+  // Makes the refined point z the current one: its projection u, slack and
+  // kappa, and the splitting iterate w = u + R^-1 v that encodes them.
+  void adopt(const ResidualMap& map, const Eigen::VectorXd& z) {
+    const int dim = n + m;
+    u = map.projected();
+    s_hat = u.segment(n, m) - z.segment(n, m);
+    kappa = u[dim] - z[dim];
+    w = u;
+    w.segment(n, m) += s_hat.cwiseQuotient(dy);
+    w[dim] += kappa;
+  }
+
+  // Up to settings.refine_steps Newton steps from z, stopping early when a
+  // step gains less than a factor of 2. Returns true when the refined point
+  // meets the tolerances; any improvement is adopted (u, s_hat, w).
+  bool refine(Eigen::VectorXd z, IterateQuality& quality, Clock::time_point clock_start,
+              bool& moved) {
+    moved = false;
+    if (settings.refine_steps == 0) return false;
+    if (!residual_map)
+      residual_map.emplace(a_hat, b_hat, c_hat, problem.cone, settings.refine_max_block_rows);
+    ResidualMap& map = *residual_map;
+    if (!map.assembles()) return false;
+    map.refresh();
+    if (!std::isfinite(map.evaluate(z))) return false;
+    Eigen::VectorXd x, y, s;
+    for (int k = 0; k < settings.refine_steps; ++k) {
+      const RefinementStep step = refinement_step(map, z, newton_lu);
+      ++summary.refinement_steps;
+      if (settings.verbose)
+        std::fprintf(stderr, "refine: |N| %.3e -> %.3e (%s)\n", step.norm_before, step.norm_after,
+                     step.improved ? "taken" : "rejected");
+      if (!step.improved) break;
+      adopt(map, z);
+      moved = true;
+      unscale(x, y, s);
+      quality = assess(problem, settings, x, y, s, u[n + m]);
+      if (quality.optimal()) return true;
+      if (step.norm_after > 0.5 * step.norm_before) break;
+      if (settings.time_limit_s > 0.0 && ms_since(clock_start) > 1e3 * settings.time_limit_s)
+        break;
+    }
+    return false;
+  }
+
   void change_scale(double factor) {
     const double new_scale = std::clamp(scale * factor, kMinScale, kMaxScale);
     if (new_scale == scale) return;
@@ -261,6 +330,7 @@ void Solver::update_settings(const Settings& settings) {
       settings.acceleration_memory != ws.settings.acceleration_memory ||
       settings.acceleration_type != ws.settings.acceleration_type ||
       settings.acceleration_regularization != ws.settings.acceleration_regularization;
+  if (settings.refine_max_block_rows != ws.settings.refine_max_block_rows) ws.residual_map.reset();
   const bool keep_normalize = ws.settings.normalize;
   const int keep_passes = ws.settings.normalize_passes;
   ws.settings = settings;
@@ -317,13 +387,24 @@ const Summary& Solver::Workspace::run(const ConicSolution* start, bool continue_
   IterateQuality quality;
   Status status = Status::max_iters;
   bool accelerated = false;
+  bool refined = false;
+  if (start) {
+    // After a small data change the previous solution is near a regular
+    // solution of the new problem, where Newton steps converge quadratically
+    // and the splitting only linearly.
+    bool moved = false;
+    refined = refine(embedding_point(*start), quality, clock_start, moved);
+    if (moved && !refined) accel->reset();
+  }
+  int next_refinement = 0;
   double last_residual = std::numeric_limits<double>::infinity();
   int last_scale_change = 0;
   int scale_interval = kScaleMinInterval;
   const double b_norm = problem.b.size() ? problem.b.lpNorm<Eigen::Infinity>() : 0.0;
   const double c_norm = problem.c.size() ? problem.c.lpNorm<Eigen::Infinity>() : 0.0;
   int iter = 0;
-  for (; iter < settings.max_iters; ++iter) {
+  if (refined) status = Status::solved;
+  for (; !refined && iter < settings.max_iters; ++iter) {
     apply_map(w);
     const double residual = (w - tw).norm();
     if (accelerated && residual > settings.acceleration_safeguard * last_residual) {
@@ -355,6 +436,20 @@ const Summary& Solver::Workspace::run(const ConicSolution* start, bool continue_
         status = Status::unbounded;
         ++iter;
         break;
+      }
+      if (iter >= next_refinement && quality.optimal(settings.refine_trigger) && u[dim] > 0.0) {
+        bool moved = false;
+        if (refine(embedding_point(), quality, clock_start, moved)) {
+          status = Status::solved;
+          ++iter;
+          break;
+        }
+        if (moved) {
+          tw = w;
+          accel->reset();
+          accelerated = false;
+        }
+        next_refinement = 2 * iter + 10;
       }
     }
     if (settings.time_limit_s > 0.0 && ms_since(clock_start) > 1e3 * settings.time_limit_s) {
@@ -396,6 +491,16 @@ const Summary& Solver::Workspace::run(const ConicSolution* start, bool continue_
   summary.final_scale = scale;
   unscale(x, y, s);
   quality = assess(problem, settings, x, y, s, u[dim]);
+  if (status == Status::max_iters && !quality.optimal() && u[dim] > 0.0) {
+    // A last attempt for a run stopped by its limits.
+    bool moved = false;
+    IterateQuality refined_quality = quality;
+    if (refine(embedding_point(), refined_quality, clock_start, moved)) status = Status::solved;
+    if (moved) {
+      quality = refined_quality;
+      unscale(x, y, s);
+    }
+  }
   if (status == Status::max_iters && quality.optimal(kInaccurateFactor))
     status = Status::inaccurate;
   constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -27,6 +27,7 @@ struct Summary {
   double solve_ms = 0.0;
   int refactorizations = 0;  // scale updates during the solve
   int accelerations_rejected = 0;
+  int refinement_steps = 0;  // Newton steps on the residual map (one sparse LU each)
   double final_scale = 0.0;
 
   // One line: status, iterations, residuals, gap, times.

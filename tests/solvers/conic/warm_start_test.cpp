@@ -1,7 +1,7 @@
-// A small change of the data re-solved from the previous solution must take
-// fewer iterations than a cold solve and reach the same optimum. (The issue's
-// target of a third of the cold iterations is met only for the smallest
-// changes: docs/performance.md gives the measured ratios.)
+// A small change of the data re-solved from the previous solution must reach
+// the optimum of a cold solve with at most a third of its iterations (the
+// target of issue 3, met through the Newton refinement; docs/performance.md
+// has the measured ratios), and fewer iterations even without refinement.
 #include <random>
 
 #include <catch2/catch.hpp>
@@ -12,39 +12,70 @@
 using namespace isac::conic;
 using namespace isac::conic::test;
 
-TEST_CASE("warm start after a small change of b and c is cheaper than a cold solve", "[warm]") {
-  std::mt19937 rng(31);
-  const SdpaProblem sdpa = random_feasible_sdpa({6, 6, 6, 2, 2, 2, -3}, 9, rng);
-  const ConicProblem prob = to_conic(sdpa);
-  Settings settings;
-  settings.eps_abs = settings.eps_rel = 1e-7;
+namespace {
+
+struct WarmAndCold {
+  Summary warm, cold;
+};
+
+// Solves prob, changes b and c by `change` (relative), re-solves warm, and
+// solves the changed problem cold.
+WarmAndCold warm_and_cold(const ConicProblem& prob, Settings settings, double change,
+                          std::mt19937& rng) {
   Solver solver;
   solver.setup(prob, settings);
-  const Summary cold = solver.solve();
-  REQUIRE(cold.status == Status::solved);
-
+  REQUIRE(solver.solve().status == Status::solved);
   std::normal_distribution<double> g;
   Eigen::VectorXd b = prob.b, c = prob.c;
-  for (int i = 0; i < b.size(); ++i) b[i] += 1e-4 * g(rng);
-  for (int i = 0; i < c.size(); ++i) c[i] *= 1.0 + 1e-4 * g(rng);
+  for (int i = 0; i < b.size(); ++i) b[i] += change * g(rng);
+  for (int i = 0; i < c.size(); ++i) c[i] *= 1.0 + change * g(rng);
   solver.update_b(b);
   solver.update_c(c);
   settings.warm_start = true;
   solver.update_settings(settings);
-  const Summary warm = solver.solve();
-
+  WarmAndCold out;
+  out.warm = solver.solve();
   ConicProblem changed = prob;
   changed.b = b;
   changed.c = c;
   Solver fresh;
   settings.warm_start = false;
   fresh.setup(changed, settings);
-  const Summary recold = fresh.solve();
-  INFO("cold " << cold.iterations << " warm " << warm.iterations << " cold again "
-               << recold.iterations);
-  REQUIRE(warm.status == Status::solved);
-  CHECK(warm.iterations < recold.iterations);
-  CHECK(relative_error(warm.primal_objective, recold.primal_objective) < 1e-5);
+  out.cold = fresh.solve();
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("warm start after a small change of b and c takes a third of the cold iterations",
+          "[warm]") {
+  for (const double change : {1e-2, 1e-3, 1e-4}) {
+    std::mt19937 rng(31);
+    const SdpaProblem sdpa = random_feasible_sdpa({6, 6, 6, 2, 2, 2, -3}, 9, rng);
+    Settings settings;
+    settings.eps_abs = settings.eps_rel = 1e-7;
+    const WarmAndCold r = warm_and_cold(to_conic(sdpa), settings, change, rng);
+    INFO("change " << change << ": warm " << r.warm.brief() << "; cold " << r.cold.brief());
+    REQUIRE(r.warm.status == Status::solved);
+    REQUIRE(r.cold.status == Status::solved);
+    CHECK(3 * r.warm.iterations <= r.cold.iterations);
+    CHECK(r.warm.refinement_steps >= 1);
+    CHECK(relative_error(r.warm.primal_objective, r.cold.primal_objective) < 1e-6);
+  }
+}
+
+TEST_CASE("without refinement a warm start still saves iterations", "[warm]") {
+  std::mt19937 rng(31);
+  const SdpaProblem sdpa = random_feasible_sdpa({6, 6, 6, 2, 2, 2, -3}, 9, rng);
+  Settings settings;
+  settings.eps_abs = settings.eps_rel = 1e-7;
+  settings.refine_steps = 0;
+  const WarmAndCold r = warm_and_cold(to_conic(sdpa), settings, 1e-4, rng);
+  INFO("warm " << r.warm.brief() << "; cold " << r.cold.brief());
+  REQUIRE(r.warm.status == Status::solved);
+  CHECK(r.warm.refinement_steps == 0);
+  CHECK(r.warm.iterations < r.cold.iterations);
+  CHECK(relative_error(r.warm.primal_objective, r.cold.primal_objective) < 1e-5);
 }
 
 TEST_CASE("update_matrix keeps the pattern and refactors", "[warm]") {

@@ -1,0 +1,60 @@
+#pragma once
+// The projection onto the dual cone K* together with its derivative, for
+// Newton steps on the embedding's residual map (refinement.hpp). The
+// derivative is block diagonal: a scalar on each zero and nonnegative row, a
+// dense symmetric block per second-order and PSD cone.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "solvers/conic/cones.hpp"
+
+namespace isac::conic {
+
+class DualConeDerivative {
+ public:
+  // Projects z onto K* into `projected` and records what the derivative at z
+  // needs (eigen decompositions, second-order cone directions).
+  void evaluate(const ConeSpec& cone, const Eigen::Ref<const Eigen::VectorXd>& z,
+                Eigen::Ref<Eigen::VectorXd> projected);
+  // The derivative on the rows of the zero and nonnegative cones: diagonal,
+  // 1 on the zero rows (K* is free there), 0 or 1 on the others.
+  double scalar_row(int row) const {
+    return row < cone_.zero ? 1.0 : nonneg_active_[row - cone_.zero];
+  }
+  // The dense derivative of matrix block k: the second-order cones, then the
+  // PSD blocks, then the Hermitian ones, in row order after the scalar rows.
+  int block_count() const;
+  void dense_block(int k, Eigen::MatrixXd& out) const;
+
+ private:
+  // A PSD block X = V diag(lambda) V^H: D Pi[H] = V (B o (V^H H V)) V^H with
+  // B_ij = 1 on positive pairs, 0 on non-positive ones, and
+  // lambda_i / (lambda_i - lambda_j) between a positive lambda_i and a
+  // non-positive lambda_j.
+  struct RealBlock {
+    Eigen::MatrixXd vectors, weights;
+  };
+  struct ComplexBlock {
+    Eigen::MatrixXcd vectors;
+    Eigen::MatrixXd weights;
+  };
+  // A second-order cone (t, x) outside K and -K: D Pi = 1/2 [[1, e'],
+  // [e, (1 + t/r) I - (t/r) e e']] with r = ||x||, e = x / r.
+  struct SocBlock {
+    enum class Kind { identity, zero, boundary } kind = Kind::identity;
+    Eigen::VectorXd direction;  // e
+    double ratio = 0.0;         // t / r
+  };
+
+  void apply_soc(std::size_t k, const Eigen::Ref<const Eigen::VectorXd>& dz,
+                 Eigen::Ref<Eigen::VectorXd> out) const;
+
+  ConeSpec cone_;
+  Eigen::VectorXd nonneg_active_;  // 1 where z > 0
+  std::vector<SocBlock> soc_;
+  std::vector<RealBlock> psd_;
+  std::vector<ComplexBlock> hpsd_;
+};
+
+}  // namespace isac::conic
