@@ -7,6 +7,10 @@
 //   build/bench_conic sdplib [--eps E] [--limit S] [NAMES]  SDPLIB (data/sdplib, from the
 //   repository root) build/bench_conic batch [COUNT]    same-sparsity batch on 1 and 2 threads
 //   build/bench_conic write [COUNT] [PREFIX]  write ISAC-shaped .dat-s files
+//
+// Environment: BENCH_BLOCK_ROWS=N sets Settings::refine_max_block_rows (the
+// refinement's block limit); BENCH_TRACE=1 prints each warm and cold solve of
+// the warm-start part, and the refinement's steps.
 #include <omp.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,6 +21,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -149,8 +154,7 @@ double relative(double a, double b) {
 Settings bench_settings(double eps) {
   Settings s;
   s.eps_abs = s.eps_rel = eps;
-  if (const char* v = std::getenv("BENCH_BLOCK")) s.refine_max_block_rows = std::atoi(v);
-  if (const char* v = std::getenv("BENCH_REFINE")) s.refine_steps = std::atoi(v);
+  if (const char* v = std::getenv("BENCH_BLOCK_ROWS")) s.refine_max_block_rows = std::atoi(v);
   return s;
 }
 

@@ -132,8 +132,7 @@ const SparseMatrix& ResidualMap::newton_matrix() {
   return newton_;
 }
 
-RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, SparseLu& lu,
-                               int backtracks) {
+RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, SparseLu& lu, int backtracks) {
   RefinementStep step;
   step.norm_before = step.norm_after = map.value().norm();
   if (!map.assembles() || !std::isfinite(step.norm_before) || step.norm_before == 0.0) return step;

@@ -28,7 +28,7 @@ struct Settings {
   int refine_steps = 4;
   int refine_max_block_rows = 36;
   double refine_trigger = 1e3;
-  bool warm_start = false;              // start from the previous solve (or the given point)
+  bool warm_start = false;  // start from the previous solve (or the given point)
   bool verbose = false;
 
   // Throws std::invalid_argument naming the first bad field and its value.

@@ -222,8 +222,7 @@ struct Solver::Workspace {
       quality = assess(problem, settings, x, y, s, u[n + m]);
       if (quality.optimal()) return true;
       if (step.norm_after > 0.5 * step.norm_before) break;
-      if (settings.time_limit_s > 0.0 && ms_since(clock_start) > 1e3 * settings.time_limit_s)
-        break;
+      if (settings.time_limit_s > 0.0 && ms_since(clock_start) > 1e3 * settings.time_limit_s) break;
     }
     return false;
   }

@@ -25,10 +25,11 @@ std::string to_string(Status status) {
 std::string Summary::brief() const {
   char line[320];
   std::snprintf(line, sizeof line,
-                "%s after %d iterations (%d refinement steps): pobj %.9g dobj %.9g pres %.2e dres %.2e gap %.2e "
+                "%s after %d iterations (%d refinement steps): pobj %.9g dobj %.9g pres %.2e dres "
+                "%.2e gap %.2e "
                 "setup %.3f ms solve %.3f ms",
-                to_string(status).c_str(), iterations, refinement_steps, primal_objective, dual_objective,
-                primal_residual, dual_residual, gap, setup_ms, solve_ms);
+                to_string(status).c_str(), iterations, refinement_steps, primal_objective,
+                dual_objective, primal_residual, dual_residual, gap, setup_ms, solve_ms);
   return line;
 }
 
