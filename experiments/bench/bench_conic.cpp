@@ -4,6 +4,7 @@
 //
 //   build/bench_conic isac [COUNT]     ISAC-shaped instances, default and large shapes
 //   build/bench_conic warm [COUNT]     only the warm-start part of `isac`
+//   build/bench_conic shapes [COUNT]   five other ISAC shapes (U, M, users), as `isac`
 //   build/bench_conic sdplib [--eps E] [--limit S] [NAMES]  SDPLIB (data/sdplib, from the
 //   repository root) build/bench_conic batch [COUNT]    same-sparsity batch on 1 and 2 threads
 //   build/bench_conic write [COUNT] [PREFIX]  write ISAC-shaped .dat-s files
@@ -167,9 +168,17 @@ std::string temp_path(const std::string& tag) {
 const Shape kDefault{"default U=3 M=3 V=3+4+5", 3, 3, {3, 4, 5}};
 const Shape kLarge{"large U=5 M=8 V=5x6", 5, 8, {6, 6, 6, 6, 6}};
 
-void bench_isac(int count, double eps) {
+// Other shapes of the same program, between and around the two above: the
+// solver must not depend on the shapes it was tuned on.
+const std::vector<Shape> kOtherShapes{{"U=2 M=2 V=2+2", 2, 2, {2, 2}},
+                                      {"U=2 M=4 V=3+3", 2, 4, {3, 3}},
+                                      {"U=3 M=5 V=4+4+4", 3, 5, {4, 4, 4}},
+                                      {"U=4 M=4 V=2+3+4+5", 4, 4, {2, 3, 4, 5}},
+                                      {"U=4 M=6 V=4x5", 4, 6, {5, 5, 5, 5}}};
+
+void bench_isac(int count, double eps, const std::vector<Shape>& shapes) {
   std::printf("ISAC-shaped instances, eps %.0e, %d per shape\n", eps, count);
-  for (const Shape& shape : {kDefault, kLarge}) {
+  for (const Shape& shape : shapes) {
     std::mt19937 rng(12345);
     std::vector<double> ours, csdp, iters, worst;
     int solved = 0, within = 0;
@@ -322,8 +331,10 @@ int main(int argc, char** argv) {
   const double eps = 1e-7;
   if (mode == "isac") {
     const int count = argc > 2 ? std::atoi(argv[2]) : 41;
-    bench_isac(count, eps);
+    bench_isac(count, eps, {kDefault, kLarge});
     for (double change : {1e-2, 1e-3, 1e-4}) bench_warm(std::min(count, 21), eps, change);
+  } else if (mode == "shapes") {
+    bench_isac(argc > 2 ? std::atoi(argv[2]) : 11, eps, kOtherShapes);
   } else if (mode == "warm") {
     const int count = argc > 2 ? std::atoi(argv[2]) : 21;
     for (double change : {1e-2, 1e-3, 1e-4}) bench_warm(count, eps, change);
@@ -331,12 +342,16 @@ int main(int argc, char** argv) {
     // Writes ISAC-shaped instances as .dat-s files for other solvers.
     const int count = argc > 2 ? std::atoi(argv[2]) : 5;
     const std::string prefix = argc > 3 ? argv[3] : "isac";
-    for (const Shape* shape : {&kDefault, &kLarge}) {
+    std::vector<std::pair<const Shape*, std::string>> shapes{{&kDefault, "default"},
+                                                             {&kLarge, "large"}};
+    for (const Shape& other : kOtherShapes)
+      shapes.emplace_back(&other,
+                          "U" + std::to_string(other.uavs) + "M" + std::to_string(other.antennas));
+    for (const auto& [shape, tag] : shapes) {
       std::mt19937 rng(12345);
       for (int i = 0; i < count; ++i)
-        write_sdpa(
-            isac_shaped(*shape, rng),
-            prefix + (shape == &kDefault ? "_default_" : "_large_") + std::to_string(i) + ".dat-s");
+        write_sdpa(isac_shaped(*shape, rng),
+                   prefix + "_" + tag + "_" + std::to_string(i) + ".dat-s");
     }
   } else if (mode == "batch") {
     bench_batch(argc > 2 ? std::atoi(argv[2]) : 400, eps);

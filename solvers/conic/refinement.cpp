@@ -42,25 +42,30 @@ void ResidualMap::build_pattern() {
     g.coupled.erase(std::unique(g.coupled.begin(), g.coupled.end()), g.coupled.end());
   }
   // Columns: x (the rows of -A and -c of Q), then each y group (its coupled
-  // x rows, its own rows, tau), then e_tau; values are set per point.
+  // x rows, its own rows, tau), then e_tau; values are set per point. Rows
+  // come sorted within each column, so the pattern is written directly.
   const int dim = n_ + m_;
-  std::vector<Eigen::Triplet<double>> entries;
+  std::vector<int> outer{0}, inner;
   for (int j = 0; j < n_; ++j) {
     for (SparseMatrix::InnerIterator it(a_, j); it; ++it)
-      entries.emplace_back(n_ + static_cast<int>(it.row()), j, 1.0);
-    entries.emplace_back(dim, j, 1.0);
+      inner.push_back(n_ + static_cast<int>(it.row()));
+    inner.push_back(dim);
+    outer.push_back(static_cast<int>(inner.size()));
   }
   for (const RowGroup& g : groups_)
     for (int jj = 0; jj < g.rows; ++jj) {
-      const int col = n_ + g.first + jj;
-      for (int x : g.coupled) entries.emplace_back(x, col, 1.0);
-      for (int r = 0; r < g.rows; ++r) entries.emplace_back(n_ + g.first + r, col, 1.0);
-      entries.emplace_back(dim, col, 1.0);
+      inner.insert(inner.end(), g.coupled.begin(), g.coupled.end());
+      for (int r = 0; r < g.rows; ++r) inner.push_back(n_ + g.first + r);
+      inner.push_back(dim);
+      outer.push_back(static_cast<int>(inner.size()));
     }
-  entries.emplace_back(dim, dim, 1.0);
+  inner.push_back(dim);
+  outer.push_back(static_cast<int>(inner.size()));
   newton_.resize(dim + 1, dim + 1);
-  newton_.setFromTriplets(entries.begin(), entries.end());
-  newton_.makeCompressed();
+  newton_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), newton_.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), newton_.innerIndexPtr());
+  std::fill_n(newton_.valuePtr(), inner.size(), 0.0);
   refresh();
 }
 
