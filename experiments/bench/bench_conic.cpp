@@ -344,9 +344,15 @@ int main(int argc, char** argv) {
     const std::string prefix = argc > 3 ? argv[3] : "isac";
     std::vector<std::pair<const Shape*, std::string>> shapes{{&kDefault, "default"},
                                                              {&kLarge, "large"}};
-    for (const Shape& other : kOtherShapes)
-      shapes.emplace_back(&other,
-                          "U" + std::to_string(other.uavs) + "M" + std::to_string(other.antennas));
+    for (const Shape& other : kOtherShapes) {
+      // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive)
+      // on "U" + std::string.
+      std::string tag = "U";
+      tag += std::to_string(other.uavs);
+      tag += 'M';
+      tag += std::to_string(other.antennas);
+      shapes.emplace_back(&other, tag);
+    }
     for (const auto& [shape, tag] : shapes) {
       std::mt19937 rng(12345);
       for (int i = 0; i < count; ++i)
