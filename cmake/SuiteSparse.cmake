@@ -1,19 +1,20 @@
-# Debian's SuiteSparse 5.x ships no CMake package for LDL/AMD: find them by hand.
+# Debian's SuiteSparse 5.x ships no CMake packages: find the libraries by hand.
 find_path(SUITESPARSE_INCLUDE_DIR ldl.h PATH_SUFFIXES suitesparse REQUIRED)
-find_library(SUITESPARSE_LDL_LIBRARY ldl REQUIRED)
-find_library(SUITESPARSE_AMD_LIBRARY amd REQUIRED)
-find_library(SUITESPARSE_CONFIG_LIBRARY suitesparseconfig REQUIRED)
-add_library(SuiteSparse::ldl INTERFACE IMPORTED)
-target_include_directories(SuiteSparse::ldl INTERFACE ${SUITESPARSE_INCLUDE_DIR})
-target_link_libraries(SuiteSparse::ldl INTERFACE ${SUITESPARSE_LDL_LIBRARY}
-  ${SUITESPARSE_AMD_LIBRARY} ${SUITESPARSE_CONFIG_LIBRARY})
 
+# suitesparse_target(NAME lib...): the imported target SuiteSparse::NAME
+# linking the named libraries (in link order) and SuiteSparse_config.
+function(suitesparse_target name)
+  set(paths)
+  foreach(lib ${ARGN} suitesparseconfig)
+    string(TOUPPER ${lib} upper)
+    find_library(SUITESPARSE_${upper}_LIBRARY ${lib} REQUIRED)
+    list(APPEND paths ${SUITESPARSE_${upper}_LIBRARY})
+  endforeach()
+  add_library(SuiteSparse::${name} INTERFACE IMPORTED)
+  target_include_directories(SuiteSparse::${name} INTERFACE ${SUITESPARSE_INCLUDE_DIR})
+  target_link_libraries(SuiteSparse::${name} INTERFACE ${paths})
+endfunction()
+
+suitesparse_target(ldl ldl amd)
 # KLU (sparse LU) factors the refinement's unsymmetric Newton systems.
-find_library(SUITESPARSE_KLU_LIBRARY klu REQUIRED)
-find_library(SUITESPARSE_BTF_LIBRARY btf REQUIRED)
-find_library(SUITESPARSE_COLAMD_LIBRARY colamd REQUIRED)
-add_library(SuiteSparse::klu INTERFACE IMPORTED)
-target_include_directories(SuiteSparse::klu INTERFACE ${SUITESPARSE_INCLUDE_DIR})
-target_link_libraries(SuiteSparse::klu INTERFACE ${SUITESPARSE_KLU_LIBRARY}
-  ${SUITESPARSE_BTF_LIBRARY} ${SUITESPARSE_COLAMD_LIBRARY} ${SUITESPARSE_AMD_LIBRARY}
-  ${SUITESPARSE_CONFIG_LIBRARY})
+suitesparse_target(klu klu btf colamd amd)

@@ -38,56 +38,33 @@ Vectors positive_part(const Vectors& v, const Eigen::VectorXd& lambda) {
 // Eigen decompositions of a packed block: fixed-size solvers for the small
 // orders of the beamforming problems (several times faster than the dynamic
 // one there), the dynamic solver above.
-template <int N>
-Eigen::VectorXd eigen_fixed_real(const Eigen::Ref<const Eigen::VectorXd>& z,
-                                 Eigen::MatrixXd& vectors) {
-  Eigen::Matrix<double, N, N> m;
-  svec_to_matrix(z, N, m);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(m);
-  vectors = eig.eigenvectors();
-  return eig.eigenvalues();
-}
-
-Eigen::VectorXd decompose_real(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
-                               Eigen::MatrixXd& vectors) {
-  switch (n) {
-    case 2:
-      return eigen_fixed_real<2>(z, vectors);
-    case 3:
-      return eigen_fixed_real<3>(z, vectors);
-    case 4:
-      return eigen_fixed_real<4>(z, vectors);
-    default: {
-      Eigen::MatrixXd m(n, n);
-      svec_to_matrix(z, n, m);
-      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m);
-      vectors = eig.eigenvectors();
-      return eig.eigenvalues();
-    }
-  }
-}
-
 template <class Matrix>
-Eigen::VectorXd eigen_hermitian(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
-                                Eigen::MatrixXcd& vectors) {
-  Matrix h(n, n);
-  vector_to_hermitian(z, n, h);
-  const Eigen::SelfAdjointEigenSolver<Matrix> eig(h);
+Eigen::VectorXd eigen_of(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
+                         Eigen::Matrix<typename Matrix::Scalar, -1, -1>& vectors) {
+  Matrix m(n, n);
+  if constexpr (Eigen::NumTraits<typename Matrix::Scalar>::IsComplex)
+    vector_to_hermitian(z, n, m);
+  else
+    svec_to_matrix(z, n, m);
+  const Eigen::SelfAdjointEigenSolver<Matrix> eig(m);
   vectors = eig.eigenvectors();
   return eig.eigenvalues();
 }
 
-Eigen::VectorXd decompose_hermitian(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
-                                    Eigen::MatrixXcd& vectors) {
+// Scalar double: a real PSD block (svec rows); std::complex<double>: a
+// Hermitian one.
+template <class Scalar>
+Eigen::VectorXd decompose(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
+                          Eigen::Matrix<Scalar, -1, -1>& vectors) {
   switch (n) {
     case 2:
-      return eigen_hermitian<Eigen::Matrix2cd>(z, n, vectors);
+      return eigen_of<Eigen::Matrix<Scalar, 2, 2>>(z, n, vectors);
     case 3:
-      return eigen_hermitian<Eigen::Matrix3cd>(z, n, vectors);
+      return eigen_of<Eigen::Matrix<Scalar, 3, 3>>(z, n, vectors);
     case 4:
-      return eigen_hermitian<Eigen::Matrix4cd>(z, n, vectors);
+      return eigen_of<Eigen::Matrix<Scalar, 4, 4>>(z, n, vectors);
     default:
-      return eigen_hermitian<Eigen::MatrixXcd>(z, n, vectors);
+      return eigen_of<Eigen::Matrix<Scalar, -1, -1>>(z, n, vectors);
   }
 }
 
@@ -128,7 +105,7 @@ void DualConeDerivative::evaluate(const ConeSpec& cone, const Eigen::Ref<const E
   psd_.resize(cone.psd.size());
   for (std::size_t k = 0; k < cone.psd.size(); ++k) {
     const int n = cone.psd[k];
-    const Eigen::VectorXd lambda = decompose_real(z.segment(row, psd_rows(n)), n, psd_[k].vectors);
+    const Eigen::VectorXd lambda = decompose(z.segment(row, psd_rows(n)), n, psd_[k].vectors);
     psd_[k].weights = derivative_weights(lambda);
     matrix_to_svec(positive_part(psd_[k].vectors, lambda), n, projected.segment(row, psd_rows(n)));
     row += psd_rows(n);
@@ -136,7 +113,7 @@ void DualConeDerivative::evaluate(const ConeSpec& cone, const Eigen::Ref<const E
   hpsd_.resize(cone.hpsd.size());
   for (std::size_t k = 0; k < cone.hpsd.size(); ++k) {
     const int n = cone.hpsd[k];
-    const Eigen::VectorXd lambda = decompose_hermitian(z.segment(row, n * n), n, hpsd_[k].vectors);
+    const Eigen::VectorXd lambda = decompose(z.segment(row, n * n), n, hpsd_[k].vectors);
     hpsd_[k].weights = derivative_weights(lambda);
     hermitian_to_rows(positive_part(hpsd_[k].vectors, lambda), n, projected.segment(row, n * n));
     row += n * n;
