@@ -1,5 +1,7 @@
-// `isac sdp FILE [--eps E] [--max-iters N] [--json]`: solves an SDPA sparse
-// file with the project's conic solver.
+// `isac sdp FILE [--eps E] [--max-iters N] [--no-reduce] [--json]`: solves
+// an SDPA sparse file with the project's conic solver, after the partial
+// facial reduction of facial_reduction.hpp.
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -7,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/cli/commands.hpp"
+#include "solvers/conic/facial_reduction.hpp"
 #include "solvers/conic/sdpa_format.hpp"
 #include "solvers/conic/solver.hpp"
 
@@ -19,6 +22,7 @@ struct SdpOptions {
   double eps = 1e-7;
   int max_iters = 100000;
   bool json = false;
+  bool reduce = true;
 };
 
 // The optimal value of (P) = (D) in the SDPA convention; +inf for an
@@ -37,7 +41,16 @@ void run_sdp(const SdpOptions& options) {
   if (!(options.eps > 0.0) || !std::isfinite(options.eps))
     throw std::invalid_argument("--eps must be a positive number");
   if (options.max_iters < 1) throw std::invalid_argument("--max-iters must be >= 1");
-  const conic::SdpaProblem sdpa = conic::read_sdpa(options.file);
+  conic::SdpaProblem sdpa = conic::read_sdpa(options.file);
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t reduced_constraints = 0;
+  if (options.reduce) {
+    conic::FacialReduction reduction = conic::reduce_faces(sdpa);
+    reduced_constraints = reduction.dropped_constraints.size();
+    sdpa = std::move(reduction.reduced);
+  }
+  const double presolve_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   conic::Settings settings;
   settings.eps_abs = options.eps;
   settings.eps_rel = options.eps;
@@ -52,15 +65,20 @@ void run_sdp(const SdpOptions& options) {
         {"primal_objective", number(s.primal_objective)},
         {"dual_objective", number(s.dual_objective)},
         {"iterations", s.iterations},
-        {"setup_ms", s.setup_ms},
+        {"setup_ms", presolve_ms + s.setup_ms},
         {"solve_ms", s.solve_ms},
         {"primal_residual", number(s.primal_residual)},
         {"dual_residual", number(s.dual_residual)},
         {"gap", number(s.gap)},
+        {"reduced_constraints", reduced_constraints},
     };
     std::cout << out.dump() << "\n";
   } else {
-    std::cout << options.file << ": " << s.brief() << "\n";
+    std::cout << options.file << ": " << s.brief();
+    if (reduced_constraints > 0)
+      std::cout << " (facial reduction removed " << reduced_constraints << " constraint"
+                << (reduced_constraints > 1 ? "s" : "") << ")";
+    std::cout << "\n";
   }
 }
 
@@ -73,6 +91,8 @@ void add_sdp_command(CLI::App& app) {
   cmd->add_option("--eps", options->eps, "absolute and relative tolerance (default 1e-7)");
   cmd->add_option("--max-iters", options->max_iters, "iteration limit (default 100000)");
   cmd->add_flag("--json", options->json, "print one JSON object");
+  cmd->add_flag("!--no-reduce", options->reduce,
+                "solve the file as it is, without the facial reduction presolve");
   cmd->callback([options] { run_sdp(*options); });
 }
 

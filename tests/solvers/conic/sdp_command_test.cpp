@@ -34,10 +34,12 @@ TEST_CASE("isac sdp --json prints the documented keys", "[cli]") {
   const Run r = run("sdp " + std::string(ISAC_DATA_DIR) + "/sdplib/truss1.dat-s --json --eps 1e-8");
   REQUIRE(r.code == 0);
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"status", "objective", "primal_objective", "dual_objective", "iterations",
-                          "setup_ms", "solve_ms", "primal_residual", "dual_residual", "gap"})
+  for (const char* key :
+       {"status", "objective", "primal_objective", "dual_objective", "iterations", "setup_ms",
+        "solve_ms", "primal_residual", "dual_residual", "gap", "reduced_constraints"})
     CHECK(j.contains(key));
   CHECK(j["status"] == "solved");
+  CHECK(j["reduced_constraints"] == 0);
   CHECK(j["objective"].get<double>() == Approx(-8.999996318723444).epsilon(1e-6));
 }
 
@@ -52,4 +54,20 @@ TEST_CASE("isac sdp reports a malformed file with its line and exit code 2", "[c
   CHECK(r.code == 2);
   CHECK(r.out.find(":5:") != std::string::npos);
   CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
+}
+
+TEST_CASE("isac sdp reduces gpp100's face unless --no-reduce", "[cli]") {
+  const std::string file = std::string(ISAC_DATA_DIR) + "/sdplib/gpp100.dat-s";
+  const Run reduced = run("sdp " + file + " --json --eps 1e-6");
+  REQUIRE(reduced.code == 0);
+  const auto j = nlohmann::json::parse(reduced.out);
+  CHECK(j["reduced_constraints"] == 1);
+  CHECK(j["status"] == "solved");
+  CHECK(j["objective"].get<double>() == Approx(-44.94355092397264).epsilon(1e-5));
+  // Without the presolve the same iteration budget leaves it far from solved.
+  const Run plain = run("sdp " + file + " --json --eps 1e-6 --max-iters 1000 --no-reduce");
+  REQUIRE(plain.code == 0);
+  const auto k = nlohmann::json::parse(plain.out);
+  CHECK(k["reduced_constraints"] == 0);
+  CHECK(k["status"] != "solved");
 }

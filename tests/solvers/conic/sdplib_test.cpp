@@ -8,6 +8,7 @@ TEST_CASE("SDPLIB quick problems reach the published optimum", "[sdplib]") {
       {"truss1", -8.999996318723444, 0.0},  {"truss4", -9.00999629261215, 0.0},
       {"qap5", -436.0000013629288, 0.0},    {"theta1", 22.999999854610227, 0.0},
       {"truss2", -123.38035641959013, 0.0}, {"hinf1", 2.032635527470286, 0.0},
+      {"gpp100", -44.94355092397264, 0.0},
   };
   for (const SdplibCase& c : cases) isac::conic::test::solve_sdplib(c);
 }

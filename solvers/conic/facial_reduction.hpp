@@ -1,0 +1,47 @@
+#pragma once
+// Partial facial reduction of an SDPA problem (a presolve).
+//
+// A constraint tr(F_k Y) = c_k with c_k = 0 and F_k semidefinite (every
+// block of one sign) forces Y_b F_kb = 0 in each block: the dual feasible set
+// lies in the face Y_b = V_b W_b V_b' with V_b a basis of the null space of
+// F_kb, so (D) has no interior point. First-order methods converge slowly on
+// such problems (the optimal x of (P) runs off to infinity along x_k; SDPLIB's
+// gpp problems, tr(J Y) = 0, are the classic case). Restricting every matrix
+// to the face, F_i -> V' F_i V, and dropping constraint k gives an equivalent
+// problem of the same optimal value, repeated until no such constraint is
+// left (Permenter and Parrilo's partial facial reduction, with single
+// constraints as the certificates).
+//
+// The objective is unchanged: c_k = 0, and tr(F_0 Y) = tr(V'F_0 V W). What
+// the reduction does not give back is the dropped x_k: (P) attains its
+// optimum only in the limit x_k -> infinity, when at all.
+#include <vector>
+
+#include <Eigen/SparseCore>
+
+#include "solvers/conic/sdpa_format.hpp"
+
+namespace isac::conic {
+
+struct FacialReduction {
+  SdpaProblem reduced;
+  // The original index (1-based) of each reduced F_1..F_m'.
+  std::vector<int> kept_constraints;
+  // The original constraints dropped (their certificates, and those that
+  // became 0 = 0 on the face), in the order they were found.
+  std::vector<int> dropped_constraints;
+  // For each original block, the basis V of its face (order x reduced order):
+  // Y_b = V W_b V'. An eliminated block has no columns.
+  std::vector<Eigen::SparseMatrix<double>> bases;
+  // The original block (0-based) of each reduced block.
+  std::vector<int> kept_blocks;
+
+  bool changed() const { return !dropped_constraints.empty(); }
+};
+
+// The reduced problem, or the problem unchanged (changed() false) when no
+// constraint certifies a face, or when the face would leave (D) infeasible
+// or empty: those cases are left to the solver's certificates.
+FacialReduction reduce_faces(const SdpaProblem& problem);
+
+}  // namespace isac::conic
