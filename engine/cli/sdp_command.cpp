@@ -1,7 +1,6 @@
 // `isac sdp FILE [--eps E] [--max-iters N] [--no-reduce] [--json]`: solves
 // an SDPA sparse file with the project's conic solver, after the partial
 // facial reduction of facial_reduction.hpp.
-#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -9,9 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/cli/commands.hpp"
-#include "solvers/conic/facial_reduction.hpp"
 #include "solvers/conic/sdpa_format.hpp"
-#include "solvers/conic/solver.hpp"
+#include "solvers/conic/sdpa_solve.hpp"
 
 namespace isac::cli {
 
@@ -41,23 +39,13 @@ void run_sdp(const SdpOptions& options) {
   if (!(options.eps > 0.0) || !std::isfinite(options.eps))
     throw std::invalid_argument("--eps must be a positive number");
   if (options.max_iters < 1) throw std::invalid_argument("--max-iters must be >= 1");
-  conic::SdpaProblem sdpa = conic::read_sdpa(options.file);
-  const auto start = std::chrono::steady_clock::now();
-  std::size_t reduced_constraints = 0;
-  if (options.reduce) {
-    conic::FacialReduction reduction = conic::reduce_faces(sdpa);
-    reduced_constraints = reduction.dropped_constraints.size();
-    sdpa = std::move(reduction.reduced);
-  }
-  const double presolve_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const conic::SdpaProblem sdpa = conic::read_sdpa(options.file);
   conic::Settings settings;
   settings.eps_abs = options.eps;
   settings.eps_rel = options.eps;
   settings.max_iters = options.max_iters;
-  conic::Solver solver;
-  solver.setup(conic::to_conic(sdpa), settings);
-  const conic::Summary& s = solver.solve();
+  const conic::SdpaSolve run = conic::solve_sdpa(sdpa, settings, options.reduce);
+  const conic::Summary& s = run.summary;
   if (options.json) {
     const nlohmann::json out = {
         {"status", conic::to_string(s.status)},
@@ -65,19 +53,20 @@ void run_sdp(const SdpOptions& options) {
         {"primal_objective", number(s.primal_objective)},
         {"dual_objective", number(s.dual_objective)},
         {"iterations", s.iterations},
-        {"setup_ms", presolve_ms + s.setup_ms},
+        {"setup_ms", s.setup_ms},
         {"solve_ms", s.solve_ms},
         {"primal_residual", number(s.primal_residual)},
         {"dual_residual", number(s.dual_residual)},
         {"gap", number(s.gap)},
-        {"reduced_constraints", reduced_constraints},
+        {"reduced_constraints", run.reduced_constraints},
+        {"combined_certificates", run.combined_certificates},
     };
     std::cout << out.dump() << "\n";
   } else {
     std::cout << options.file << ": " << s.brief();
-    if (reduced_constraints > 0)
-      std::cout << " (facial reduction removed " << reduced_constraints << " constraint"
-                << (reduced_constraints > 1 ? "s" : "") << ")";
+    if (run.reduced_constraints + run.combined_certificates > 0)
+      std::cout << " (facial reduction: " << run.reduced_constraints << " constraints dropped, "
+                << run.combined_certificates << " combined certificates)";
     std::cout << "\n";
   }
 }

@@ -28,8 +28,8 @@
 #include <string>
 #include <vector>
 
-#include "solvers/conic/facial_reduction.hpp"
 #include "solvers/conic/sdpa_format.hpp"
+#include "solvers/conic/sdpa_solve.hpp"
 #include "solvers/conic/solver.hpp"
 
 namespace {
@@ -313,22 +313,16 @@ void bench_sdplib(const std::vector<std::string>& names, double eps, double limi
     const CsdpRun ref = run_csdp(path);
     Settings settings = bench_settings(eps);
     settings.time_limit_s = limit_s;
-    // Timed as `isac sdp` runs it: the facial reduction presolve, then the solve.
-    const SdpaProblem sdpa = read_sdpa(path);
-    const auto start = Clock::now();
-    const FacialReduction reduction = reduce_faces(sdpa);
-    const double presolve_ms =
-        std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-    Solver solver;
-    solver.setup(to_conic(reduction.reduced), settings);
-    const Summary& s = solver.solve();
+    // As `isac sdp` runs it: with the facial reduction presolve.
+    const SdpaSolve run = solve_sdpa(read_sdpa(path), settings);
+    const Summary& s = run.summary;
     const double objective = 0.5 * (s.primal_objective + s.dual_objective);
     std::printf(
         "  %-9s %-10s obj %.10g  csdp %.10g  rel %.1e  iters %6d  ours %9.1f ms  csdp %8.1f ms"
-        "  (reduced by %zu, presolve %.1f ms)\n",
+        "  (presolve: %d dropped, %d combined)\n",
         name.c_str(), to_string(s.status).c_str(), objective, ref.objective,
-        relative(objective, ref.objective), s.iterations, presolve_ms + s.setup_ms + s.solve_ms,
-        ref.ms, reduction.dropped_constraints.size(), presolve_ms);
+        relative(objective, ref.objective), s.iterations, s.setup_ms + s.solve_ms, ref.ms,
+        run.reduced_constraints, run.combined_certificates);
     std::fflush(stdout);
   }
 }

@@ -9,8 +9,13 @@
 // gpp problems, tr(J Y) = 0, are the classic case). Restricting every matrix
 // to the face, F_i -> V' F_i V, and dropping constraint k gives an equivalent
 // problem of the same optimal value, repeated until no such constraint is
-// left (Permenter and Parrilo's partial facial reduction, with single
-// constraints as the certificates).
+// left. A certificate may also combine constraints: Z = sum lambda_i F_i
+// semidefinite with c'lambda = 0 (SDPLIB's qap problems); those are searched
+// by solving an auxiliary SDP with a small iteration budget; each one found
+// restricts the blocks to the null space of Z (the constraints then become
+// linearly dependent but stay), and they are kept only when the search ends
+// with a proof that the reduced (D) has an interior point. This is facial reduction in the sense of
+// Borwein and Wolkowicz, with the cheap single-constraint certificates first.
 //
 // The objective is unchanged: c_k = 0, and tr(F_0 Y) = tr(V'F_0 V W). What
 // the reduction does not give back is the dropped x_k: (P) attains its
@@ -35,13 +40,28 @@ struct FacialReduction {
   std::vector<Eigen::SparseMatrix<double>> bases;
   // The original block (0-based) of each reduced block.
   std::vector<int> kept_blocks;
+  // Faces cut by certificates that combine several constraints.
+  int combined_certificates = 0;
 
-  bool changed() const { return !dropped_constraints.empty(); }
+  bool changed() const { return !dropped_constraints.empty() || combined_certificates > 0; }
+};
+
+struct FaceOptions {
+  // Searches for certificates combining constraints (each search an
+  // auxiliary SDP solved by the project's solver within
+  // certificate_iterations) after the single ones are used up. The faces they
+  // give are kept only if a last search proves that no certificate is left,
+  // and at most combined_passes of them; 0 turns the search off.
+  int combined_passes = 4;
+  int certificate_iterations = 200;
+  // solve_sdpa (sdpa_solve.hpp) searches only after a first attempt of this
+  // many iterations has not converged.
+  int first_attempt_iterations = 1000;
 };
 
 // The reduced problem, or the problem unchanged (changed() false) when no
 // constraint certifies a face, or when the face would leave (D) infeasible
 // or empty: those cases are left to the solver's certificates.
-FacialReduction reduce_faces(const SdpaProblem& problem);
+FacialReduction reduce_faces(const SdpaProblem& problem, const FaceOptions& options = {});
 
 }  // namespace isac::conic

@@ -31,26 +31,22 @@ void append(SdpaProblem& p, int matrix, int block, const Eigen::MatrixXd& f) {
       if (f(row, col) != 0.0) p.entries.push_back({matrix, block, row, col, f(row, col)});
 }
 
-// The blocks {n, -k} problem `base` with block 0 enlarged by two directions
-// and rotated, the LP block by one entry, and two certificates appended:
-// F_{m+1} is indefinite until F_{m+2} = q2 q2' + (LP entry) has been used, so
-// the reduction needs two passes.
-SdpaProblem hide_in_larger_blocks(const SdpaProblem& base, std::mt19937& rng) {
+// The blocks {n, -k} problem `base` with block 0 enlarged by `extra`
+// directions and rotated by q, and the LP block by one entry, which F_0 keeps
+// out of (D)'s reach only through the certificates appended by the callers.
+SdpaProblem embed(const SdpaProblem& base, int extra, const Eigen::MatrixXd& q, std::mt19937& rng) {
   std::normal_distribution<double> g;
   const int n = base.blocks[0], k = -base.blocks[1], m = base.m;
-  const Eigen::MatrixXd random = Eigen::MatrixXd::NullaryExpr(n + 2, n + 2, [&] { return g(rng); });
-  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(random).householderQ();
   SdpaProblem p;
-  p.m = m + 2;
-  p.blocks = {n + 2, -(k + 1)};
-  p.c = Eigen::VectorXd::Zero(m + 2);
-  p.c.head(m) = base.c;
+  p.m = m;
+  p.blocks = {n + extra, -(k + 1)};
+  p.c = base.c;
   for (int i = 0; i <= m; ++i) {
-    Eigen::MatrixXd f = Eigen::MatrixXd::Zero(n + 2, n + 2);
+    Eigen::MatrixXd f = Eigen::MatrixXd::Zero(n + extra, n + extra);
     f.topLeftCorner(n, n) = dense(base, i, 0);
     if (i == 0) {  // couples the hidden directions to the rest in (P) only
-      f.block(0, n, n, 2) = Eigen::MatrixXd::NullaryExpr(n, 2, [&] { return g(rng); });
-      f.block(n, 0, 2, n) = f.block(0, n, n, 2).transpose();
+      f.block(0, n, n, extra) = Eigen::MatrixXd::NullaryExpr(n, extra, [&] { return g(rng); });
+      f.block(n, 0, extra, n) = f.block(0, n, n, extra).transpose();
     }
     append(p, i, 0, q * f * q.transpose());
     Eigen::MatrixXd lp = Eigen::MatrixXd::Zero(k + 1, k + 1);
@@ -58,24 +54,79 @@ SdpaProblem hide_in_larger_blocks(const SdpaProblem& base, std::mt19937& rng) {
     if (i == 0) lp(k, k) = -1.0;
     append(p, i, 1, lp);
   }
-  const Eigen::VectorXd q1 = q.col(n), q2 = q.col(n + 1);
-  append(p, m + 1, 0, q2 * q2.transpose() + q1 * q2.transpose() + q2 * q1.transpose());
-  append(p, m + 2, 0, q1 * q1.transpose());
-  Eigen::MatrixXd lp = Eigen::MatrixXd::Zero(k + 1, k + 1);
-  lp(k, k) = 2.0;
-  append(p, m + 2, 1, lp);
   return p;
 }
 
-double solve_objective(const SdpaProblem& p) {
+Eigen::MatrixXd random_rotation(int n, std::mt19937& rng) {
+  std::normal_distribution<double> g;
+  const Eigen::MatrixXd random = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return g(rng); });
+  return Eigen::HouseholderQR<Eigen::MatrixXd>(random).householderQ();
+}
+
+// Adds a certificate constraint (c = 0) with these blocks.
+void add_certificate(SdpaProblem& p, const Eigen::MatrixXd& psd, double lp_entry) {
+  p.m += 1;
+  p.c.conservativeResize(p.m);
+  p.c[p.m - 1] = 0.0;
+  append(p, p.m, 0, psd);
+  if (lp_entry != 0.0) {
+    Eigen::MatrixXd lp = Eigen::MatrixXd::Zero(-p.blocks[1], -p.blocks[1]);
+    lp(lp.rows() - 1, lp.rows() - 1) = lp_entry;
+    append(p, p.m, 1, lp);
+  }
+}
+
+// Two hidden directions behind single certificates: F_{m+1} is indefinite
+// until F_{m+2} = q1 q1' (+ the LP entry) has been used, so the reduction
+// needs two passes.
+SdpaProblem hide_behind_constraints(const SdpaProblem& base, std::mt19937& rng) {
+  const int n = base.blocks[0];
+  const Eigen::MatrixXd q = random_rotation(n + 2, rng);
+  SdpaProblem p = embed(base, 2, q, rng);
+  const Eigen::VectorXd q1 = q.col(n), q2 = q.col(n + 1);
+  add_certificate(p, q2 * q2.transpose() + q1 * q2.transpose() + q2 * q1.transpose(), 0.0);
+  add_certificate(p, q1 * q1.transpose(), 2.0);
+  return p;
+}
+
+// One hidden direction behind two indefinite constraints whose sum is the
+// certificate q1 q1' (+ the LP entry): only the combined search finds it.
+SdpaProblem hide_behind_combination(const SdpaProblem& base, std::mt19937& rng) {
+  const int n = base.blocks[0];
+  const Eigen::MatrixXd q = random_rotation(n + 1, rng);
+  SdpaProblem p = embed(base, 1, q, rng);
+  std::normal_distribution<double> g;
+  const Eigen::VectorXd q1 = q.col(n);
+  const Eigen::VectorXd r = Eigen::VectorXd::NullaryExpr(n + 1, [&] { return g(rng); });
+  const Eigen::MatrixXd cross = q1 * r.transpose() + r * q1.transpose();
+  add_certificate(p, q1 * q1.transpose() + cross, 1.0);
+  add_certificate(p, -cross, 0.0);
+  return p;
+}
+
+double solve_objective(const SdpaProblem& p, double eps = 1e-8) {
   Settings settings;
-  settings.eps_abs = settings.eps_rel = 1e-8;
+  settings.eps_abs = settings.eps_rel = eps;
   Solver solver;
   solver.setup(to_conic(p), settings);
   const Summary& s = solver.solve();
   INFO(s.brief());
   CHECK(s.status == Status::solved);
   return 0.5 * (s.primal_objective + s.dual_objective);
+}
+
+// Reduces `hidden` and checks that it is `base` again: its sizes, and CSDP's
+// optimum of `base`.
+FacialReduction check_reduces_to(const SdpaProblem& base, const SdpaProblem& hidden,
+                                 const std::string& tag) {
+  FacialReduction r = reduce_faces(hidden);
+  REQUIRE(r.changed());
+  CHECK(r.reduced.m == base.m);
+  CHECK(r.reduced.blocks == base.blocks);
+  const CsdpResult ref = run_csdp(base, tag);
+  REQUIRE(ref.has_objective);
+  CHECK(relative_error(solve_objective(r.reduced), ref.primal_objective) < 1e-6);
+  return r;
 }
 
 }  // namespace
@@ -94,21 +145,33 @@ TEST_CASE("hidden faces are found and the optimum is CSDP's", "[facial_reduction
   std::mt19937 rng(31);
   for (int trial = 0; trial < 3; ++trial) {
     const SdpaProblem base = random_feasible_sdpa({4 + trial, -2}, 3 + trial, rng);
-    const SdpaProblem hidden = hide_in_larger_blocks(base, rng);
-    const FacialReduction r = reduce_faces(hidden);
-    REQUIRE(r.changed());
+    const SdpaProblem hidden = hide_behind_constraints(base, rng);
+    const FacialReduction r = check_reduces_to(base, hidden, "face" + std::to_string(trial));
+    CHECK(r.combined_certificates == 0);
     // Found in two passes: first the rank-one certificate, then the other.
     CHECK(r.dropped_constraints == std::vector<int>{base.m + 2, base.m + 1});
-    CHECK(r.reduced.m == base.m);
-    CHECK(r.reduced.blocks == base.blocks);
     // The faces: V'V regular and F_k V = 0 for both certificates.
     const Eigen::MatrixXd v = r.bases[0];
     CHECK(Eigen::FullPivLU<Eigen::MatrixXd>(v.transpose() * v).rank() == base.blocks[0]);
     for (int k : {base.m + 1, base.m + 2}) CHECK((dense(hidden, k, 0) * v).norm() < 1e-12);
+  }
+}
 
-    const CsdpResult ref = run_csdp(base, "face" + std::to_string(trial));
-    REQUIRE(ref.has_objective);
-    CHECK(relative_error(solve_objective(r.reduced), ref.primal_objective) < 1e-6);
+TEST_CASE("a face certified by a combination of constraints is found by the auxiliary SDP",
+          "[facial_reduction][csdp]") {
+  std::mt19937 rng(47);
+  for (int trial = 0; trial < 3; ++trial) {
+    const SdpaProblem base = random_feasible_sdpa({4 + trial, -2}, 3 + trial, rng);
+    const SdpaProblem hidden = hide_behind_combination(base, rng);
+    FaceOptions single_only;
+    single_only.combined_passes = 0;
+    CHECK_FALSE(reduce_faces(hidden, single_only).changed());
+    const FacialReduction r = check_reduces_to(base, hidden, "combined" + std::to_string(trial));
+    CHECK(r.combined_certificates == 1);
+    // On the face both certificate constraints read 0 = 0.
+    CHECK(r.dropped_constraints == std::vector<int>{base.m + 1, base.m + 2});
+    const Eigen::MatrixXd v = r.bases[0];
+    CHECK(((dense(hidden, base.m + 1, 0) + dense(hidden, base.m + 2, 0)) * v).norm() < 1e-6);
   }
 }
 
@@ -139,4 +202,21 @@ TEST_CASE("SDPLIB's graph partitioning problems lose their all-ones constraint",
   CHECK(r.dropped_constraints == std::vector<int>{1});
   CHECK(r.reduced.blocks == std::vector<int>{99});
   CHECK(r.reduced.m == 100);
+}
+
+TEST_CASE(
+    "SDPLIB's qap6 reduces by a combined certificate to CSDP's optimum of the reduced problem",
+    "[facial_reduction][sdplib][csdp]") {
+  const FacialReduction r =
+      reduce_faces(read_sdpa(std::string(ISAC_DATA_DIR) + "/sdplib/qap6.dat-s"));
+  CHECK(r.combined_certificates >= 1);
+  // The known face of the QAP relaxation: order (n-1)^2 + 1 for n = 6.
+  CHECK(r.reduced.blocks == std::vector<int>{26});
+  // CSDP on the original file stops with a primal-dual gap of 6.6e-3 (its
+  // objectives -381.4253 and -381.4319); on the reduced problem it closes it.
+  const CsdpResult ref = run_csdp(r.reduced, "qap6");
+  REQUIRE(ref.has_objective);
+  CHECK(relative_error(solve_objective(r.reduced, 1e-7), ref.primal_objective) < 1e-6);
+  // And the SDPLIB table's -3.8144e+02 (five digits) agrees.
+  CHECK(std::abs(ref.primal_objective + 381.44) <= 0.005);
 }

@@ -2,6 +2,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,8 @@ TEST_CASE("isac sdp --json prints the documented keys", "[cli]") {
     CHECK(j.contains(key));
   CHECK(j["status"] == "solved");
   CHECK(j["reduced_constraints"] == 0);
+  // Solved within the first attempt: no search for combined certificates.
+  CHECK(j["combined_certificates"] == 0);
   CHECK(j["objective"].get<double>() == Approx(-8.999996318723444).epsilon(1e-6));
 }
 
@@ -70,4 +73,14 @@ TEST_CASE("isac sdp reduces gpp100's face unless --no-reduce", "[cli]") {
   const auto k = nlohmann::json::parse(plain.out);
   CHECK(k["reduced_constraints"] == 0);
   CHECK(k["status"] != "solved");
+}
+
+TEST_CASE("isac sdp cuts qap6's face with a combined certificate after a first attempt", "[cli]") {
+  const Run r = run("sdp " + std::string(ISAC_DATA_DIR) + "/sdplib/qap6.dat-s --json --eps 1e-6");
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["combined_certificates"] == 1);
+  CHECK(j["status"] == "solved");
+  CHECK(j["iterations"].get<int>() > 1000);  // the first attempt's included
+  CHECK(std::abs(j["objective"].get<double>() + 381.44) <= 0.005);
 }

@@ -8,9 +8,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "solvers/conic/facial_reduction.hpp"
-#include "solvers/conic/sdpa_format.hpp"
-#include "solvers/conic/solver.hpp"
+#include "solvers/conic/sdpa_solve.hpp"
 
 namespace isac::conic::test {
 
@@ -30,12 +28,9 @@ inline void solve_sdplib(const SdplibCase& c) {
   // a first-order method thousands of iterations on the harder problems.
   settings.eps_abs = settings.eps_rel = 1e-6;
   settings.time_limit_s = 55.0;
-  // As `isac sdp` does: the gpp problems have no interior dual point, which
-  // the presolve removes (facial_reduction.hpp); the others are unchanged.
-  const FacialReduction reduction = reduce_faces(read_sdpa(path));
-  Solver solver;
-  solver.setup(to_conic(reduction.reduced), settings);
-  const Summary& s = solver.solve();
+  // As `isac sdp` does: the gpp and qap problems have no interior dual
+  // point, which the presolve removes (facial_reduction.hpp).
+  const Summary s = solve_sdpa(read_sdpa(path), settings).summary;
   const double objective = 0.5 * (s.primal_objective + s.dual_objective);
   const double error = std::abs(objective - c.optimum) / std::max(1.0, std::abs(c.optimum));
   INFO(c.name << ": " << s.brief() << " relative error " << error);
