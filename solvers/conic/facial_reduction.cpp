@@ -31,6 +31,13 @@ struct Definiteness {
   Sparse null_basis;  // columns spanning the null space, when semidefinite
 };
 
+// The sign of a matrix with blocks of signs a and b.
+Sign combined(Sign a, Sign b) {
+  if (a == Sign::zero) return b;
+  if (b == Sign::zero) return a;
+  return a == b ? a : Sign::indefinite;
+}
+
 Sparse identity(int n) {
   Sparse eye(n, n);
   eye.setIdentity();
@@ -142,8 +149,7 @@ bool has_single_certificate(const SdpaProblem& problem) {
       const int n = std::abs(problem.blocks[block]);
       Sparse f(n, n);
       f.setFromTriplets(triplets.begin(), triplets.end());
-      const Sign s = definiteness(f).sign;
-      sign = (s == Sign::indefinite || (sign != Sign::zero && s != sign)) ? Sign::indefinite : s;
+      sign = combined(sign, definiteness(f).sign);
       if (sign == Sign::indefinite) break;
     }
     if (sign != Sign::indefinite) return true;
@@ -195,10 +201,7 @@ class Reduction {
         for (int b = 0; b < nblocks && sign != Sign::indefinite; ++b) {
           if (mats_[b][k].nonZeros() == 0) continue;
           faces[b] = definiteness(mats_[b][k]);
-          if (faces[b].sign == Sign::indefinite || (sign != Sign::zero && faces[b].sign != sign))
-            sign = Sign::indefinite;
-          else
-            sign = faces[b].sign;
+          sign = combined(sign, faces[b].sign);
         }
         if (sign == Sign::indefinite) continue;
         std::vector<const Sparse*> bases(nblocks, nullptr);
