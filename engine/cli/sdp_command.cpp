@@ -20,7 +20,7 @@ struct SdpOptions {
   double eps = 1e-7;
   int max_iters = 100000;
   bool json = false;
-  bool reduce = true;
+  bool no_reduce = false;
 };
 
 // The optimal value of (P) = (D) in the SDPA convention; +inf for an
@@ -44,7 +44,7 @@ void run_sdp(const SdpOptions& options) {
   settings.eps_abs = options.eps;
   settings.eps_rel = options.eps;
   settings.max_iters = options.max_iters;
-  const conic::SdpaSolve run = conic::solve_sdpa(sdpa, settings, options.reduce);
+  const conic::SdpaSolve run = conic::solve_sdpa(sdpa, settings, !options.no_reduce);
   const conic::Summary& s = run.summary;
   if (options.json) {
     const nlohmann::json out = {
@@ -80,7 +80,7 @@ void add_sdp_command(CLI::App& app) {
   cmd->add_option("--eps", options->eps, "absolute and relative tolerance (default 1e-7)");
   cmd->add_option("--max-iters", options->max_iters, "iteration limit (default 100000)");
   cmd->add_flag("--json", options->json, "print one JSON object");
-  cmd->add_flag("!--no-reduce", options->reduce,
+  cmd->add_flag("--no-reduce", options->no_reduce,
                 "solve the file as it is, without the facial reduction presolve");
   cmd->callback([options] { run_sdp(*options); });
 }
