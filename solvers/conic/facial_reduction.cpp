@@ -225,6 +225,7 @@ class Reduction {
   // Otherwise the solver proved that none exists (interior), or the budget or
   // the certificate's quality left it open (unknown).
   Search reduce_by_combination(int iterations) {
+    if (none_left()) return Search::unknown;
     const ConicProblem aux = certificate_problem();
     Settings settings;
     settings.eps_abs = settings.eps_rel = kCertificateTolerance;
@@ -272,7 +273,9 @@ class Reduction {
 
   FacialReduction finish() {
     FacialReduction r = std::move(result_);
-    if (!r.changed()) return unchanged(*problem_);
+    // With every constraint gone the cone program would have no variables;
+    // such a problem is trivial for the solver as it is.
+    if (!r.changed() || none_left()) return unchanged(*problem_);
     SdpaProblem& out = r.reduced;
     std::vector<int> new_index(m_ + 1, 0);
     for (int i = 1; i <= m_; ++i)
@@ -310,6 +313,10 @@ class Reduction {
   // A matrix that keeps less than this fraction on such a face vanishes on
   // it: the face's error is about kCertificateTolerance / kCertificateGap.
   static constexpr double kCertificateVanish = 1e-5;
+
+  bool none_left() const {
+    return std::none_of(active_.begin() + 1, active_.end(), [](char a) { return a != 0; });
+  }
 
   bool is_zero(int i) const {
     return std::all_of(mats_.begin(), mats_.end(),

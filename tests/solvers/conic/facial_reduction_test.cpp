@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include "solvers/conic/facial_reduction.hpp"
+#include "solvers/conic/sdpa_solve.hpp"
 #include "solvers/conic/solver.hpp"
 #include "test_support.hpp"
 
@@ -193,6 +194,16 @@ TEST_CASE("a face on which (D) is infeasible is left to the solver", "[facial_re
   q.c[q.m - 1] = 0.0;
   append(q, q.m, 0, Eigen::Matrix3d::Identity());
   CHECK_FALSE(reduce_faces(q).changed());
+  // A certificate that would leave no constraint at all: also left alone,
+  // since the cone program would have no variables.
+  SdpaProblem lone;
+  lone.m = 1;
+  lone.blocks = {2, -1};
+  lone.c = Eigen::VectorXd::Zero(1);
+  lone.entries = {{1, 0, 0, 0, 1.0}, {1, 1, 0, 0, 1.0}, {0, 1, 0, 0, 1.0}};
+  CHECK_FALSE(reduce_faces(lone).changed());
+  Settings settings;
+  CHECK(solve_sdpa(lone, settings).summary.status == Status::solved);
 }
 
 TEST_CASE("SDPLIB's graph partitioning problems lose their all-ones constraint",
