@@ -14,8 +14,9 @@
 // by solving an auxiliary SDP with a small iteration budget; each one found
 // restricts the blocks to the null space of Z (the constraints then become
 // linearly dependent but stay), and they are kept only when the search ends
-// with a proof that the reduced (D) has an interior point. This is facial reduction in the sense of
-// Borwein and Wolkowicz, with the cheap single-constraint certificates first.
+// with a proof that the reduced (D) has an interior point. This is facial
+// reduction in the sense of Borwein and Wolkowicz, with the cheap
+// single-constraint certificates first.
 //
 // The objective is unchanged: c_k = 0, and tr(F_0 Y) = tr(V'F_0 V W). What
 // the reduction does not give back is the dropped x_k: (P) attains its
