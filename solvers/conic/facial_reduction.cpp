@@ -276,32 +276,7 @@ class Reduction {
     // With every constraint gone the cone program would have no variables;
     // such a problem is trivial for the solver as it is.
     if (!r.changed() || none_left()) return unchanged(*problem_);
-    SdpaProblem& out = r.reduced;
-    std::vector<int> new_index(m_ + 1, 0);
-    for (int i = 1; i <= m_; ++i)
-      if (active_[i]) {
-        r.kept_constraints.push_back(i);
-        new_index[i] = static_cast<int>(r.kept_constraints.size());
-      }
-    out.m = static_cast<int>(r.kept_constraints.size());
-    out.c.resize(out.m);
-    for (int i = 0; i < out.m; ++i) out.c[i] = problem_->c[r.kept_constraints[i] - 1];
-    for (std::size_t b = 0; b < mats_.size(); ++b) {
-      const int order = static_cast<int>(mats_[b][0].rows());
-      if (order == 0) continue;
-      const int block = static_cast<int>(out.blocks.size());
-      out.blocks.push_back(problem_->blocks[b] < 0 ? -order : order);
-      r.kept_blocks.push_back(static_cast<int>(b));
-      for (int i = 0; i <= m_; ++i) {
-        if (i > 0 && !active_[i]) continue;
-        const Sparse& f = mats_[b][i];
-        for (int col = 0; col < f.outerSize(); ++col)
-          for (Sparse::InnerIterator it(f, col); it; ++it)
-            if (it.row() <= it.col())
-              out.entries.push_back({new_index[i], block, static_cast<int>(it.row()),
-                                     static_cast<int>(it.col()), it.value()});
-      }
-    }
+    r.reduced = current_problem(true, r.kept_constraints, r.kept_blocks);
     return r;
   }
 
@@ -358,29 +333,13 @@ class Reduction {
   // min 0 s.t. c'lambda = 0, sum_i lambda_i tr F_i = 1, sum_i lambda_i F_i
   // in the (current) cone, over the active constraints.
   ConicProblem certificate_problem() const {
-    SdpaProblem current;
-    std::vector<int> index;
-    for (int i = 1; i <= m_; ++i)
-      if (active_[i]) index.push_back(i);
-    current.m = static_cast<int>(index.size());
-    current.c = Eigen::VectorXd::Zero(current.m);
+    std::vector<int> index, blocks;
+    SdpaProblem current = current_problem(false, index, blocks);
+    current.c.setZero();
     Eigen::VectorXd trace = Eigen::VectorXd::Zero(current.m), cost(current.m);
     for (int col = 0; col < current.m; ++col) cost[col] = problem_->c[index[col] - 1];
-    for (std::size_t b = 0; b < mats_.size(); ++b) {
-      const int order = static_cast<int>(mats_[b][0].rows());
-      if (order == 0) continue;
-      const int block = static_cast<int>(current.blocks.size());
-      current.blocks.push_back(problem_->blocks[b] < 0 ? -order : order);
-      for (int col = 0; col < current.m; ++col) {
-        const Sparse& f = mats_[b][index[col]];
-        trace[col] += f.diagonal().sum();
-        for (int j = 0; j < f.outerSize(); ++j)
-          for (Sparse::InnerIterator it(f, j); it; ++it)
-            if (it.row() <= it.col())
-              current.entries.push_back({col + 1, block, static_cast<int>(it.row()),
-                                         static_cast<int>(it.col()), it.value()});
-      }
-    }
+    for (const SdpaEntry& e : current.entries)
+      if (e.row == e.col) trace[e.matrix - 1] += e.value;
     const ConicProblem cone_part = to_conic(current);
     ConicProblem aux;
     const int rows = cone_part.constraints() + 2;
@@ -401,6 +360,42 @@ class Reduction {
     aux.cone = cone_part.cone;
     aux.cone.zero = 2;
     return aux;
+  }
+
+  // The problem as reduced so far: the active constraints renumbered, the
+  // blocks with a face left, F_0 only with_objective. kept receives the
+  // original index (1-based) of each constraint, blocks that of each block.
+  SdpaProblem current_problem(bool with_objective, std::vector<int>& kept,
+                              std::vector<int>& blocks) const {
+    SdpaProblem out;
+    std::vector<int> new_index(m_ + 1, 0);
+    kept.clear();
+    blocks.clear();
+    for (int i = 1; i <= m_; ++i)
+      if (active_[i]) {
+        kept.push_back(i);
+        new_index[i] = static_cast<int>(kept.size());
+      }
+    out.m = static_cast<int>(kept.size());
+    out.c.resize(out.m);
+    for (int i = 0; i < out.m; ++i) out.c[i] = problem_->c[kept[i] - 1];
+    for (std::size_t b = 0; b < mats_.size(); ++b) {
+      const int order = static_cast<int>(mats_[b][0].rows());
+      if (order == 0) continue;
+      const int block = static_cast<int>(out.blocks.size());
+      out.blocks.push_back(problem_->blocks[b] < 0 ? -order : order);
+      blocks.push_back(static_cast<int>(b));
+      for (int i = with_objective ? 0 : 1; i <= m_; ++i) {
+        if (i > 0 && !active_[i]) continue;
+        const Sparse& f = mats_[b][i];
+        for (int col = 0; col < f.outerSize(); ++col)
+          for (Sparse::InnerIterator it(f, col); it; ++it)
+            if (it.row() <= it.col())
+              out.entries.push_back({new_index[i], block, static_cast<int>(it.row()),
+                                     static_cast<int>(it.col()), it.value()});
+      }
+    }
+    return out;
   }
 
   const SdpaProblem* problem_;
