@@ -16,5 +16,3 @@ function(suitesparse_target name)
 endfunction()
 
 suitesparse_target(ldl ldl amd)
-# KLU (sparse LU) factors the refinement's unsymmetric Newton systems.
-suitesparse_target(klu klu btf colamd amd)

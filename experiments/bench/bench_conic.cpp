@@ -157,6 +157,8 @@ Settings bench_settings(double eps) {
   Settings s;
   s.eps_abs = s.eps_rel = eps;
   if (const char* v = std::getenv("BENCH_BLOCK_ROWS")) s.refine_max_block_rows = std::atoi(v);
+  if (const char* v = std::getenv("BENCH_TRIGGER")) s.refine_trigger = std::atof(v);
+  if (const char* v = std::getenv("BENCH_GAIN")) s.refine_gain = std::atof(v);
   return s;
 }
 

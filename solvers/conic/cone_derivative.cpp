@@ -63,6 +63,12 @@ Eigen::VectorXd decompose(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
       return eigen_of<Eigen::Matrix<Scalar, 3, 3>>(z, n, vectors);
     case 4:
       return eigen_of<Eigen::Matrix<Scalar, 4, 4>>(z, n, vectors);
+    case 5:
+      return eigen_of<Eigen::Matrix<Scalar, 5, 5>>(z, n, vectors);
+    case 6:
+      return eigen_of<Eigen::Matrix<Scalar, 6, 6>>(z, n, vectors);
+    case 8:
+      return eigen_of<Eigen::Matrix<Scalar, 8, 8>>(z, n, vectors);
     default:
       return eigen_of<Eigen::Matrix<Scalar, -1, -1>>(z, n, vectors);
   }
@@ -120,91 +126,128 @@ void DualConeDerivative::evaluate(const ConeSpec& cone, const Eigen::Ref<const E
   }
 }
 
-void DualConeDerivative::apply_soc(std::size_t k, const Eigen::Ref<const Eigen::VectorXd>& dz,
-                                   Eigen::Ref<Eigen::VectorXd> out) const {
-  const SocBlock& block = soc_[k];
-  const auto q = dz.size();
-  if (block.kind == SocBlock::Kind::identity) {
-    out = dz;
-  } else if (block.kind == SocBlock::Kind::zero) {
-    out.setZero();
-  } else {
-    const double dt = dz[0];
-    const auto dx = dz.tail(q - 1);
-    const double along = block.direction.dot(dx);
-    out[0] = 0.5 * (dt + along);
-    out.tail(q - 1) = 0.5 * (dt * block.direction + (1.0 + block.ratio) * dx -
-                             block.ratio * along * block.direction);
-  }
-}
-
 int DualConeDerivative::block_count() const {
   return static_cast<int>(soc_.size() + psd_.size() + hpsd_.size());
 }
 
-void DualConeDerivative::dense_block(int k, Eigen::MatrixXd& out) const {
+// In the eigenbasis of a PSD block (the packed images V E V^H of the unit
+// matrices E) the coordinates of a packed X are the packed V^H X V, and the
+// weight of a coordinate is B's entry for its pair of eigenvectors. For a
+// second-order cone on the boundary the eigenvectors of D Pi are (1, e) / sqrt2
+// (weight 1), (-1, e) / sqrt2 (weight 0) and (0, f) for f orthogonal to e
+// (weight (1 + t/r) / 2); a Householder reflection H with H e = -sign(e_1) e_1
+// gives the f as its columns after the first.
+namespace {
+
+struct Householder {
+  Eigen::VectorXd u;
+  double factor = 0.0;
+  explicit Householder(const Eigen::VectorXd& e) : u(e) {
+    u[0] += e[0] >= 0.0 ? 1.0 : -1.0;
+    factor = 2.0 / u.squaredNorm();
+  }
+  // H x (H is symmetric and its own inverse).
+  void apply(Eigen::Ref<Eigen::VectorXd> x) const { x -= (factor * u.dot(x)) * u; }
+};
+
+}  // namespace
+
+void DualConeDerivative::block_weights(int k, Eigen::VectorXd& out) const {
   const auto soc_count = static_cast<int>(soc_.size());
   const auto psd_count = static_cast<int>(psd_.size());
   if (k < soc_count) {
+    const SocBlock& block = soc_[k];
     const int q = cone_.soc[k];
-    out.resize(q, q);
-    // Column by column through the block product: q is small next to the
-    // PSD blocks, and the formula then lives in apply_soc alone.
-    Eigen::VectorXd unit = Eigen::VectorXd::Zero(q);
-    for (int j = 0; j < q; ++j) {
-      unit[j] = 1.0;
-      apply_soc(k, unit, out.col(j));
-      unit[j] = 0.0;
+    if (block.kind != SocBlock::Kind::boundary) {
+      out.setConstant(q, block.kind == SocBlock::Kind::identity ? 1.0 : 0.0);
+      return;
+    }
+    out.setConstant(q, 0.5 * (1.0 + block.ratio));
+    out[0] = 1.0;
+    out[1] = 0.0;
+    return;
+  }
+  if (k < soc_count + psd_count) {
+    const Eigen::MatrixXd& b = psd_[k - soc_count].weights;
+    const auto n = static_cast<int>(b.rows());
+    out.resize(psd_rows(n));
+    int row = 0;
+    for (int j = 0; j < n; ++j)
+      for (int i = j; i < n; ++i) out[row++] = b(i, j);
+    return;
+  }
+  const Eigen::MatrixXd& b = hpsd_[k - soc_count - psd_count].weights;
+  const auto n = static_cast<int>(b.rows());
+  out.resize(n * n);
+  int row = 0;
+  for (int j = 0; j < n; ++j) {
+    out[row++] = b(j, j);
+    for (int i = j + 1; i < n; ++i, row += 2) out[row] = out[row + 1] = b(i, j);
+  }
+}
+
+namespace {
+
+// V^H X V (into the eigenbasis) or V X V^H (back), in place in x.
+template <class Matrix>
+void congruence(const Matrix& v, bool into, Matrix& x, Matrix& half) {
+  if (into) {
+    half.noalias() = v.adjoint().lazyProduct(x);
+    x.noalias() = half.lazyProduct(v);
+  } else {
+    half.noalias() = v.lazyProduct(x);
+    x.noalias() = half.lazyProduct(v.adjoint());
+  }
+}
+
+}  // namespace
+
+void DualConeDerivative::change_basis(int k, const Eigen::Ref<const Eigen::VectorXd>& in,
+                                      Eigen::Ref<Eigen::VectorXd> out, bool into) const {
+  const auto soc_count = static_cast<int>(soc_.size());
+  const auto psd_count = static_cast<int>(psd_.size());
+  if (k < soc_count) {
+    const SocBlock& block = soc_[k];
+    if (block.kind != SocBlock::Kind::boundary) {
+      out = in;
+      return;
+    }
+    const auto q = in.size();
+    const Householder reflection(block.direction);
+    if (into) {
+      Eigen::VectorXd x = in.tail(q - 1);
+      const double along = block.direction.dot(x);
+      reflection.apply(x);
+      out[0] = (in[0] + along) / kSqrt2;
+      out[1] = (along - in[0]) / kSqrt2;
+      out.tail(q - 2) = x.tail(q - 2);
+    } else {
+      Eigen::VectorXd x(q - 1);
+      x[0] = 0.0;
+      x.tail(q - 2) = in.tail(q - 2);
+      reflection.apply(x);
+      out[0] = (in[0] - in[1]) / kSqrt2;
+      out.tail(q - 1) = x + ((in[0] + in[1]) / kSqrt2) * block.direction;
     }
     return;
   }
-  // P = W diag(beta) W' with W the packed images V E V^H of the unit
-  // matrices E of the eigenbasis (an orthonormal basis) and beta their
-  // weights B.
-  Eigen::MatrixXd basis;
-  Eigen::VectorXd beta;
   if (k < soc_count + psd_count) {
-    const RealBlock& block = psd_[k - soc_count];
-    const auto n = static_cast<int>(block.vectors.rows());
-    basis.resize(psd_rows(n), psd_rows(n));
-    beta.resize(psd_rows(n));
-    Eigen::MatrixXd image(n, n);
-    int column = 0;
-    for (int l = 0; l < n; ++l)
-      for (int i = l; i < n; ++i, ++column) {
-        const auto vi = block.vectors.col(i), vl = block.vectors.col(l);
-        image = i == l ? Eigen::MatrixXd(vi * vi.transpose())
-                       : Eigen::MatrixXd((vi * vl.transpose() + vl * vi.transpose()) / kSqrt2);
-        matrix_to_svec(image, n, basis.col(column));
-        beta[column] = block.weights(i, l);
-      }
-  } else {
-    const ComplexBlock& block = hpsd_[k - soc_count - psd_count];
-    const auto n = static_cast<int>(block.vectors.rows());
-    basis.resize(n * n, n * n);
-    beta.resize(n * n);
-    Eigen::MatrixXcd image(n, n);
-    const std::complex<double> i_unit(0.0, 1.0);
-    int column = 0;
-    for (int l = 0; l < n; ++l)
-      for (int i = l; i < n; ++i) {
-        const auto vi = block.vectors.col(i), vl = block.vectors.col(l);
-        if (i == l) {
-          image = vi * vi.adjoint();
-          hermitian_to_rows(image, n, basis.col(column));
-          beta[column++] = block.weights(i, l);
-          continue;
-        }
-        const Eigen::MatrixXcd outer = vi * vl.adjoint();
-        image = (outer + outer.adjoint()) / kSqrt2;
-        hermitian_to_rows(image, n, basis.col(column));
-        beta[column++] = block.weights(i, l);
-        image = i_unit * (outer - outer.adjoint()) / kSqrt2;
-        hermitian_to_rows(image, n, basis.col(column));
-        beta[column++] = block.weights(i, l);
-      }
+    const Eigen::MatrixXd& v = psd_[k - soc_count].vectors;
+    const auto n = static_cast<int>(v.rows());
+    Eigen::MatrixXd& x = real_scratch_[0];
+    x.resize(n, n);
+    svec_to_matrix(in, n, x);
+    congruence(v, into, x, real_scratch_[1]);
+    matrix_to_svec(x, n, out);
+    return;
   }
-  out.noalias() = basis * beta.asDiagonal() * basis.transpose();
+  const Eigen::MatrixXcd& v = hpsd_[k - soc_count - psd_count].vectors;
+  const auto n = static_cast<int>(v.rows());
+  Eigen::MatrixXcd& x = complex_scratch_[0];
+  x.resize(n, n);
+  vector_to_hermitian(in, n, x);
+  congruence(v, into, x, complex_scratch_[1]);
+  hermitian_to_rows(x, n, out);
 }
 
 }  // namespace isac::conic

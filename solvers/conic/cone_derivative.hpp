@@ -2,7 +2,8 @@
 // The projection onto the dual cone K* together with its derivative, for
 // Newton steps on the embedding's residual map (refinement.hpp). The
 // derivative is block diagonal: a scalar on each zero and nonnegative row, a
-// dense symmetric block per second-order and PSD cone.
+// symmetric block per second-order and PSD cone, known through its
+// eigenbasis.
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,10 +23,15 @@ class DualConeDerivative {
   double scalar_row(int row) const {
     return row < cone_.zero ? 1.0 : nonneg_active_[row - cone_.zero];
   }
-  // The dense derivative of matrix block k: the second-order cones, then the
-  // PSD blocks, then the Hermitian ones, in row order after the scalar rows.
+  // The derivative of matrix block k (the second-order cones, then the PSD
+  // blocks, then the Hermitian ones, in row order after the scalar rows) is
+  // T diag(weights) T' with T orthonormal and weights in [0, 1]. T is not
+  // formed: change_basis applies T' (into the eigenbasis) or T (back), at
+  // the cost of two products of the block's order for a PSD block.
   int block_count() const;
-  void dense_block(int k, Eigen::MatrixXd& out) const;
+  void block_weights(int k, Eigen::VectorXd& out) const;
+  void change_basis(int k, const Eigen::Ref<const Eigen::VectorXd>& in,
+                    Eigen::Ref<Eigen::VectorXd> out, bool into) const;
 
  private:
   // A PSD block X = V diag(lambda) V^H: D Pi[H] = V (B o (V^H H V)) V^H with
@@ -47,14 +53,15 @@ class DualConeDerivative {
     double ratio = 0.0;         // t / r
   };
 
-  void apply_soc(std::size_t k, const Eigen::Ref<const Eigen::VectorXd>& dz,
-                 Eigen::Ref<Eigen::VectorXd> out) const;
-
   ConeSpec cone_;
   Eigen::VectorXd nonneg_active_;  // 1 where z > 0
   std::vector<SocBlock> soc_;
   std::vector<RealBlock> psd_;
   std::vector<ComplexBlock> hpsd_;
+  // Products of the basis changes (no allocation per call; an instance
+  // serves one solver at a time).
+  mutable Eigen::MatrixXd real_scratch_[2];
+  mutable Eigen::MatrixXcd complex_scratch_[2];
 };
 
 }  // namespace isac::conic

@@ -239,11 +239,15 @@ class Reduction {
     const Eigen::VectorXd& lambda = solver.solution().x;
     const int nblocks = static_cast<int>(mats_.size());
     std::vector<Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>> eig(nblocks);
-    double largest = 0.0, smallest = 0.0;
+    double largest = 0.0, smallest = 0.0, z_norm = 0.0, terms_norm = 0.0;
     for (int b = 0; b < nblocks; ++b) {
       Sparse z(mats_[b][0].rows(), mats_[b][0].cols());
       for (int i = 1, col = 0; i <= m_; ++i)
-        if (active_[i]) z += lambda[col++] * mats_[b][i];
+        if (active_[i]) {
+          z += lambda[col] * mats_[b][i];
+          terms_norm += std::abs(lambda[col++]) * mats_[b][i].norm();
+        }
+      z_norm += z.squaredNorm();
       if (z.rows() == 0) continue;
       eig[b].compute(Eigen::MatrixXd(z));
       largest = std::max(largest, eig[b].eigenvalues().maxCoeff());
@@ -252,6 +256,10 @@ class Reduction {
     // A certificate to the solver's tolerance is semidefinite to it; its
     // range is the eigenvalues clearly above it.
     if (!(largest > 0.0) || smallest < -kCertificateGap * largest) return Search::unknown;
+    // Z as the difference of much larger terms: the relation tr(Z Y) =
+    // c'lambda then holds only up to their size times the solver's tolerance,
+    // far from 0 (hinf1's second search: lambda of order 1e8).
+    if (terms_norm > kMaxCancellation * std::sqrt(z_norm)) return Search::unknown;
     std::vector<Sparse> faces(nblocks);
     std::vector<const Sparse*> bases(nblocks, nullptr);
     for (int b = 0; b < nblocks; ++b) {
@@ -288,6 +296,8 @@ class Reduction {
   // A matrix that keeps less than this fraction on such a face vanishes on
   // it: the face's error is about kCertificateTolerance / kCertificateGap.
   static constexpr double kCertificateVanish = 1e-5;
+  // The largest sum_i |lambda_i| ||F_i|| accepted against ||Z||.
+  static constexpr double kMaxCancellation = 1e4;
 
   bool none_left() const {
     return std::none_of(active_.begin() + 1, active_.end(), [](char a) { return a != 0; });

@@ -6,6 +6,25 @@
 
 namespace isac::conic {
 
+namespace {
+
+// Where a derivative weight is within this of 1 its row of -A dx + (I - P) dy
+// is treated as a penalty (A dx nearly fixed there, see solve_newton);
+// iterative refinement against the exact system removes what that costs.
+constexpr double kPenalty = 1e-10;
+// Relative diagonal shift keeping the reduced matrix definite where the
+// point leaves a direction of x unconstrained (never at a regular solution).
+constexpr double kShift = 1e-14;
+constexpr int kRefinementSweeps = 3;
+// Relative residual of the Newton system at which the sweeps stop: far below
+// what a Newton step needs.
+constexpr double kSolveTolerance = 1e-12;
+// Reduced matrices with more entries than this are not formed: the Newton
+// step would cost more than the splitting iterations it saves.
+constexpr long kMaxReducedEntries = 1L << 22;
+
+}  // namespace
+
 ResidualMap::ResidualMap(const SparseMatrix& a, const Eigen::VectorXd& b, const Eigen::VectorXd& c,
                          const ConeSpec& cone, int max_block_rows)
     : a_(a),
@@ -15,10 +34,10 @@ ResidualMap::ResidualMap(const SparseMatrix& a, const Eigen::VectorXd& b, const 
       n_(static_cast<int>(a.cols())),
       m_(static_cast<int>(a.rows())) {
   int row = 0;
-  for (; row < cone.zero + cone.nonneg; ++row) groups_.push_back({row, 1, -1, {}, {}, {}});
+  for (; row < cone.zero + cone.nonneg; ++row) groups_.emplace_back(row, 1, -1);
   int block = 0;
   auto add_block = [&](int rows) {
-    groups_.push_back({row, rows, block++, {}, {}, {}});
+    groups_.emplace_back(row, rows, block++);
     row += rows;
     if (rows > max_block_rows) assembles_ = false;
   };
@@ -28,63 +47,74 @@ ResidualMap::ResidualMap(const SparseMatrix& a, const Eigen::VectorXd& b, const 
   if (assembles_) build_pattern();
 }
 
+// The reduced matrix sum_g a_g' W_g a_g couples the x entries of each group;
+// its pattern (both triangles and the diagonal) is fixed by A's.
 void ResidualMap::build_pattern() {
   const Eigen::SparseMatrix<double, Eigen::RowMajor, int> rows_of_a = a_;
-  row_group_.resize(m_);
-  for (std::size_t k = 0; k < groups_.size(); ++k) {
-    RowGroup& g = groups_[k];
-    for (int r = g.first; r < g.first + g.rows; ++r) {
-      row_group_[r] = static_cast<int>(k);
+  long entries = n_;
+  for (RowGroup& g : groups_) {
+    for (int r = g.first; r < g.first + g.rows; ++r)
       for (decltype(rows_of_a)::InnerIterator it(rows_of_a, r); it; ++it)
         g.coupled.push_back(static_cast<int>(it.col()));
-    }
     std::sort(g.coupled.begin(), g.coupled.end());
     g.coupled.erase(std::unique(g.coupled.begin(), g.coupled.end()), g.coupled.end());
-  }
-  // Columns: x (the rows of -A and -c of Q), then each y group (its coupled
-  // x rows, its own rows, tau), then e_tau; values are set per point. Rows
-  // come sorted within each column, so the pattern is written directly.
-  const int dim = n_ + m_;
-  std::vector<int> outer{0}, inner;
-  for (int j = 0; j < n_; ++j) {
-    for (SparseMatrix::InnerIterator it(a_, j); it; ++it)
-      inner.push_back(n_ + static_cast<int>(it.row()));
-    inner.push_back(dim);
-    outer.push_back(static_cast<int>(inner.size()));
-  }
-  for (const RowGroup& g : groups_)
-    for (int jj = 0; jj < g.rows; ++jj) {
-      inner.insert(inner.end(), g.coupled.begin(), g.coupled.end());
-      for (int r = 0; r < g.rows; ++r) inner.push_back(n_ + g.first + r);
-      inner.push_back(dim);
-      outer.push_back(static_cast<int>(inner.size()));
+    entries += static_cast<long>(g.coupled.size()) * static_cast<long>(g.coupled.size());
+    if (entries > kMaxReducedEntries) {
+      assembles_ = false;
+      return;
     }
-  inner.push_back(dim);
-  outer.push_back(static_cast<int>(inner.size()));
-  newton_.resize(dim + 1, dim + 1);
-  newton_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), newton_.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), newton_.innerIndexPtr());
-  std::fill_n(newton_.valuePtr(), inner.size(), 0.0);
+  }
+  std::vector<std::vector<int>> column_rows(n_);
+  for (int j = 0; j < n_; ++j) column_rows[j].push_back(j);
+  for (const RowGroup& g : groups_)
+    for (int j : g.coupled)
+      column_rows[j].insert(column_rows[j].end(), g.coupled.begin(), g.coupled.end());
+  std::vector<int> col_ptr{0}, row_idx;
+  for (auto& rows : column_rows) {
+    std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+    row_idx.insert(row_idx.end(), rows.begin(), rows.end());
+    col_ptr.push_back(static_cast<int>(row_idx.size()));
+  }
+  for (RowGroup& g : groups_) {
+    g.positions.clear();
+    for (int j : g.coupled)
+      for (int i : g.coupled) {
+        const auto begin = row_idx.begin() + col_ptr[j], end = row_idx.begin() + col_ptr[j + 1];
+        g.positions.push_back(static_cast<int>(std::lower_bound(begin, end, i) - row_idx.begin()));
+      }
+  }
+  diagonal_.resize(n_);
+  for (int j = 0; j < n_; ++j)
+    diagonal_[j] = static_cast<int>(
+        std::lower_bound(row_idx.begin() + col_ptr[j], row_idx.begin() + col_ptr[j + 1], j) -
+        row_idx.begin());
+  reduced_values_.assign(row_idx.size(), 0.0);
+  symbolic_ = analyse_ldl(n_, std::move(col_ptr), std::move(row_idx));
+  factor_ = std::make_unique<LdlFactor>(symbolic_);
   refresh();
 }
 
 void ResidualMap::refresh() {
   if (!assembles_) return;
-  for (RowGroup& g : groups_) {
+  std::vector<int> row_group(m_);
+  for (std::size_t k = 0; k < groups_.size(); ++k) {
+    RowGroup& g = groups_[k];
     g.a.setZero(g.rows, static_cast<Eigen::Index>(g.coupled.size()));
-    g.b = b_.segment(g.first, g.rows);
+    for (int r = g.first; r < g.first + g.rows; ++r) row_group[r] = static_cast<int>(k);
   }
   for (int j = 0; j < n_; ++j)
     for (SparseMatrix::InnerIterator it(a_, j); it; ++it) {
-      RowGroup& g = groups_[row_group_[it.row()]];
+      RowGroup& g = groups_[row_group[it.row()]];
       const auto x = std::lower_bound(g.coupled.begin(), g.coupled.end(), j) - g.coupled.begin();
       g.a(it.row() - g.first, x) = it.value();
     }
+  decomposed_ = false;
 }
 
 double ResidualMap::evaluate(const Eigen::VectorXd& z) {
   const int dim = n_ + m_;
+  decomposed_ = false;
   projected_.resize(dim + 1);
   projected_.head(n_) = z.head(n_);
   cone_derivative_.evaluate(cone_, z.segment(n_, m_), projected_.segment(n_, m_));
@@ -106,43 +136,147 @@ double ResidualMap::evaluate(const Eigen::VectorXd& z) {
   return value_.norm();
 }
 
-// D N = ((Q - I) D Pi + I - N sign(w) e_tau') / |w|, and D Pi = diag(I, P, step)
-// with P block diagonal. Outside the tau column: x column j is Q's column
-// (-A e_j, -c_j); a y column of group g holds A_g' P_g on the coupled x rows,
-// I - P_g on the group's rows, and -b_g' P_g on the tau row.
-const SparseMatrix& ResidualMap::newton_matrix() {
-  const double inv_w = 1.0 / std::abs(w_);
-  double* value = newton_.valuePtr();
-  for (int j = 0; j < n_; ++j) {
-    for (SparseMatrix::InnerIterator it(a_, j); it; ++it) *value++ = -it.value() * inv_w;
-    *value++ = -c_[j] * inv_w;
+// Each group's derivative in its eigenbasis, and the reduced matrix
+// sum_g a_eigen' diag(weight / max(1 - weight, kPenalty)) a_eigen, factored.
+void ResidualMap::decompose_derivative() {
+  decomposed_ = true;
+  std::fill(reduced_values_.begin(), reduced_values_.end(), 0.0);
+  Eigen::MatrixXd block;
+  for (RowGroup& g : groups_) {
+    if (g.block < 0)
+      g.weight.setConstant(1, cone_derivative_.scalar_row(g.first));
+    else
+      cone_derivative_.block_weights(g.block, g.weight);
+    g.a_eigen.resize(g.a.rows(), g.a.cols());
+    for (Eigen::Index j = 0; j < g.a.cols(); ++j)
+      change_basis(g, g.a.col(j), g.a_eigen.col(j), true);
+    g.b_eigen.resize(g.rows);
+    change_basis(g, b_.segment(g.first, g.rows), g.b_eigen, true);
+    g.slack = (1.0 - g.weight.array()).max(kPenalty).matrix();
+    g.gain = g.weight.cwiseQuotient(g.slack);
+    block.noalias() = g.a_eigen.transpose() * g.gain.asDiagonal() * g.a_eigen;
+    const double* value = block.data();
+    for (int position : g.positions) reduced_values_[position] += *value++;
   }
-  Eigen::MatrixXd p, coupled;
-  Eigen::RowVectorXd tau_row;
-  for (const RowGroup& g : groups_) {
-    if (g.block < 0) {
-      p.setConstant(1, 1, cone_derivative_.scalar_row(g.first));
-    } else {
-      cone_derivative_.dense_block(g.block, p);
-    }
-    coupled.noalias() = g.a.transpose() * p;
-    tau_row.noalias() = -(g.b.transpose() * p);
-    for (int jj = 0; jj < g.rows; ++jj) {
-      for (Eigen::Index x = 0; x < coupled.rows(); ++x) *value++ = coupled(x, jj) * inv_w;
-      for (int r = 0; r < g.rows; ++r) *value++ = ((r == jj ? 1.0 : 0.0) - p(r, jj)) * inv_w;
-      *value++ = tau_row[jj] * inv_w;
-    }
-  }
-  *value = 1.0;
-  return newton_;
+  double largest = 0.0;
+  for (int position : diagonal_) largest = std::max(largest, reduced_values_[position]);
+  for (int position : diagonal_) reduced_values_[position] += kShift * (1.0 + largest);
+  factored_ = factor_->factor(reduced_values_);
 }
 
-RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, SparseLu& lu, int backtracks) {
+// Coordinates of y in the groups' eigenbases (t) throughout: there P is
+// diagonal, and A' T = a_eigen', so no basis change is needed.
+void ResidualMap::solve_reduced(const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_t,
+                                Eigen::VectorXd& dx, Eigen::VectorXd& d_t) {
+  dx = r_x;
+  for (const RowGroup& g : groups_) {
+    const Eigen::VectorXd pull =
+        g.a_eigen.transpose() * g.gain.cwiseProduct(r_t.segment(g.first, g.rows));
+    for (std::size_t i = 0; i < g.coupled.size(); ++i) dx[g.coupled[i]] -= pull[i];
+  }
+  factor_->solve(dx);
+  d_t.resize(m_);
+  Eigen::VectorXd local;
+  for (const RowGroup& g : groups_) {
+    gather(g, dx, local);
+    d_t.segment(g.first, g.rows) =
+        (r_t.segment(g.first, g.rows) + g.a_eigen * local).cwiseQuotient(g.slack);
+  }
+}
+
+void ResidualMap::gather(const RowGroup& g, const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+  out.resize(static_cast<Eigen::Index>(g.coupled.size()));
+  for (std::size_t i = 0; i < g.coupled.size(); ++i) out[i] = x[g.coupled[i]];
+}
+
+void ResidualMap::change_basis(const RowGroup& g, const Eigen::Ref<const Eigen::VectorXd>& in,
+                               Eigen::Ref<Eigen::VectorXd> out, bool into) const {
+  if (g.block < 0)
+    out = in;
+  else
+    cone_derivative_.change_basis(g.block, in, out, into);
+}
+
+Eigen::VectorXd ResidualMap::derivative_times(const Eigen::Ref<const Eigen::VectorXd>& d) const {
+  Eigen::VectorXd out(m_), local;
+  for (const RowGroup& g : groups_) {
+    local.resize(g.rows);
+    change_basis(g, d.segment(g.first, g.rows), local, true);
+    local.array() *= g.weight.array();
+    change_basis(g, local, out.segment(g.first, g.rows), false);
+  }
+  return out;
+}
+
+// D N = ((Q - I) D Pi + I - N sign(w) e_tau') / |w|, and D Pi = diag(I, P, step)
+// with P block diagonal; the tau column is e_tau.
+Eigen::VectorXd ResidualMap::apply_newton(const Eigen::VectorXd& d) {
+  if (!decomposed_) decompose_derivative();
+  const int dim = n_ + m_;
+  const auto dx = d.head(n_);
+  const auto dy = d.segment(n_, m_);
+  const Eigen::VectorXd p_dy = derivative_times(dy);
+  const double inv_w = 1.0 / std::abs(w_);
+  Eigen::VectorXd out(dim + 1);
+  out.head(n_).noalias() = a_.transpose() * p_dy * inv_w;
+  out.segment(n_, m_) = (dy - p_dy - a_ * dx) * inv_w;
+  out[dim] = (-c_.dot(dx) - b_.dot(p_dy)) * inv_w + d[dim];
+  return out;
+}
+
+// The x and y rows of the Newton system, times |w|, are
+//   A' P dy = r_x,  -A dx + (I - P) dy = r_y.
+// In a group's eigenbasis P is diagonal (weights p in [0, 1]), so the second
+// row gives dy = (r_y + A dx) / (1 - p) entry by entry, and the first then
+// reads sum_g A_g' diag(p / (1 - p)) A_g dx = r_x - sum_g A_g' diag(p / (1 - p)) r_y:
+// the normal matrix of an interior-point method, of order n. Where p = 1
+// (both eigenvalues positive, or K*'s free rows) A dx is fixed instead; the
+// division by max(1 - p, kPenalty) makes that a penalty, and a few sweeps of
+// iterative refinement against the exact rows remove its error.
+bool ResidualMap::solve_newton(Eigen::VectorXd& rhs) {
+  if (!decomposed_) decompose_derivative();
+  if (!factored_) return false;
+  const int dim = n_ + m_;
+  const double abs_w = std::abs(w_);
+  const Eigen::VectorXd r_x = abs_w * rhs.head(n_);
+  Eigen::VectorXd r_t(m_);
+  for (const RowGroup& g : groups_)
+    change_basis(g, abs_w * rhs.segment(g.first + n_, g.rows), r_t.segment(g.first, g.rows), true);
+  Eigen::VectorXd dx, d_t, ddx, dd_t, local;
+  solve_reduced(r_x, r_t, dx, d_t);
+  const double r_norm = std::sqrt(r_x.squaredNorm() + r_t.squaredNorm());
+  for (int sweep = 0; sweep < kRefinementSweeps; ++sweep) {
+    Eigen::VectorXd e_x = r_x, e_t = r_t;
+    for (const RowGroup& g : groups_) {
+      const auto part = d_t.segment(g.first, g.rows);
+      const Eigen::VectorXd push = g.a_eigen.transpose() * g.weight.cwiseProduct(part);
+      for (std::size_t i = 0; i < g.coupled.size(); ++i) e_x[g.coupled[i]] -= push[i];
+      gather(g, dx, local);
+      e_t.segment(g.first, g.rows) +=
+          g.a_eigen * local - (1.0 - g.weight.array()).matrix().cwiseProduct(part);
+    }
+    if (std::sqrt(e_x.squaredNorm() + e_t.squaredNorm()) <= kSolveTolerance * r_norm) break;
+    solve_reduced(e_x, e_t, ddx, dd_t);
+    dx += ddx;
+    d_t += dd_t;
+  }
+  double b_p_dy = 0.0;
+  for (const RowGroup& g : groups_) {
+    const auto part = d_t.segment(g.first, g.rows);
+    b_p_dy += g.b_eigen.dot(g.weight.cwiseProduct(part));
+    change_basis(g, part, rhs.segment(n_ + g.first, g.rows), false);
+  }
+  rhs[dim] -= (-c_.dot(dx) - b_p_dy) / abs_w;
+  rhs.head(n_) = dx;
+  return rhs.allFinite();
+}
+
+RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, int backtracks) {
   RefinementStep step;
   step.norm_before = step.norm_after = map.value().norm();
   if (!map.assembles() || !std::isfinite(step.norm_before) || step.norm_before == 0.0) return step;
   Eigen::VectorXd direction = -map.value();
-  if (!lu.factor(map.newton_matrix()) || !lu.solve(direction)) return step;
+  if (!map.solve_newton(direction)) return step;
   direction[direction.size() - 1] = 0.0;
   double length = 1.0;
   for (int k = 0; k <= backtracks; ++k, length *= 0.5) {

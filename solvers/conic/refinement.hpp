@@ -9,28 +9,30 @@
 // tau > 0. Near a regular solution Newton steps on N converge quadratically,
 // which is what a first-order method lacks for its last digits and after a
 // small change of the data. Busseti et al. solve the Newton systems with
-// LSQR; here they are assembled (the cone blocks are small) and factored by
-// a sparse LU, which on the beamforming shapes costs a few splitting
-// iterations per step.
+// LSQR; here they are reduced to a symmetric positive definite system in x
+// alone (see solve_newton), factored by the sparse LDL', so that one step
+// costs about as much as a few splitting iterations even when the cone has
+// dozens of Hermitian 8x8 blocks.
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "solvers/conic/cone_derivative.hpp"
+#include "solvers/conic/ldl_factor.hpp"
 #include "solvers/conic/problem.hpp"
-#include "solvers/conic/sparse_lu.hpp"
 
 namespace isac::conic {
 
 class ResidualMap {
  public:
   // Keeps references: the data must outlive the map, and refresh() must
-  // follow a change of their values. Newton matrices are only assembled when
+  // follow a change of their values. Newton systems are only solved when
   // every cone block has at most max_block_rows rows.
   ResidualMap(const SparseMatrix& a, const Eigen::VectorXd& b, const Eigen::VectorXd& c,
               const ConeSpec& cone, int max_block_rows);
 
-  // Whether the cone's blocks are small enough for newton_matrix().
+  // Whether the cone's blocks are small enough for solve_newton().
   bool assembles() const { return assembles_; }
   // Rereads the values of A and b (same pattern) after they changed.
   void refresh();
@@ -47,22 +49,45 @@ class ResidualMap {
   // matrix is D N(z) with that column replaced by e_tau: square and, at a
   // regular point, invertible. Its solution for -N(z), with the last entry
   // (the residual left in the tau row) dropped, is a step with dz_tau = 0.
-  // The pattern is the same at every z.
-  const SparseMatrix& newton_matrix();
+  // Both act at the point of the last evaluate().
+  Eigen::VectorXd apply_newton(const Eigen::VectorXd& d);
+  // Solves the Newton system in place; false when it is numerically singular.
+  bool solve_newton(Eigen::VectorXd& rhs);
 
  private:
   // The rows of y whose derivative is one dense block (a single row for the
   // zero and nonnegative cones), the x indices A couples them to, and those
-  // rows of A and b, dense.
+  // rows of A, dense. At a point the block's derivative is
+  // T diag(weight) T' (an orthonormal eigenbasis, weights in [0, 1]);
+  // a_eigen = T' a, b_eigen = T' b; slack = max(1 - weight, kPenalty),
+  // gain = weight / slack.
   struct RowGroup {
+    RowGroup(int first_row, int row_count, int block_index)
+        : first(first_row), rows(row_count), block(block_index) {}
     int first = 0, rows = 1;
     int block = -1;  // DualConeDerivative block, or -1 for a scalar row
     std::vector<int> coupled;
-    Eigen::MatrixXd a;  // rows x coupled.size()
-    Eigen::VectorXd b;
+    Eigen::MatrixXd a;           // rows x coupled.size()
+    std::vector<int> positions;  // of coupled x coupled in the reduced matrix's values
+    Eigen::MatrixXd a_eigen;
+    Eigen::VectorXd b_eigen, weight, slack, gain;
   };
 
   void build_pattern();
+  void decompose_derivative();
+  // The x and y parts of the Newton system scaled by |w|,
+  //   A' P dy = r_x,  -A dx + (I - P) dy = r_y,
+  // with y in eigen coordinates (r_t, d_t), solved approximately through the
+  // factored reduced matrix.
+  void solve_reduced(const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_t, Eigen::VectorXd& dx,
+                     Eigen::VectorXd& d_t);
+  // The entries of x a group couples.
+  static void gather(const RowGroup& g, const Eigen::VectorXd& x, Eigen::VectorXd& out);
+  // T' and T of a group (the identity on a scalar row).
+  void change_basis(const RowGroup& g, const Eigen::Ref<const Eigen::VectorXd>& in,
+                    Eigen::Ref<Eigen::VectorXd> out, bool into) const;
+  // P d on the y rows.
+  Eigen::VectorXd derivative_times(const Eigen::Ref<const Eigen::VectorXd>& d) const;
 
   const SparseMatrix& a_;
   const Eigen::VectorXd& b_;
@@ -71,11 +96,15 @@ class ResidualMap {
   int n_, m_;
   bool assembles_ = true;
   std::vector<RowGroup> groups_;
-  std::vector<int> row_group_;  // the group of each row of y
-  SparseMatrix newton_;
+  std::shared_ptr<const LdlSymbolic> symbolic_;
+  std::unique_ptr<LdlFactor> factor_;
+  std::vector<double> reduced_values_;
+  std::vector<int> diagonal_;  // positions of the diagonal in reduced_values_
   DualConeDerivative cone_derivative_;
   Eigen::VectorXd projected_, value_;
-  double w_ = 0.0;  // z_tau
+  double w_ = 0.0;           // z_tau
+  bool decomposed_ = false;  // the groups hold the derivative at the last point
+  bool factored_ = false;
 };
 
 struct RefinementStep {
@@ -85,10 +114,9 @@ struct RefinementStep {
 };
 
 // One Newton step from z, which map must have been evaluated at: solves the
-// Newton system with lu (which keeps its analysis while the pattern stays),
-// then halves the step up to `backtracks` times until ||N|| decreases. On
-// improvement z moves and map holds the new point; otherwise both stay.
-RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, SparseLu& lu,
-                               int backtracks = 8);
+// Newton system, then halves the step up to `backtracks` times until ||N||
+// decreases. On improvement z moves and map holds the new point; otherwise
+// both stay.
+RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, int backtracks = 8);
 
 }  // namespace isac::conic

@@ -42,6 +42,7 @@ void Settings::validate() const {
   require(refine_max_block_rows >= 1, "refine_max_block_rows", refine_max_block_rows, ">= 1");
   require(std::isfinite(refine_trigger) && refine_trigger >= 1.0, "refine_trigger", refine_trigger,
           ">= 1");
+  require(refine_gain > 0.0 && refine_gain < 1.0, "refine_gain", refine_gain, "in (0, 1)");
 }
 
 }  // namespace isac::conic

@@ -19,15 +19,18 @@ struct Settings {
   double acceleration_regularization = 1e-10;
   double acceleration_safeguard = 1.0;  // reject a step whose residual grows by more
   int check_interval = 1;               // iterations between termination checks
-  // Newton refinement of the residual map (refinement.hpp): at most this many
-  // steps per attempt, 0 turns it off. Attempts: at the start of a warm solve,
-  // and in a cold one once the iterate is within refine_trigger times the
-  // tolerances (again after twice as many iterations if that fails), and at
-  // an iteration limit. Only for cones whose blocks (second-order, PSD) have
-  // at most refine_max_block_rows rows: the Newton systems are factored.
-  int refine_steps = 4;
-  int refine_max_block_rows = 36;
-  double refine_trigger = 1e3;
+  // Newton refinement of the residual map (refinement.hpp): at most
+  // refine_steps steps per attempt, 0 turns it off; an attempt stops when a
+  // step cuts the residual by less than the factor refine_gain. Attempts: at
+  // the start of a warm solve; in a cold one once the iterate is within
+  // refine_trigger times the tolerances, then again whenever it has come ten
+  // times closer or run twice as many iterations; and at an iteration limit.
+  // Only for cones whose blocks (second-order, PSD) have at most
+  // refine_max_block_rows rows.
+  int refine_steps = 30;
+  int refine_max_block_rows = 64;
+  double refine_trigger = 1e6;
+  double refine_gain = 0.99;
   bool warm_start = false;  // start from the previous solve (or the given point)
   bool verbose = false;
 

@@ -36,6 +36,8 @@ constexpr double kMinScale = 1e-6;
 constexpr double kMaxScale = 1e6;
 // Loosening of the tolerances that turns max_iters into inaccurate.
 constexpr double kInaccurateFactor = 100.0;
+// The cut of ||N|| an unfinished Newton attempt must make to be kept.
+constexpr double kAdoptGain = 0.1;
 
 }  // namespace
 
@@ -59,7 +61,6 @@ struct Solver::Workspace {
   // The refinement's residual map and factorization keep their pattern and
   // analysis across the solves of this problem.
   std::optional<ResidualMap> residual_map;
-  SparseLu newton_lu;
   ConicSolution solution;
   bool has_solution = false;
   Summary summary;
@@ -195,9 +196,12 @@ struct Solver::Workspace {
     w[dim] += kappa;
   }
 
-  // Up to settings.refine_steps Newton steps from z, stopping early when a
-  // step gains less than a factor of 2. Returns true when the refined point
-  // meets the tolerances; any improvement is adopted (u, s_hat, w).
+  // Up to settings.refine_steps Newton steps from z, stopping when a step
+  // gains less than settings.refine_gain. Returns true when the refined point
+  // meets the tolerances. Otherwise the refined point is kept (moved) only if
+  // it cut ||N|| by kAdoptGain: a point that is merely better than the
+  // splitting iterate would cost the acceleration its memory, and Newton
+  // steps far from the solution often stall on a wrong active set.
   bool refine(Eigen::VectorXd z, IterateQuality& quality, Clock::time_point clock_start,
               bool& moved) {
     moved = false;
@@ -207,22 +211,36 @@ struct Solver::Workspace {
     ResidualMap& map = *residual_map;
     if (!map.assembles()) return false;
     map.refresh();
-    if (!std::isfinite(map.evaluate(z))) return false;
+    const double start_norm = map.evaluate(z);
+    if (!std::isfinite(start_norm)) return false;
+    const Eigen::VectorXd saved_u = u, saved_s = s_hat, saved_w = w;
+    const double saved_kappa = kappa;
+    const IterateQuality saved_quality = quality;
+    double norm = start_norm;
     Eigen::VectorXd x, y, s;
     for (int k = 0; k < settings.refine_steps; ++k) {
-      const RefinementStep step = refinement_step(map, z, newton_lu);
+      const RefinementStep step = refinement_step(map, z);
       ++summary.refinement_steps;
       if (settings.verbose)
         std::fprintf(stderr, "refine: |N| %.3e -> %.3e (%s)\n", step.norm_before, step.norm_after,
                      step.improved ? "taken" : "rejected");
       if (!step.improved) break;
+      norm = step.norm_after;
       adopt(map, z);
       moved = true;
       unscale(x, y, s);
       quality = assess(problem, settings, x, y, s, u[n + m]);
       if (quality.optimal()) return true;
-      if (step.norm_after > 0.5 * step.norm_before) break;
+      if (step.norm_after > settings.refine_gain * step.norm_before) break;
       if (settings.time_limit_s > 0.0 && ms_since(clock_start) > 1e3 * settings.time_limit_s) break;
+    }
+    if (moved && norm > kAdoptGain * start_norm) {
+      u = saved_u;
+      s_hat = saved_s;
+      w = saved_w;
+      kappa = saved_kappa;
+      quality = saved_quality;
+      moved = false;
     }
     return false;
   }
@@ -396,6 +414,7 @@ const Summary& Solver::Workspace::run(const ConicSolution* start, bool continue_
     if (moved && !refined) accel->reset();
   }
   int next_refinement = 0;
+  double next_refinement_distance = std::numeric_limits<double>::infinity();
   double last_residual = std::numeric_limits<double>::infinity();
   int last_scale_change = 0;
   int scale_interval = kScaleMinInterval;
@@ -436,7 +455,12 @@ const Summary& Solver::Workspace::run(const ConicSolution* start, bool continue_
         ++iter;
         break;
       }
-      if (iter >= next_refinement && quality.optimal(settings.refine_trigger) && u[dim] > 0.0) {
+      // Newton attempts: once within refine_trigger of the tolerances, then
+      // whenever the splitting has come ten times closer than at the last
+      // failed attempt, or has run twice as many iterations.
+      const double distance = quality.distance();
+      if (distance <= settings.refine_trigger && u[dim] > 0.0 &&
+          (distance <= next_refinement_distance || iter >= next_refinement)) {
         bool moved = false;
         if (refine(embedding_point(), quality, clock_start, moved)) {
           status = Status::solved;
@@ -449,6 +473,7 @@ const Summary& Solver::Workspace::run(const ConicSolution* start, bool continue_
           accelerated = false;
         }
         next_refinement = 2 * iter + 10;
+        next_refinement_distance = 0.1 * std::min(distance, quality.distance());
       }
     }
     if (settings.time_limit_s > 0.0 && ms_since(clock_start) > 1e3 * settings.time_limit_s) {

@@ -1,6 +1,8 @@
 #pragma once
 // Residuals, objectives and certificates of an iterate of the embedding,
 // evaluated on the original (unscaled) data.
+#include <algorithm>
+
 #include <Eigen/Core>
 
 #include "solvers/conic/problem.hpp"
@@ -20,6 +22,11 @@ struct IterateQuality {
   double infeasibility = 0.0;  // ||A'y||/(-b'y) of the direction y (inf if b'y >= 0)
   double unboundedness = 0.0;  // ||Ax + s||/(-c'x) of the direction (x, s)
 
+  // How many times the tolerances the worst of the three measures is.
+  double distance() const {
+    return std::max(
+        {primal_residual / primal_tolerance, dual_residual / dual_tolerance, gap / gap_tolerance});
+  }
   bool optimal(double loosen = 1.0) const {
     return primal_residual <= loosen * primal_tolerance &&
            dual_residual <= loosen * dual_tolerance && gap <= loosen * gap_tolerance;

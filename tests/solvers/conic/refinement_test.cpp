@@ -58,7 +58,6 @@ TEST_CASE("the Newton matrix is the residual map's derivative (finite difference
     ResidualMap map(p.a, p.b, p.c, p.cone, 16);
     REQUIRE(map.assembles());
     map.evaluate(inst.z);
-    const SparseMatrix newton = map.newton_matrix();
     // Off the tau column the Newton matrix is D N; along z itself D N z = 0.
     Eigen::VectorXd dz = Eigen::VectorXd::NullaryExpr(inst.z.size(), [&] { return g(rng); });
     dz[dz.size() - 1] = 0.0;
@@ -68,15 +67,21 @@ TEST_CASE("the Newton matrix is the residual map's derivative (finite difference
     const Eigen::VectorXd plus = probe.value();
     probe.evaluate(inst.z - h * dz);
     const Eigen::VectorXd numeric = (plus - probe.value()) / (2 * h);
-    const Eigen::VectorXd analytic = newton * dz;
+    const Eigen::VectorXd analytic = map.apply_newton(dz);
     INFO("trial " << trial << " |J dz| " << analytic.norm());
     CHECK((analytic - numeric).norm() <= 1e-6 * (1.0 + numeric.norm()));
+    // The solve inverts the same matrix. At a random point it can be
+    // singular (more rows with derivative 1 than x has entries), so only the
+    // consistency is checked here; the regular case is below.
+    Eigen::VectorXd solved = analytic;
+    REQUIRE(map.solve_newton(solved));
+    CHECK((map.apply_newton(solved) - analytic).norm() <= 1e-10 * (1.0 + analytic.norm()));
     probe.evaluate(1.7 * inst.z);
     CHECK((probe.value() - map.value()).norm() <= 1e-12 * (1.0 + map.value().norm()));
   }
 }
 
-TEST_CASE("Newton matrices are not assembled for blocks above the limit", "[refinement]") {
+TEST_CASE("Newton systems are not formed for blocks above the limit", "[refinement]") {
   std::mt19937 rng(8);
   const Instance inst = random_instance(rng);
   const ConicProblem& p = inst.problem;
@@ -128,10 +133,9 @@ TEST_CASE("Newton steps from a perturbed solution converge quadratically", "[ref
   z << sol.x, sol.y - sol.s, 1.0;
   z += 1e-3 * Eigen::VectorXd::NullaryExpr(z.size(), [&] { return g(rng); });
   ResidualMap map(p.a, p.b, p.c, p.cone, 16);
-  SparseLu lu;
   std::vector<double> norms{map.evaluate(z)};
   for (int k = 0; k < 4 && norms.back() > 1e-13; ++k) {
-    const RefinementStep step = refinement_step(map, z, lu);
+    const RefinementStep step = refinement_step(map, z);
     REQUIRE(step.improved);
     norms.push_back(step.norm_after);
   }
@@ -140,4 +144,11 @@ TEST_CASE("Newton steps from a perturbed solution converge quadratically", "[ref
   // Quadratic: each step squares the error (up to a constant).
   CHECK(norms[2] <= 10.0 * norms[1] * norms[1] / norms[0] + 1e-13);
   CHECK(norms.back() <= 1e-11);
+  // Near the regular solution the Newton matrix is invertible: the solve
+  // recovers a direction from its image.
+  Eigen::VectorXd dz = Eigen::VectorXd::NullaryExpr(z.size(), [&] { return g(rng); });
+  dz[dz.size() - 1] = 0.0;
+  Eigen::VectorXd solved = map.apply_newton(dz);
+  REQUIRE(map.solve_newton(solved));
+  CHECK((solved - dz).norm() <= 1e-8 * dz.norm());
 }
