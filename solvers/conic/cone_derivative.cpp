@@ -188,15 +188,48 @@ void DualConeDerivative::block_weights(int k, Eigen::VectorXd& out) const {
 
 namespace {
 
-// V^H X V (into the eigenbasis) or V X V^H (back), in place in x.
+// V^H X V (into the eigenbasis) or V X V^H (back), in place in x. Fixed
+// sizes for the small orders: Eigen's dynamic products of 8x8 blocks cost
+// several times more (the Newton steps of the ISAC shapes spent a sixth of
+// their time here).
+template <int N, class Matrix>
+void congruence_fixed(const Matrix& v, bool into, Matrix& x) {
+  using Fixed = Eigen::Matrix<typename Matrix::Scalar, N, N>;
+  // lazyProduct: Eigen sends even fixed 8x8 products to its blocked GEMM.
+  const Fixed vf = v, xf = x;
+  if (into) {
+    const Fixed half = vf.adjoint().lazyProduct(xf);
+    x = half.lazyProduct(vf);
+  } else {
+    const Fixed half = vf.lazyProduct(xf);
+    x = half.lazyProduct(vf.adjoint());
+  }
+}
+
 template <class Matrix>
 void congruence(const Matrix& v, bool into, Matrix& x, Matrix& half) {
+  switch (v.rows()) {
+    case 2:
+      return congruence_fixed<2>(v, into, x);
+    case 3:
+      return congruence_fixed<3>(v, into, x);
+    case 4:
+      return congruence_fixed<4>(v, into, x);
+    case 5:
+      return congruence_fixed<5>(v, into, x);
+    case 6:
+      return congruence_fixed<6>(v, into, x);
+    case 8:
+      return congruence_fixed<8>(v, into, x);
+    default:
+      break;
+  }
   if (into) {
-    half.noalias() = v.adjoint().lazyProduct(x);
-    x.noalias() = half.lazyProduct(v);
+    half.noalias() = v.adjoint() * x;
+    x.noalias() = half * v;
   } else {
-    half.noalias() = v.lazyProduct(x);
-    x.noalias() = half.lazyProduct(v.adjoint());
+    half.noalias() = v * x;
+    x.noalias() = half * v.adjoint();
   }
 }
 

@@ -231,3 +231,16 @@ TEST_CASE(
   // And the SDPLIB table's -3.8144e+02 (five digits) agrees.
   CHECK(std::abs(ref.primal_objective + 381.44) <= 0.005);
 }
+
+TEST_CASE("a combined certificate that only cancels to rounding level is not used (hinf1)",
+          "[facial_reduction][sdplib][csdp]") {
+  // hinf1's second search returned lambda of order 1e8 on matrices left
+  // nearly vanishing by the first face: c'lambda = 0 to the solver's
+  // tolerance there proves nothing, and that face cut the optimum from
+  // 2.0326 to 0.8745 (CSDP agreed on the reduced problem).
+  const FacialReduction r =
+      reduce_faces(read_sdpa(std::string(ISAC_DATA_DIR) + "/sdplib/hinf1.dat-s"));
+  const CsdpResult ref = run_csdp(r.reduced, "hinf1");
+  REQUIRE(ref.has_objective);
+  CHECK(std::abs(ref.primal_objective - 2.0326) <= 5e-4);
+}
