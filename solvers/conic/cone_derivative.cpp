@@ -29,25 +29,31 @@ Eigen::MatrixXd derivative_weights(const Eigen::VectorXd& lambda) {
   return weights;
 }
 
-// Pi(X) = V diag(max(lambda, 0)) V^H.
-template <class Vectors>
-Vectors positive_part(const Vectors& v, const Eigen::VectorXd& lambda) {
-  return v * lambda.cwiseMax(0.0).asDiagonal() * v.adjoint();
-}
-
-// Eigen decompositions of a packed block: fixed-size solvers for the small
-// orders of the beamforming problems (several times faster than the dynamic
-// one there), the dynamic solver above.
+// Eigen decompositions of a packed block and its projection
+// Pi(X) = V diag(max(lambda, 0)) V^H, packed into `projected`: fixed-size
+// solvers for the small orders (several times faster than the dynamic one
+// there), the dynamic one above. (Eigen's coefficient-wise lazyProduct is
+// five times slower than its blocked product even for fixed 8x8 complex
+// matrices.)
 template <class Matrix>
 Eigen::VectorXd eigen_of(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
-                         Eigen::Matrix<typename Matrix::Scalar, -1, -1>& vectors) {
+                         Eigen::Matrix<typename Matrix::Scalar, -1, -1>& vectors,
+                         Eigen::Ref<Eigen::VectorXd> projected) {
   Matrix m(n, n);
-  if constexpr (Eigen::NumTraits<typename Matrix::Scalar>::IsComplex)
+  constexpr bool complex = Eigen::NumTraits<typename Matrix::Scalar>::IsComplex;
+  if constexpr (complex)
     vector_to_hermitian(z, n, m);
   else
     svec_to_matrix(z, n, m);
   const Eigen::SelfAdjointEigenSolver<Matrix> eig(m);
-  vectors = eig.eigenvectors();
+  const Matrix& v = eig.eigenvectors();
+  const Matrix scaled = v * eig.eigenvalues().cwiseMax(0.0).asDiagonal();
+  m.noalias() = scaled * v.adjoint();
+  if constexpr (complex)
+    hermitian_to_rows(m, n, projected);
+  else
+    matrix_to_svec(m, n, projected);
+  vectors = v;
   return eig.eigenvalues();
 }
 
@@ -55,22 +61,23 @@ Eigen::VectorXd eigen_of(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
 // Hermitian one.
 template <class Scalar>
 Eigen::VectorXd decompose(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
-                          Eigen::Matrix<Scalar, -1, -1>& vectors) {
+                          Eigen::Matrix<Scalar, -1, -1>& vectors,
+                          Eigen::Ref<Eigen::VectorXd> projected) {
   switch (n) {
     case 2:
-      return eigen_of<Eigen::Matrix<Scalar, 2, 2>>(z, n, vectors);
+      return eigen_of<Eigen::Matrix<Scalar, 2, 2>>(z, n, vectors, projected);
     case 3:
-      return eigen_of<Eigen::Matrix<Scalar, 3, 3>>(z, n, vectors);
+      return eigen_of<Eigen::Matrix<Scalar, 3, 3>>(z, n, vectors, projected);
     case 4:
-      return eigen_of<Eigen::Matrix<Scalar, 4, 4>>(z, n, vectors);
+      return eigen_of<Eigen::Matrix<Scalar, 4, 4>>(z, n, vectors, projected);
     case 5:
-      return eigen_of<Eigen::Matrix<Scalar, 5, 5>>(z, n, vectors);
+      return eigen_of<Eigen::Matrix<Scalar, 5, 5>>(z, n, vectors, projected);
     case 6:
-      return eigen_of<Eigen::Matrix<Scalar, 6, 6>>(z, n, vectors);
+      return eigen_of<Eigen::Matrix<Scalar, 6, 6>>(z, n, vectors, projected);
     case 8:
-      return eigen_of<Eigen::Matrix<Scalar, 8, 8>>(z, n, vectors);
+      return eigen_of<Eigen::Matrix<Scalar, 8, 8>>(z, n, vectors, projected);
     default:
-      return eigen_of<Eigen::Matrix<Scalar, -1, -1>>(z, n, vectors);
+      return eigen_of<Eigen::Matrix<Scalar, -1, -1>>(z, n, vectors, projected);
   }
 }
 
@@ -111,17 +118,17 @@ void DualConeDerivative::evaluate(const ConeSpec& cone, const Eigen::Ref<const E
   psd_.resize(cone.psd.size());
   for (std::size_t k = 0; k < cone.psd.size(); ++k) {
     const int n = cone.psd[k];
-    const Eigen::VectorXd lambda = decompose(z.segment(row, psd_rows(n)), n, psd_[k].vectors);
+    const Eigen::VectorXd lambda = decompose(z.segment(row, psd_rows(n)), n, psd_[k].vectors,
+                                             projected.segment(row, psd_rows(n)));
     psd_[k].weights = derivative_weights(lambda);
-    matrix_to_svec(positive_part(psd_[k].vectors, lambda), n, projected.segment(row, psd_rows(n)));
     row += psd_rows(n);
   }
   hpsd_.resize(cone.hpsd.size());
   for (std::size_t k = 0; k < cone.hpsd.size(); ++k) {
     const int n = cone.hpsd[k];
-    const Eigen::VectorXd lambda = decompose(z.segment(row, n * n), n, hpsd_[k].vectors);
+    const Eigen::VectorXd lambda =
+        decompose(z.segment(row, n * n), n, hpsd_[k].vectors, projected.segment(row, n * n));
     hpsd_[k].weights = derivative_weights(lambda);
-    hermitian_to_rows(positive_part(hpsd_[k].vectors, lambda), n, projected.segment(row, n * n));
     row += n * n;
   }
 }
@@ -188,42 +195,9 @@ void DualConeDerivative::block_weights(int k, Eigen::VectorXd& out) const {
 
 namespace {
 
-// V^H X V (into the eigenbasis) or V X V^H (back), in place in x. Fixed
-// sizes for the small orders: Eigen's dynamic products of 8x8 blocks cost
-// several times more (the Newton steps of the ISAC shapes spent a sixth of
-// their time here).
-template <int N, class Matrix>
-void congruence_fixed(const Matrix& v, bool into, Matrix& x) {
-  using Fixed = Eigen::Matrix<typename Matrix::Scalar, N, N>;
-  // lazyProduct: Eigen sends even fixed 8x8 products to its blocked GEMM.
-  const Fixed vf = v, xf = x;
-  if (into) {
-    const Fixed half = vf.adjoint().lazyProduct(xf);
-    x = half.lazyProduct(vf);
-  } else {
-    const Fixed half = vf.lazyProduct(xf);
-    x = half.lazyProduct(vf.adjoint());
-  }
-}
-
+// V^H X V (into the eigenbasis) or V X V^H (back), in place in x.
 template <class Matrix>
 void congruence(const Matrix& v, bool into, Matrix& x, Matrix& half) {
-  switch (v.rows()) {
-    case 2:
-      return congruence_fixed<2>(v, into, x);
-    case 3:
-      return congruence_fixed<3>(v, into, x);
-    case 4:
-      return congruence_fixed<4>(v, into, x);
-    case 5:
-      return congruence_fixed<5>(v, into, x);
-    case 6:
-      return congruence_fixed<6>(v, into, x);
-    case 8:
-      return congruence_fixed<8>(v, into, x);
-    default:
-      break;
-  }
   if (into) {
     half.noalias() = v.adjoint() * x;
     x.noalias() = half * v;
