@@ -63,6 +63,8 @@ template <class Scalar>
 Eigen::VectorXd decompose(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
                           Eigen::Matrix<Scalar, -1, -1>& vectors,
                           Eigen::Ref<Eigen::VectorXd> projected) {
+  // The orders the solver's own projections have fixed-size paths for
+  // (cones.cpp): every fixed size costs compile time and memory.
   switch (n) {
     case 2:
       return eigen_of<Eigen::Matrix<Scalar, 2, 2>>(z, n, vectors, projected);
@@ -70,12 +72,10 @@ Eigen::VectorXd decompose(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
       return eigen_of<Eigen::Matrix<Scalar, 3, 3>>(z, n, vectors, projected);
     case 4:
       return eigen_of<Eigen::Matrix<Scalar, 4, 4>>(z, n, vectors, projected);
-    case 5:
-      return eigen_of<Eigen::Matrix<Scalar, 5, 5>>(z, n, vectors, projected);
-    case 6:
-      return eigen_of<Eigen::Matrix<Scalar, 6, 6>>(z, n, vectors, projected);
     case 8:
-      return eigen_of<Eigen::Matrix<Scalar, 8, 8>>(z, n, vectors, projected);
+      if constexpr (Eigen::NumTraits<Scalar>::IsComplex)
+        return eigen_of<Eigen::Matrix<Scalar, 8, 8>>(z, n, vectors, projected);
+      [[fallthrough]];
     default:
       return eigen_of<Eigen::Matrix<Scalar, -1, -1>>(z, n, vectors, projected);
   }

@@ -227,12 +227,6 @@ void project_hpsd(Eigen::Ref<Eigen::VectorXd> z, int n) {
     case 4:
       project_hermitian<Eigen::Matrix4cd>(z, n);
       return;
-    case 5:
-      project_hermitian<Eigen::Matrix<std::complex<double>, 5, 5>>(z, n);
-      return;
-    case 6:
-      project_hermitian<Eigen::Matrix<std::complex<double>, 6, 6>>(z, n);
-      return;
     case 8:
       project_hermitian<Eigen::Matrix<std::complex<double>, 8, 8>>(z, n);
       return;
