@@ -93,3 +93,24 @@ TEST_CASE("embedded Hermitian blocks are detected and give CSDP's optimum", "[cs
     }
   }
 }
+
+TEST_CASE("Hermitian 8x8 blocks are refined by Newton steps to CSDP's optimum", "[csdp]") {
+  // The large ISAC shape's block order: 64 rows each, within the
+  // refinement's default limit, so cold solves end in Newton steps.
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 2; ++trial) {
+    const SdpaProblem sdpa = random_feasible_embedded_sdpa({8, 8, 2}, 6, rng);
+    const ConicProblem native = to_conic(sdpa);
+    REQUIRE(native.cone.hpsd == std::vector<int>{8, 8, 2});
+    const CsdpResult ref = run_csdp(sdpa, "herm8_" + std::to_string(trial));
+    REQUIRE(ref.exit_code == 0);
+    Solver solver;
+    solver.setup(native, tight());
+    const Summary& s = solver.solve();
+    INFO(s.brief());
+    CHECK(s.status == Status::solved);
+    CHECK(s.refinement_steps > 0);
+    CHECK(relative_error(s.primal_objective, ref.primal_objective) < 1e-6);
+    CHECK(relative_error(s.dual_objective, ref.primal_objective) < 1e-6);
+  }
+}

@@ -30,6 +30,12 @@ TEST_CASE("settings validation names the bad field", "[settings]") {
   s = Settings{};
   s.rho_x = std::nan("");
   expect(s, "settings.rho_x");
+  s = Settings{};
+  s.refine_gain = 1.0;
+  expect(s, "settings.refine_gain");
+  s = Settings{};
+  s.refine_trigger = 0.5;
+  expect(s, "settings.refine_trigger");
 }
 
 TEST_CASE("problem validation names the inconsistent field", "[settings]") {
