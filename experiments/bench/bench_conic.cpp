@@ -10,7 +10,8 @@
 //   build/bench_conic write [COUNT] [PREFIX]  write ISAC-shaped .dat-s files
 //
 // Environment: BENCH_BLOCK_ROWS=N sets Settings::refine_max_block_rows (the
-// refinement's block limit); BENCH_TRACE=1 prints each warm and cold solve of
+// refinement's block limit), BENCH_TRIGGER=X and BENCH_GAIN=X its
+// refine_trigger and refine_gain; BENCH_TRACE=1 prints each warm and cold solve of
 // the warm-start part, and the refinement's steps.
 #include <omp.h>
 #include <sys/wait.h>
