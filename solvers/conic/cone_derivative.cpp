@@ -133,10 +133,6 @@ void DualConeDerivative::evaluate(const ConeSpec& cone, const Eigen::Ref<const E
   }
 }
 
-int DualConeDerivative::block_count() const {
-  return static_cast<int>(soc_.size() + psd_.size() + hpsd_.size());
-}
-
 // In the eigenbasis of a PSD block (the packed images V E V^H of the unit
 // matrices E) the coordinates of a packed X are the packed V^H X V, and the
 // weight of a coordinate is B's entry for its pair of eigenvectors. For a
@@ -207,6 +203,26 @@ void congruence(const Matrix& v, bool into, Matrix& x, Matrix& half) {
   }
 }
 
+// The same on packed rows (svec for a real block, psd_vector.hpp's Hermitian
+// rows for a complex one), through two scratch matrices.
+template <class Matrix>
+void congruence_packed(const Matrix& v, const Eigen::Ref<const Eigen::VectorXd>& in,
+                       Eigen::Ref<Eigen::VectorXd> out, bool into, Matrix (&scratch)[2]) {
+  const auto n = static_cast<int>(v.rows());
+  Matrix& x = scratch[0];
+  x.resize(n, n);
+  constexpr bool complex = Eigen::NumTraits<typename Matrix::Scalar>::IsComplex;
+  if constexpr (complex)
+    vector_to_hermitian(in, n, x);
+  else
+    svec_to_matrix(in, n, x);
+  congruence(v, into, x, scratch[1]);
+  if constexpr (complex)
+    hermitian_to_rows(x, n, out);
+  else
+    matrix_to_svec(x, n, out);
+}
+
 }  // namespace
 
 void DualConeDerivative::change_basis(int k, const Eigen::Ref<const Eigen::VectorXd>& in,
@@ -238,23 +254,10 @@ void DualConeDerivative::change_basis(int k, const Eigen::Ref<const Eigen::Vecto
     }
     return;
   }
-  if (k < soc_count + psd_count) {
-    const Eigen::MatrixXd& v = psd_[k - soc_count].vectors;
-    const auto n = static_cast<int>(v.rows());
-    Eigen::MatrixXd& x = real_scratch_[0];
-    x.resize(n, n);
-    svec_to_matrix(in, n, x);
-    congruence(v, into, x, real_scratch_[1]);
-    matrix_to_svec(x, n, out);
-    return;
-  }
-  const Eigen::MatrixXcd& v = hpsd_[k - soc_count - psd_count].vectors;
-  const auto n = static_cast<int>(v.rows());
-  Eigen::MatrixXcd& x = complex_scratch_[0];
-  x.resize(n, n);
-  vector_to_hermitian(in, n, x);
-  congruence(v, into, x, complex_scratch_[1]);
-  hermitian_to_rows(x, n, out);
+  if (k < soc_count + psd_count)
+    congruence_packed(psd_[k - soc_count].vectors, in, out, into, real_scratch_);
+  else
+    congruence_packed(hpsd_[k - soc_count - psd_count].vectors, in, out, into, complex_scratch_);
 }
 
 }  // namespace isac::conic

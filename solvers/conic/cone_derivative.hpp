@@ -28,7 +28,6 @@ class DualConeDerivative {
   // T diag(weights) T' with T orthonormal and weights in [0, 1]. T is not
   // formed: change_basis applies T' (into the eigenbasis) or T (back), at
   // the cost of two products of the block's order for a PSD block.
-  int block_count() const;
   void block_weights(int k, Eigen::VectorXd& out) const;
   void change_basis(int k, const Eigen::Ref<const Eigen::VectorXd>& in,
                     Eigen::Ref<Eigen::VectorXd> out, bool into) const;
