@@ -1,6 +1,7 @@
 // Microbenchmark of the Hermitian PSD projections of the beamforming block
-// orders: nanoseconds per project_hpsd call, next to Eigen's eigen solver of
-// the same fixed size alone (what the 3x3 path used before its closed form).
+// orders: nanoseconds per project_hpsd call, next to two eigen solvers alone:
+// Eigen's of the same fixed size (what the 3x3 path used before its closed
+// form) and SmallHermitianEigen (what orders 4 and up use).
 //
 //   build/bench_hpsd [CALLS]
 #include <chrono>
@@ -13,6 +14,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "solvers/conic/cones.hpp"
+#include "solvers/conic/hermitian_eigen.hpp"
 #include "solvers/conic/psd_vector.hpp"
 
 namespace {
@@ -57,8 +59,17 @@ void bench(int calls, std::mt19937& rng) {
     sink += eig.eigenvalues()[0];
   }
   const double eigen = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
-  std::printf("order %d: project_hpsd %.0f ns/call, Eigen eigen solver alone %.0f ns/call (%g)\n",
-              N, ours / calls, eigen / calls, sink);
+  start = Clock::now();
+  SmallHermitianEigen small;
+  for (int c = 0; c < calls; ++c) {
+    small.compute(packed[c % distinct], N);
+    sink += small.value(0);
+  }
+  const double ours_alone = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+  std::printf(
+      "order %d: project_hpsd %.0f ns/call; eigen solvers alone: Eigen's %.0f ns/call, "
+      "SmallHermitianEigen %.0f ns/call, ratio %.2f (%g)\n",
+      N, ours / calls, eigen / calls, ours_alone / calls, eigen / ours_alone, sink);
 }
 
 }  // namespace
@@ -68,6 +79,8 @@ int main(int argc, char** argv) {
   std::mt19937 rng(7);
   bench<2>(calls, rng);
   bench<3>(calls, rng);
+  bench<4>(calls / 4, rng);
   bench<8>(calls / 10, rng);
+  bench<16>(calls / 50, rng);
   return 0;
 }

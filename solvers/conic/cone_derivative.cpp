@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "solvers/conic/hermitian_eigen.hpp"
 #include "solvers/conic/psd_vector.hpp"
 
 namespace isac::conic {
@@ -58,26 +59,37 @@ Eigen::VectorXd eigen_of(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
 }
 
 // Scalar double: a real PSD block (svec rows); std::complex<double>: a
-// Hermitian one.
+// Hermitian one, through SmallHermitianEigen up to its largest order.
 template <class Scalar>
 Eigen::VectorXd decompose(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
                           Eigen::Matrix<Scalar, -1, -1>& vectors,
                           Eigen::Ref<Eigen::VectorXd> projected) {
-  // The orders the solver's own projections have fixed-size paths for
-  // (cones.cpp): every fixed size costs compile time and memory.
-  switch (n) {
-    case 2:
-      return eigen_of<Eigen::Matrix<Scalar, 2, 2>>(z, n, vectors, projected);
-    case 3:
-      return eigen_of<Eigen::Matrix<Scalar, 3, 3>>(z, n, vectors, projected);
-    case 4:
-      return eigen_of<Eigen::Matrix<Scalar, 4, 4>>(z, n, vectors, projected);
-    case 8:
-      if constexpr (Eigen::NumTraits<Scalar>::IsComplex)
-        return eigen_of<Eigen::Matrix<Scalar, 8, 8>>(z, n, vectors, projected);
-      [[fallthrough]];
-    default:
-      return eigen_of<Eigen::Matrix<Scalar, -1, -1>>(z, n, vectors, projected);
+  if constexpr (Eigen::NumTraits<Scalar>::IsComplex) {
+    SmallHermitianEigen eig;
+    if (n <= SmallHermitianEigen::kMaxOrder && eig.compute(z, n)) {
+      Eigen::VectorXd values(n);
+      vectors.resize(n, n);
+      for (int k = 0; k < n; ++k) {
+        values[k] = eig.value(k);
+        for (int i = 0; i < n; ++i) vectors(i, k) = {eig.vector_re(i, k), eig.vector_im(i, k)};
+      }
+      eig.project_rows(z, projected);
+      return values;
+    }
+    return eigen_of<Eigen::Matrix<Scalar, -1, -1>>(z, n, vectors, projected);
+  } else {
+    // The orders the solver's own projections have fixed-size paths for
+    // (cones.cpp): every fixed size costs compile time and memory.
+    switch (n) {
+      case 2:
+        return eigen_of<Eigen::Matrix<Scalar, 2, 2>>(z, n, vectors, projected);
+      case 3:
+        return eigen_of<Eigen::Matrix<Scalar, 3, 3>>(z, n, vectors, projected);
+      case 4:
+        return eigen_of<Eigen::Matrix<Scalar, 4, 4>>(z, n, vectors, projected);
+      default:
+        return eigen_of<Eigen::Matrix<Scalar, -1, -1>>(z, n, vectors, projected);
+    }
   }
 }
 

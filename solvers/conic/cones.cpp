@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "solvers/conic/hermitian_eigen.hpp"
 #include "solvers/conic/hpsd_closed_form.hpp"
 #include "solvers/conic/psd_vector.hpp"
 
@@ -189,8 +190,9 @@ void project_psd(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work) {
 
 namespace {
 
-template <class Matrix>
+// Orders above SmallHermitianEigen's, and its fallback.
 void project_hermitian(Eigen::Ref<Eigen::VectorXd> z, int n) {
+  using Matrix = Eigen::MatrixXcd;
   Matrix h(n, n);
   vector_to_hermitian(z, n, h);
   const Eigen::SelfAdjointEigenSolver<Matrix> eig(h);
@@ -217,23 +219,19 @@ void project_hpsd(Eigen::Ref<Eigen::VectorXd> z, int n) {
     z[0] = std::max(z[0], 0.0);
     return;
   }
-  switch (n) {
-    case 2:
-      project_hpsd2_closed(z);
-      return;
-    case 3:
-      if (!project_hpsd3_closed(z)) project_hermitian<Eigen::Matrix3cd>(z, n);
-      return;
-    case 4:
-      project_hermitian<Eigen::Matrix4cd>(z, n);
-      return;
-    case 8:
-      project_hermitian<Eigen::Matrix<std::complex<double>, 8, 8>>(z, n);
-      return;
-    default:
-      project_hermitian<Eigen::MatrixXcd>(z, n);
-      return;
+  if (n == 2) {
+    project_hpsd2_closed(z);
+    return;
   }
+  if (n == 3 && project_hpsd3_closed(z)) return;
+  if (n <= SmallHermitianEigen::kMaxOrder) {
+    SmallHermitianEigen eig;
+    if (eig.compute(z, n)) {
+      eig.project_rows(z, z);
+      return;
+    }
+  }
+  project_hermitian(z, n);
 }
 
 namespace {
