@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "solvers/conic/hermitian_basis.hpp"
 #include "solvers/conic/hermitian_eigen.hpp"
 #include "solvers/conic/psd_vector.hpp"
 
@@ -58,39 +59,39 @@ Eigen::VectorXd eigen_of(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
   return eig.eigenvalues();
 }
 
-// Scalar double: a real PSD block (svec rows); std::complex<double>: a
-// Hermitian one, through SmallHermitianEigen up to its largest order.
-template <class Scalar>
+// A real PSD block (svec rows).
 Eigen::VectorXd decompose(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
-                          Eigen::Matrix<Scalar, -1, -1>& vectors,
-                          Eigen::Ref<Eigen::VectorXd> projected) {
-  if constexpr (Eigen::NumTraits<Scalar>::IsComplex) {
-    SmallHermitianEigen eig;
-    if (n <= SmallHermitianEigen::kMaxOrder && eig.compute(z, n)) {
-      Eigen::VectorXd values(n);
-      vectors.resize(n, n);
-      for (int k = 0; k < n; ++k) {
-        values[k] = eig.value(k);
-        for (int i = 0; i < n; ++i) vectors(i, k) = {eig.vector_re(i, k), eig.vector_im(i, k)};
-      }
-      eig.project_rows(z, projected);
-      return values;
-    }
-    return eigen_of<Eigen::Matrix<Scalar, -1, -1>>(z, n, vectors, projected);
-  } else {
-    // The orders the solver's own projections have fixed-size paths for
-    // (cones.cpp): every fixed size costs compile time and memory.
-    switch (n) {
-      case 2:
-        return eigen_of<Eigen::Matrix<Scalar, 2, 2>>(z, n, vectors, projected);
-      case 3:
-        return eigen_of<Eigen::Matrix<Scalar, 3, 3>>(z, n, vectors, projected);
-      case 4:
-        return eigen_of<Eigen::Matrix<Scalar, 4, 4>>(z, n, vectors, projected);
-      default:
-        return eigen_of<Eigen::Matrix<Scalar, -1, -1>>(z, n, vectors, projected);
-    }
+                          Eigen::MatrixXd& vectors, Eigen::Ref<Eigen::VectorXd> projected) {
+  // The orders the solver's own projections have fixed-size paths for
+  // (cones.cpp): every fixed size costs compile time and memory.
+  switch (n) {
+    case 2:
+      return eigen_of<Eigen::Matrix2d>(z, n, vectors, projected);
+    case 3:
+      return eigen_of<Eigen::Matrix3d>(z, n, vectors, projected);
+    case 4:
+      return eigen_of<Eigen::Matrix4d>(z, n, vectors, projected);
+    default:
+      return eigen_of<Eigen::MatrixXd>(z, n, vectors, projected);
   }
+}
+
+// A Hermitian block (psd_vector.hpp's rows): SmallHermitianEigen up to its
+// largest order, Eigen's solver above it or should it fail.
+Eigen::VectorXd decompose(const Eigen::Ref<const Eigen::VectorXd>& z, int n, HermitianBasis& basis,
+                          Eigen::Ref<Eigen::VectorXd> projected) {
+  SmallHermitianEigen eig;
+  if (n <= SmallHermitianEigen::kMaxOrder && eig.compute(z, n)) {
+    Eigen::VectorXd values(n);
+    for (int k = 0; k < n; ++k) values[k] = eig.value(k);
+    basis.assign(eig);
+    eig.project_rows(z, projected);
+    return values;
+  }
+  Eigen::MatrixXcd vectors;
+  const Eigen::VectorXd values = eigen_of<Eigen::MatrixXcd>(z, n, vectors, projected);
+  basis.assign(vectors);
+  return values;
 }
 
 }  // namespace
@@ -139,7 +140,7 @@ void DualConeDerivative::evaluate(const ConeSpec& cone, const Eigen::Ref<const E
   for (std::size_t k = 0; k < cone.hpsd.size(); ++k) {
     const int n = cone.hpsd[k];
     const Eigen::VectorXd lambda =
-        decompose(z.segment(row, n * n), n, hpsd_[k].vectors, projected.segment(row, n * n));
+        decompose(z.segment(row, n * n), n, hpsd_[k].basis, projected.segment(row, n * n));
     hpsd_[k].weights = derivative_weights(lambda);
     row += n * n;
   }
@@ -203,42 +204,66 @@ void DualConeDerivative::block_weights(int k, Eigen::VectorXd& out) const {
 
 namespace {
 
-// V^H X V (into the eigenbasis) or V X V^H (back), in place in x.
-template <class Matrix>
-void congruence(const Matrix& v, bool into, Matrix& x, Matrix& half) {
-  if (into) {
-    half.noalias() = v.adjoint() * x;
-    x.noalias() = half * v;
-  } else {
-    half.noalias() = v * x;
-    x.noalias() = half * v.adjoint();
+// V' X V (into the eigenbasis) or V X V' (back) of each svec column of `in`
+// (a real PSD block): the columns' matrices side by side make the first
+// product one matrix product, stacked the second, so that a block's whole
+// share of A changes basis in two products.
+void congruence_columns(const Eigen::MatrixXd& v, const Eigen::Ref<const Eigen::MatrixXd>& in,
+                        Eigen::Ref<Eigen::MatrixXd> out, bool into,
+                        Eigen::MatrixXd (&scratch)[3]) {
+  const auto n = static_cast<int>(v.rows());
+  const Eigen::Index count = in.cols();
+  Eigen::MatrixXd& wide = scratch[0];
+  Eigen::MatrixXd& tall = scratch[1];
+  Eigen::MatrixXd& product = scratch[2];
+  wide.resize(n, n * count);
+  for (Eigen::Index j = 0; j < count; ++j) {
+    auto x = wide.middleCols(j * n, n);
+    svec_to_matrix(in.col(j), n, x);
+  }
+  if (into)
+    product.noalias() = v.adjoint() * wide;
+  else
+    product.noalias() = v * wide;
+  tall.resize(n * count, n);
+  for (Eigen::Index j = 0; j < count; ++j)
+    tall.middleRows(j * n, n) = product.middleCols(j * n, n);
+  if (into)
+    product.noalias() = tall * v;
+  else
+    product.noalias() = tall * v.adjoint();
+  for (Eigen::Index j = 0; j < count; ++j) {
+    const auto x = product.middleRows(j * n, n);
+    matrix_to_svec(x, n, out.col(j));
   }
 }
 
-// The same on packed rows (svec for a real block, psd_vector.hpp's Hermitian
-// rows for a complex one), through two scratch matrices.
-template <class Matrix>
-void congruence_packed(const Matrix& v, const Eigen::Ref<const Eigen::VectorXd>& in,
-                       Eigen::Ref<Eigen::VectorXd> out, bool into, Matrix (&scratch)[2]) {
-  const auto n = static_cast<int>(v.rows());
-  Matrix& x = scratch[0];
-  x.resize(n, n);
-  constexpr bool complex = Eigen::NumTraits<typename Matrix::Scalar>::IsComplex;
-  if constexpr (complex)
-    vector_to_hermitian(in, n, x);
-  else
-    svec_to_matrix(in, n, x);
-  congruence(v, into, x, scratch[1]);
-  if constexpr (complex)
-    hermitian_to_rows(x, n, out);
-  else
-    matrix_to_svec(x, n, out);
+// The second-order cone's basis change of one vector.
+void soc_change_basis(const Eigen::VectorXd& direction, const Eigen::Ref<const Eigen::VectorXd>& in,
+                      Eigen::Ref<Eigen::VectorXd> out, bool into) {
+  const auto q = in.size();
+  const Householder reflection(direction);
+  if (into) {
+    Eigen::VectorXd x = in.tail(q - 1);
+    const double along = direction.dot(x);
+    reflection.apply(x);
+    out[0] = (in[0] + along) / kSqrt2;
+    out[1] = (along - in[0]) / kSqrt2;
+    out.tail(q - 2) = x.tail(q - 2);
+  } else {
+    Eigen::VectorXd x(q - 1);
+    x[0] = 0.0;
+    x.tail(q - 2) = in.tail(q - 2);
+    reflection.apply(x);
+    out[0] = (in[0] - in[1]) / kSqrt2;
+    out.tail(q - 1) = x + ((in[0] + in[1]) / kSqrt2) * direction;
+  }
 }
 
 }  // namespace
 
-void DualConeDerivative::change_basis(int k, const Eigen::Ref<const Eigen::VectorXd>& in,
-                                      Eigen::Ref<Eigen::VectorXd> out, bool into) const {
+void DualConeDerivative::change_basis(int k, const Eigen::Ref<const Eigen::MatrixXd>& in,
+                                      Eigen::Ref<Eigen::MatrixXd> out, bool into) const {
   const auto soc_count = static_cast<int>(soc_.size());
   const auto psd_count = static_cast<int>(psd_.size());
   if (k < soc_count) {
@@ -247,29 +272,15 @@ void DualConeDerivative::change_basis(int k, const Eigen::Ref<const Eigen::Vecto
       out = in;
       return;
     }
-    const auto q = in.size();
-    const Householder reflection(block.direction);
-    if (into) {
-      Eigen::VectorXd x = in.tail(q - 1);
-      const double along = block.direction.dot(x);
-      reflection.apply(x);
-      out[0] = (in[0] + along) / kSqrt2;
-      out[1] = (along - in[0]) / kSqrt2;
-      out.tail(q - 2) = x.tail(q - 2);
-    } else {
-      Eigen::VectorXd x(q - 1);
-      x[0] = 0.0;
-      x.tail(q - 2) = in.tail(q - 2);
-      reflection.apply(x);
-      out[0] = (in[0] - in[1]) / kSqrt2;
-      out.tail(q - 1) = x + ((in[0] + in[1]) / kSqrt2) * block.direction;
-    }
+    for (Eigen::Index j = 0; j < in.cols(); ++j)
+      soc_change_basis(block.direction, in.col(j), out.col(j), into);
     return;
   }
   if (k < soc_count + psd_count)
-    congruence_packed(psd_[k - soc_count].vectors, in, out, into, real_scratch_);
+    congruence_columns(psd_[k - soc_count].vectors, in, out, into, real_scratch_);
   else
-    congruence_packed(hpsd_[k - soc_count - psd_count].vectors, in, out, into, complex_scratch_);
+    for (Eigen::Index j = 0; j < in.cols(); ++j)
+      hpsd_[k - soc_count - psd_count].basis.change(in.col(j), out.col(j), into);
 }
 
 }  // namespace isac::conic

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "solvers/conic/cones.hpp"
+#include "solvers/conic/hermitian_basis.hpp"
 
 namespace isac::conic {
 
@@ -26,11 +27,11 @@ class DualConeDerivative {
   // The derivative of matrix block k (the second-order cones, then the PSD
   // blocks, then the Hermitian ones, in row order after the scalar rows) is
   // T diag(weights) T' with T orthonormal and weights in [0, 1]. T is not
-  // formed: change_basis applies T' (into the eigenbasis) or T (back), at
-  // the cost of two products of the block's order for a PSD block.
+  // formed: change_basis applies T' (into the eigenbasis) or T (back) to
+  // each column of `in`, at the cost of two matrix products for a PSD block.
   void block_weights(int k, Eigen::VectorXd& out) const;
-  void change_basis(int k, const Eigen::Ref<const Eigen::VectorXd>& in,
-                    Eigen::Ref<Eigen::VectorXd> out, bool into) const;
+  void change_basis(int k, const Eigen::Ref<const Eigen::MatrixXd>& in,
+                    Eigen::Ref<Eigen::MatrixXd> out, bool into) const;
 
  private:
   // A PSD block X = V diag(lambda) V^H: D Pi[H] = V (B o (V^H H V)) V^H with
@@ -41,7 +42,7 @@ class DualConeDerivative {
     Eigen::MatrixXd vectors, weights;
   };
   struct ComplexBlock {
-    Eigen::MatrixXcd vectors;
+    HermitianBasis basis;
     Eigen::MatrixXd weights;
   };
   // A second-order cone (t, x) outside K and -K: D Pi = 1/2 [[1, e'],
@@ -59,8 +60,7 @@ class DualConeDerivative {
   std::vector<ComplexBlock> hpsd_;
   // Products of the basis changes (no allocation per call; an instance
   // serves one solver at a time).
-  mutable Eigen::MatrixXd real_scratch_[2];
-  mutable Eigen::MatrixXcd complex_scratch_[2];
+  mutable Eigen::MatrixXd real_scratch_[3];
 };
 
 }  // namespace isac::conic

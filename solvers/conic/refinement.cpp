@@ -148,8 +148,7 @@ void ResidualMap::decompose_derivative() {
     else
       cone_derivative_.block_weights(g.block, g.weight);
     g.a_eigen.resize(g.a.rows(), g.a.cols());
-    for (Eigen::Index j = 0; j < g.a.cols(); ++j)
-      change_basis(g, g.a.col(j), g.a_eigen.col(j), true);
+    change_basis(g, g.a, g.a_eigen, true);
     g.b_eigen.resize(g.rows);
     change_basis(g, b_.segment(g.first, g.rows), g.b_eigen, true);
     g.slack = (1.0 - g.weight.array()).max(kPenalty).matrix();
@@ -189,8 +188,8 @@ void ResidualMap::gather(const RowGroup& g, const Eigen::VectorXd& x, Eigen::Vec
   for (std::size_t i = 0; i < g.coupled.size(); ++i) out[i] = x[g.coupled[i]];
 }
 
-void ResidualMap::change_basis(const RowGroup& g, const Eigen::Ref<const Eigen::VectorXd>& in,
-                               Eigen::Ref<Eigen::VectorXd> out, bool into) const {
+void ResidualMap::change_basis(const RowGroup& g, const Eigen::Ref<const Eigen::MatrixXd>& in,
+                               Eigen::Ref<Eigen::MatrixXd> out, bool into) const {
   if (g.block < 0)
     out = in;
   else

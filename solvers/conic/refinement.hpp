@@ -83,9 +83,9 @@ class ResidualMap {
                      Eigen::VectorXd& d_t);
   // The entries of x a group couples.
   static void gather(const RowGroup& g, const Eigen::VectorXd& x, Eigen::VectorXd& out);
-  // T' and T of a group (the identity on a scalar row).
-  void change_basis(const RowGroup& g, const Eigen::Ref<const Eigen::VectorXd>& in,
-                    Eigen::Ref<Eigen::VectorXd> out, bool into) const;
+  // T' and T of a group on each column of `in` (the identity on a scalar row).
+  void change_basis(const RowGroup& g, const Eigen::Ref<const Eigen::MatrixXd>& in,
+                    Eigen::Ref<Eigen::MatrixXd> out, bool into) const;
   // P d on the y rows.
   Eigen::VectorXd derivative_times(const Eigen::Ref<const Eigen::VectorXd>& d) const;
 
