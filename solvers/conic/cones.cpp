@@ -226,10 +226,7 @@ void project_hpsd(Eigen::Ref<Eigen::VectorXd> z, int n) {
   if (n == 3 && project_hpsd3_closed(z)) return;
   if (n <= SmallHermitianEigen::kMaxOrder) {
     SmallHermitianEigen eig;
-    if (eig.compute(z, n)) {
-      eig.project_rows(z, z);
-      return;
-    }
+    if (eig.project(z, n, z)) return;
   }
   project_hermitian(z, n);
 }

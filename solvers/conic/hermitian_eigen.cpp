@@ -15,10 +15,28 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // this are far under rounding of its norm: dropping them cannot change the
 // result, and keeping them would let squares underflow in the rotations.
 constexpr double kNegligible = 1e-150;
+// Pivots of the L D L' recurrences are kept at least this far from zero.
+constexpr double kPivotFloor = 1e-290;
+// The residual ||T w - lambda w|| at which an eigenpair from extreme_pair is
+// accepted, relative to ||T||: a few hundred roundings.
+constexpr double kPairTolerance = 1e-13;
 
 }  // namespace
 
 bool SmallHermitianEigen::compute(const Eigen::Ref<const Eigen::VectorXd>& z, int n) {
+  load(z, n);
+  tridiagonalize();
+  return decompose_tridiagonal();
+}
+
+bool SmallHermitianEigen::decompose_tridiagonal() {
+  accumulate_reflections();
+  if (!diagonalize()) return false;
+  sort_and_form_vectors();
+  return true;
+}
+
+void SmallHermitianEigen::load(const Eigen::Ref<const Eigen::VectorXd>& z, int n) {
   n_ = n;
   // Unpack, scaled to a largest entry of 1 so that no square can overflow.
   double largest = 0.0;
@@ -37,11 +55,6 @@ bool SmallHermitianEigen::compute(const Eigen::Ref<const Eigen::VectorXd>& z, in
       im_[j + i * n] = -m;
     }
   }
-  tridiagonalize();
-  accumulate_reflections();
-  if (!diagonalize()) return false;
-  sort_and_form_vectors();
-  return true;
 }
 
 // Q^H A Q = T with Q = H_0 ... H_{n-2}, H_k = I - tau_k v_k v_k^H chosen so
@@ -110,31 +123,32 @@ void SmallHermitianEigen::tridiagonalize() {
   for (int k = 0; k < n; ++k) diag_[k] = re_[k + k * n];
 }
 
+// x <- H_k x = x - tau_k v_k (v_k^H x); H_k acts on the rows after k.
+void SmallHermitianEigen::reflect(int k, double* xr, double* xi) const {
+  const int n = n_;
+  const double tr = tau_re_[k], ti = tau_im_[k];
+  const double* vre = hre_ + k * n;
+  const double* vim = him_ + k * n;
+  double sr = 0.0, si = 0.0;  // v^H x
+  for (int i = k + 1; i < n; ++i) {
+    sr += vre[i] * xr[i] + vim[i] * xi[i];
+    si += vre[i] * xi[i] - vim[i] * xr[i];
+  }
+  const double cr = tr * sr - ti * si, ci = tr * si + ti * sr;
+  for (int i = k + 1; i < n; ++i) {
+    xr[i] -= cr * vre[i] - ci * vim[i];
+    xi[i] -= cr * vim[i] + ci * vre[i];
+  }
+}
+
 // Q = H_0 (H_1 (... H_{n-2})), overwriting the working matrix.
 void SmallHermitianEigen::accumulate_reflections() {
   const int n = n_;
   for (int j = 0; j < n * n; ++j) re_[j] = im_[j] = 0.0;
   for (int j = 0; j < n; ++j) re_[j + j * n] = 1.0;
   for (int k = n - 2; k >= 0; --k) {
-    const double tr = tau_re_[k], ti = tau_im_[k];
-    if (tr == 0.0 && ti == 0.0) continue;
-    const int first = k + 1;
-    const double* vre = hre_ + k * n;
-    const double* vim = him_ + k * n;
-    for (int j = first; j < n; ++j) {
-      double* qre = re_ + j * n;
-      double* qim = im_ + j * n;
-      double sr = 0.0, si = 0.0;  // v^H q_j
-      for (int i = first; i < n; ++i) {
-        sr += vre[i] * qre[i] + vim[i] * qim[i];
-        si += vre[i] * qim[i] - vim[i] * qre[i];
-      }
-      const double cr = tr * sr - ti * si, ci = tr * si + ti * sr;  // tau v^H q_j
-      for (int i = first; i < n; ++i) {
-        qre[i] -= cr * vre[i] - ci * vim[i];
-        qim[i] -= cr * vim[i] + ci * vre[i];
-      }
-    }
+    if (tau_re_[k] == 0.0 && tau_im_[k] == 0.0) continue;
+    for (int j = k + 1; j < n; ++j) reflect(k, re_ + j * n, im_ + j * n);
   }
 }
 
@@ -142,54 +156,63 @@ void SmallHermitianEigen::accumulate_reflections() {
 // rotations accumulated in rot_ (Golub and Van Loan, algorithm 8.3.2).
 bool SmallHermitianEigen::diagonalize() {
   const int n = n_;
-  for (int j = 0; j < n * n; ++j) rot_[j] = 0.0;
-  for (int j = 0; j < n; ++j) rot_[j + j * n] = 1.0;
+  // Local copies: the stores into rot_ cannot alias them.
+  double d[kMaxOrder], e[kMaxOrder];
+  for (int i = 0; i < n; ++i) d[i] = diag_[i];
+  for (int i = 0; i + 1 < n; ++i) e[i] = sub_[i];
+  double* z = rot_;
+  for (int j = 0; j < n * n; ++j) z[j] = 0.0;
+  for (int j = 0; j < n; ++j) z[j + j * n] = 1.0;
+  // The rotation G = [c s; -s c] on (k, k + 1) with G' (x, bulge) = (r, 0),
+  // applied as T <- G' T G; returns false when the chase has nothing left to
+  // remove.
+  auto rotate = [&](int k, int start, int end, double& x, double& bulge) {
+    const double r = std::sqrt(x * x + bulge * bulge);
+    if (r == 0.0) return false;
+    const double c = x / r, s = -bulge / r;
+    if (k > start) e[k - 1] = c * e[k - 1] - s * bulge;
+    const double a = d[k], b = e[k], f = d[k + 1];
+    d[k] = c * c * a - 2.0 * c * s * b + s * s * f;
+    d[k + 1] = s * s * a + 2.0 * c * s * b + c * c * f;
+    e[k] = c * s * (a - f) + (c * c - s * s) * b;
+    if (k + 1 < end) {
+      bulge = -s * e[k + 1];
+      e[k + 1] *= c;
+    }
+    x = e[k];
+    double* zk = z + k * n;
+    double* zl = z + (k + 1) * n;
+    for (int i = 0; i < n; ++i) {
+      const double u = zk[i], w = zl[i];
+      zk[i] = c * u - s * w;
+      zl[i] = s * u + c * w;
+    }
+    return true;
+  };
   int end = n - 1;
   int steps = 0;
   while (end > 0) {
     for (int i = 0; i < end; ++i)
-      if (std::abs(sub_[i]) <= kEps * (std::abs(diag_[i]) + std::abs(diag_[i + 1])) ||
-          std::abs(sub_[i]) < kNegligible)
-        sub_[i] = 0.0;
-    while (end > 0 && sub_[end - 1] == 0.0) --end;
+      if (std::abs(e[i]) <= kEps * (std::abs(d[i]) + std::abs(d[i + 1])) ||
+          std::abs(e[i]) < kNegligible)
+        e[i] = 0.0;
+    while (end > 0 && e[end - 1] == 0.0) --end;
     if (end == 0) break;
     if (++steps > 30 * n) return false;
     int start = end - 1;
-    while (start > 0 && sub_[start - 1] != 0.0) --start;
-    // Wilkinson shift: the eigenvalue of the trailing 2x2 block nearer its
+    while (start > 0 && e[start - 1] != 0.0) --start;
+    // Wilkinson's shift: the eigenvalue of the trailing 2x2 block nearer its
     // last diagonal entry.
-    const double delta = 0.5 * (diag_[end - 1] - diag_[end]);
-    const double e = sub_[end - 1];
-    const double root = std::sqrt(delta * delta + e * e);
-    const double shift =
-        delta == 0.0 ? diag_[end] - std::abs(e)
-                     : diag_[end] - e * e / (delta + std::copysign(root, delta));
-    double x = diag_[start] - shift;
-    double bulge = sub_[start];
-    for (int k = start; k < end; ++k) {
-      // The rotation G = [c s; -s c] on (k, k+1) with G^T (x, bulge) = (r, 0).
-      const double r = std::sqrt(x * x + bulge * bulge);
-      if (r == 0.0) break;
-      const double c = x / r, s = -bulge / r;
-      if (k > start) sub_[k - 1] = c * sub_[k - 1] - s * bulge;
-      const double a = diag_[k], b = sub_[k], d = diag_[k + 1];
-      diag_[k] = c * c * a - 2.0 * c * s * b + s * s * d;
-      diag_[k + 1] = s * s * a + 2.0 * c * s * b + c * c * d;
-      sub_[k] = c * s * (a - d) + (c * c - s * s) * b;
-      if (k + 1 < end) {
-        bulge = -s * sub_[k + 1];
-        sub_[k + 1] *= c;
-      }
-      x = sub_[k];
-      double* zk = rot_ + k * n;
-      double* zl = rot_ + (k + 1) * n;
-      for (int i = 0; i < n; ++i) {
-        const double u = zk[i], w = zl[i];
-        zk[i] = c * u - s * w;
-        zl[i] = s * u + c * w;
-      }
+    const double delta = 0.5 * (d[end - 1] - d[end]);
+    const double last = e[end - 1];
+    const double root = std::sqrt(delta * delta + last * last);
+    const double shift = delta == 0.0 ? d[end] - std::abs(last)
+                                      : d[end] - last * last / (delta + std::copysign(root, delta));
+    double x = d[start] - shift, bulge = e[start];
+    for (int k = start; k < end && rotate(k, start, end, x, bulge); ++k) {
     }
   }
+  for (int i = 0; i < n; ++i) diag_[i] = d[i];
   return true;
 }
 
@@ -237,8 +260,16 @@ void SmallHermitianEigen::project_rows(const Eigen::Ref<const Eigen::VectorXd>& 
   }
   // X+ = X - sum_{lambda < 0} lambda v v^H, or sum_{lambda > 0} lambda v v^H,
   // whichever sum is shorter.
-  const bool subtract = neg <= n - neg;
-  const int from = subtract ? 0 : neg, to = subtract ? neg : n;
+  if (neg <= n - neg)
+    write_rows(z, out, true, 0, neg);
+  else
+    write_rows(z, out, false, neg, n);
+}
+
+void SmallHermitianEigen::write_rows(const Eigen::Ref<const Eigen::VectorXd>& z,
+                                     Eigen::Ref<Eigen::VectorXd> out, bool subtract, int from,
+                                     int to) const {
+  const int n = n_;
   int k = 0;
   for (int j = 0; j < n; ++j) {
     double d = 0.0;
@@ -260,6 +291,149 @@ void SmallHermitianEigen::project_rows(const Eigen::Ref<const Eigen::VectorXd>& 
       out[k + 1] = subtract ? z[k + 1] - kSqrt2 * si : kSqrt2 * si;
     }
   }
+}
+
+bool SmallHermitianEigen::project(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
+                                  Eigen::Ref<Eigen::VectorXd> out) {
+  load(z, n);
+  tridiagonalize();
+  partial_ = true;
+  const int neg = tridiagonal_negatives();
+  if (neg == 0) {
+    if (out.data() != z.data()) out = z;
+    return true;
+  }
+  if (neg == n) {
+    out.setZero();
+    return true;
+  }
+  if (neg == 1 || neg == n - 1) {
+    // X+ = X - lambda_min v v^H or lambda_max v v^H from the one eigenpair.
+    const bool subtract = neg == 1;
+    double w[kMaxOrder];
+    double lambda = 0.0;
+    if (extreme_pair(subtract ? -1.0 : 1.0, lambda, w)) {
+      double* vr = vre_;
+      double* vi = vim_;
+      for (int i = 0; i < n; ++i) {
+        vr[i] = w[i];
+        vi[i] = 0.0;
+      }
+      for (int k = n - 2; k >= 0; --k)
+        if (tau_re_[k] != 0.0 || tau_im_[k] != 0.0) reflect(k, vr, vi);
+      values_[0] = scale_ * (subtract ? std::min(lambda, 0.0) : std::max(lambda, 0.0));
+      write_rows(z, out, subtract, 0, 1);
+      return true;
+    }
+  }
+  partial_ = false;
+  if (!decompose_tridiagonal()) return false;
+  project_rows(z, out);
+  return true;
+}
+
+// Sylvester's law of inertia on the pivots of T = L D L'.
+int SmallHermitianEigen::tridiagonal_negatives() const {
+  int count = 0;
+  double q = 1.0;
+  for (int i = 0; i < n_; ++i) {
+    q = i == 0 ? diag_[0] : diag_[i] - sub_[i - 1] * (sub_[i - 1] / q);
+    if (std::abs(q) < kPivotFloor) q = -kPivotFloor;
+    count += q < 0.0;
+  }
+  return count;
+}
+
+// The largest eigenpair of sign * T: Laguerre's iteration on the
+// characteristic polynomial from Gershgorin's upper bound (for a polynomial
+// with real roots it decreases monotonically to the largest one, cubically
+// near it), the polynomial's logarithmic derivatives through the pivots of
+// sign * T - x I, which stay negative above the spectrum; then two steps of
+// inverse iteration at the converged shift. Returns false if the residual
+// of the pair is not at rounding level (the caller then decomposes fully).
+bool SmallHermitianEigen::extreme_pair(double sign, double& lambda, double* w) const {
+  const int n = n_;
+  double d[kMaxOrder], e[kMaxOrder];
+  for (int i = 0; i < n; ++i) d[i] = sign * diag_[i];
+  for (int i = 0; i + 1 < n; ++i) e[i] = sign * sub_[i];
+  double top = -std::numeric_limits<double>::infinity(), norm = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double radius = (i > 0 ? std::abs(e[i - 1]) : 0.0) + (i + 1 < n ? std::abs(e[i]) : 0.0);
+    top = std::max(top, d[i] + radius);
+    norm = std::max(norm, std::abs(d[i]) + radius);
+  }
+  if (norm == 0.0) return false;
+  double x = top + kEps * norm;
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    // q_i, q_i' and q_i'' (derivatives in x) of the pivots; g = p'/p and
+    // h = -(p'/p)' summed from them.
+    double q = d[0] - x, dq = -1.0, ddq = 0.0;
+    if (!(q < 0.0)) break;
+    double inv = 1.0 / q;
+    double g = dq * inv, h = g * g;
+    bool above = true;
+    for (int i = 1; i < n; ++i) {
+      const double e2 = e[i - 1] * e[i - 1];
+      const double e2r2 = e2 * inv * inv;
+      const double next_ddq = e2r2 * (ddq - 2.0 * dq * dq * inv);
+      dq = -1.0 + e2r2 * dq;
+      ddq = next_ddq;
+      q = d[i] - x - e2 * inv;
+      if (!(q < 0.0)) {
+        above = false;
+        break;
+      }
+      inv = 1.0 / q;
+      const double t = dq * inv;
+      g += t;
+      h += t * t - ddq * inv;
+    }
+    if (!above || !(g > 0.0)) break;  // within rounding of the top eigenvalue
+    const double step = n / (g + std::sqrt(std::max(0.0, (n - 1) * (n * h - g * g))));
+    x -= step;
+    if (step <= 2.0 * kEps * (std::abs(x) + norm)) break;
+  }
+  // Inverse iteration with sign * T - sigma I = L D L', sigma just above x so
+  // that every pivot is negative.
+  const double sigma = x + 2.0 * kEps * (std::abs(x) + norm);
+  double pivot[kMaxOrder], l[kMaxOrder];
+  pivot[0] = d[0] - sigma;
+  for (int i = 1; i < n; ++i) {
+    if (!(pivot[i - 1] < -kPivotFloor)) pivot[i - 1] = -kPivotFloor;
+    l[i - 1] = e[i - 1] / pivot[i - 1];
+    pivot[i] = d[i] - sigma - l[i - 1] * e[i - 1];
+  }
+  if (!(pivot[n - 1] < -kPivotFloor)) pivot[n - 1] = -kPivotFloor;
+  // A start without symmetry, so as not to be orthogonal to a structured
+  // eigenvector such as (1, -1).
+  for (int i = 0; i < n; ++i) w[i] = 1.0 / (i + 1.5);
+  for (int sweep = 0; sweep < 2; ++sweep) {
+    for (int i = 1; i < n; ++i) w[i] -= l[i - 1] * w[i - 1];
+    for (int i = 0; i < n; ++i) w[i] /= pivot[i];
+    for (int i = n - 2; i >= 0; --i) w[i] -= l[i] * w[i + 1];
+    double largest = 0.0;
+    for (int i = 0; i < n; ++i) largest = std::max(largest, std::abs(w[i]));
+    if (!(largest > 0.0) || !std::isfinite(largest)) return false;
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+      w[i] /= largest;
+      sum += w[i] * w[i];
+    }
+    const double unit = 1.0 / std::sqrt(sum);
+    for (int i = 0; i < n; ++i) w[i] *= unit;
+  }
+  // The Rayleigh quotient, and the residual that accepts the pair.
+  double tw[kMaxOrder];
+  double rayleigh = 0.0;
+  for (int i = 0; i < n; ++i) {
+    tw[i] = d[i] * w[i] + (i > 0 ? e[i - 1] * w[i - 1] : 0.0) + (i + 1 < n ? e[i] * w[i + 1] : 0.0);
+    rayleigh += w[i] * tw[i];
+  }
+  double residual = 0.0;
+  for (int i = 0; i < n; ++i) residual += (tw[i] - rayleigh * w[i]) * (tw[i] - rayleigh * w[i]);
+  if (!(std::sqrt(residual) <= kPairTolerance * norm)) return false;
+  lambda = sign * rayleigh;
+  return true;
 }
 
 }  // namespace isac::conic

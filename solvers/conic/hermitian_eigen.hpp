@@ -36,14 +36,34 @@ class SmallHermitianEigen {
   void project_rows(const Eigen::Ref<const Eigen::VectorXd>& z,
                     Eigen::Ref<Eigen::VectorXd> out) const;
 
+  // The same projection of the matrix in packed rows z without the whole
+  // decomposition where it is not needed: the inertia of the tridiagonal
+  // matrix decides, and when one eigenvalue alone has its sign (the common
+  // case of the beamforming blocks, whose optimum has rank one) only its
+  // eigenpair is computed. Returns false as compute does; the accessors are
+  // meaningful only after compute.
+  bool project(const Eigen::Ref<const Eigen::VectorXd>& z, int n, Eigen::Ref<Eigen::VectorXd> out);
+  // Whether the last project call got by without the whole decomposition.
+  bool partial() const { return partial_; }
+
  private:
+  void load(const Eigen::Ref<const Eigen::VectorXd>& z, int n);
   void tridiagonalize();
+  bool decompose_tridiagonal();
+  void reflect(int k, double* xr, double* xi) const;
   void accumulate_reflections();
   bool diagonalize();
   void sort_and_form_vectors();
+  int tridiagonal_negatives() const;
+  bool extreme_pair(double sign, double& lambda, double* w) const;
+  // out = (subtract ? z - S : S), S = sum over eigenpairs [from, to) of
+  // lambda v v^H, in packed rows.
+  void write_rows(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> out,
+                  bool subtract, int from, int to) const;
 
   int n_ = 0;
   double scale_ = 1.0;
+  bool partial_ = false;
   // The working matrix (full, column-major), then the reflections' product Q.
   double re_[kMaxOrder * kMaxOrder];
   double im_[kMaxOrder * kMaxOrder];

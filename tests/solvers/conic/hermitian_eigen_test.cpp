@@ -60,6 +60,16 @@ void check(const Eigen::MatrixXcd& h, const Eigen::VectorXd& reference) {
   Eigen::VectorXd in_place = z;
   eig.project_rows(in_place, in_place);
   CHECK((in_place - projected).stableNorm() == 0.0);
+  // The projection without the whole decomposition where one eigenvalue has
+  // its sign alone, in place too.
+  SmallHermitianEigen partial;
+  Eigen::VectorXd direct = z;
+  REQUIRE(partial.project(direct, n, direct));
+  CHECK((direct - hermitian_to_vector(plus)).stableNorm() <= 1e-12 * norm);
+  const int negatives = static_cast<int>((reference.array() < 0.0).count());
+  const bool separated = n < 2 || (reference[1] - reference[0] > 1e-6 * norm &&
+                                   reference[n - 1] - reference[n - 2] > 1e-6 * norm);
+  if ((negatives <= 1 || negatives >= n - 1) && separated) CHECK(partial.partial());
 }
 
 }  // namespace
@@ -74,6 +84,13 @@ TEST_CASE("small Hermitian eigen: known spectra at every order", "[conic][hermit
     spectra.push_back(l);
     l.setZero();
     l[n - 1] = 3.0;  // rank one, the beamforming optimum's shape
+    spectra.push_back(l);
+    for (int i = 0; i < n; ++i) l[i] = -1.0 - g(rng) * g(rng);  // one sign alone, either way
+    l[0] = 2.0;
+    spectra.push_back(l);
+    spectra.push_back(-l);
+    l.setConstant(-1.0);  // one positive eigenvalue next to a repeated negative one
+    l[0] = 1e-9;
     spectra.push_back(l);
     l.setConstant(-2.0);  // scalar: already diagonal in any basis
     spectra.push_back(l);
