@@ -7,19 +7,21 @@ namespace isac::conic {
 
 namespace {
 
-// C = A B for n x n complex matrices in split column-major storage; the inner
-// loop runs down a column, so it vectorizes.
+// C = A B for n x n complex matrices in split column-major storage, or only
+// C's lower triangle (rows j.. of column j) when the product is known to be
+// Hermitian. The inner loop runs down a column, so it vectorizes.
 void multiply(int n, const double* ar, const double* ai, const double* br, const double* bi,
-              double* cr, double* ci) {
+              double* cr, double* ci, bool lower) {
   for (int j = 0; j < n; ++j) {
+    const int first = lower ? j : 0;
     double* cr_j = cr + j * n;
     double* ci_j = ci + j * n;
-    for (int i = 0; i < n; ++i) cr_j[i] = ci_j[i] = 0.0;
+    for (int i = first; i < n; ++i) cr_j[i] = ci_j[i] = 0.0;
     for (int k = 0; k < n; ++k) {
       const double xr = br[k + j * n], xi = bi[k + j * n];
       const double* ar_k = ar + k * n;
       const double* ai_k = ai + k * n;
-      for (int i = 0; i < n; ++i) {
+      for (int i = first; i < n; ++i) {
         cr_j[i] += ar_k[i] * xr - ai_k[i] * xi;
         ci_j[i] += ar_k[i] * xi + ai_k[i] * xr;
       }
@@ -89,8 +91,8 @@ void HermitianBasis::change(const Eigen::Ref<const Eigen::VectorXd>& in,
   const double* li = into ? vh_im_.data() : v_im_.data();
   const double* rr = into ? v_re_.data() : vh_re_.data();
   const double* ri = into ? v_im_.data() : vh_im_.data();
-  multiply(n, lr, li, xr, xi, w_re_.data(), w_im_.data());
-  multiply(n, w_re_.data(), w_im_.data(), rr, ri, xr, xi);
+  multiply(n, lr, li, xr, xi, w_re_.data(), w_im_.data(), false);
+  multiply(n, w_re_.data(), w_im_.data(), rr, ri, xr, xi, true);
   row = 0;
   for (int j = 0; j < n; ++j) {
     out[row++] = xr[j + j * n];

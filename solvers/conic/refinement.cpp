@@ -270,9 +270,11 @@ bool ResidualMap::solve_newton(Eigen::VectorXd& rhs) {
   return rhs.allFinite();
 }
 
-RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, int backtracks) {
+RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, double ceiling,
+                               int backtracks) {
   RefinementStep step;
   step.norm_before = step.norm_after = map.value().norm();
+  if (ceiling <= 0.0) ceiling = step.norm_before;
   if (!map.assembles() || !std::isfinite(step.norm_before) || step.norm_before == 0.0) return step;
   Eigen::VectorXd direction = -map.value();
   if (!map.solve_newton(direction)) return step;
@@ -281,7 +283,7 @@ RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, int backtra
   for (int k = 0; k <= backtracks; ++k, length *= 0.5) {
     const Eigen::VectorXd trial = z + length * direction;
     const double norm = map.evaluate(trial);
-    if (norm < step.norm_before) {
+    if (norm < ceiling) {
       z = trial;
       step.improved = true;
       step.norm_after = norm;

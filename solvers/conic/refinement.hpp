@@ -115,8 +115,10 @@ struct RefinementStep {
 
 // One Newton step from z, which map must have been evaluated at: solves the
 // Newton system, then halves the step up to `backtracks` times until ||N||
-// decreases. On improvement z moves and map holds the new point; otherwise
-// both stay.
-RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, int backtracks = 8);
+// falls below `ceiling` (when 0, ||N|| at z: a monotone step; a nonmonotone
+// line search passes the largest of the last few norms). On success
+// (`improved`) z moves and map holds the new point; otherwise both stay.
+RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, double ceiling = 0.0,
+                               int backtracks = 8);
 
 }  // namespace isac::conic

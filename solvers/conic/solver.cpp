@@ -1,6 +1,7 @@
 #include "solvers/conic/solver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,6 +39,8 @@ constexpr double kMaxScale = 1e6;
 constexpr double kInaccurateFactor = 100.0;
 // The cut of ||N|| an unfinished Newton attempt must make to be kept.
 constexpr double kAdoptGain = 0.1;
+// The nonmonotone Newton line search's memory (refine).
+constexpr int kNewtonWindow = 3;
 
 }  // namespace
 
@@ -217,21 +220,38 @@ struct Solver::Workspace {
     const double saved_kappa = kappa;
     const IterateQuality saved_quality = quality;
     double norm = start_norm;
+    // A nonmonotone line search (Grippo, Lampariello and Lucidi): a step
+    // must only fall below the largest of the last kNewtonWindow norms. Where
+    // the active set changes, the monotone search crept in quarter steps
+    // that each gained a few percent; full steps through such a bump reach
+    // the quadratic phase sooner. The attempt ends when kNewtonWindow steps
+    // in a row bring no gain of refine_gain on the best norm.
+    std::array<double, kNewtonWindow> recent;
+    recent.fill(start_norm);
+    double best = start_norm;
+    int without_gain = 0;
     Eigen::VectorXd x, y, s;
     for (int k = 0; k < settings.refine_steps; ++k) {
-      const RefinementStep step = refinement_step(map, z);
+      const double ceiling = *std::max_element(recent.begin(), recent.end());
+      const RefinementStep step = refinement_step(map, z, ceiling);
       ++summary.refinement_steps;
       if (settings.verbose)
         std::fprintf(stderr, "refine: |N| %.3e -> %.3e (%s)\n", step.norm_before, step.norm_after,
                      step.improved ? "taken" : "rejected");
       if (!step.improved) break;
       norm = step.norm_after;
+      recent[k % kNewtonWindow] = norm;
       adopt(map, z);
       moved = true;
       unscale(x, y, s);
       quality = assess(problem, settings, x, y, s, u[n + m]);
       if (quality.optimal()) return true;
-      if (step.norm_after > settings.refine_gain * step.norm_before) break;
+      if (norm < settings.refine_gain * best) {
+        best = norm;
+        without_gain = 0;
+      } else if (++without_gain >= kNewtonWindow) {
+        break;
+      }
       if (settings.time_limit_s > 0.0 && ms_since(clock_start) > 1e3 * settings.time_limit_s) break;
     }
     if (moved && norm > kAdoptGain * start_norm) {
