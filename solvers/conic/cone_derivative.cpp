@@ -209,8 +209,7 @@ namespace {
 // product one matrix product, stacked the second, so that a block's whole
 // share of A changes basis in two products.
 void congruence_columns(const Eigen::MatrixXd& v, const Eigen::Ref<const Eigen::MatrixXd>& in,
-                        Eigen::Ref<Eigen::MatrixXd> out, bool into,
-                        Eigen::MatrixXd (&scratch)[3]) {
+                        Eigen::Ref<Eigen::MatrixXd> out, bool into, Eigen::MatrixXd (&scratch)[3]) {
   const auto n = static_cast<int>(v.rows());
   const Eigen::Index count = in.cols();
   Eigen::MatrixXd& wide = scratch[0];
@@ -226,8 +225,7 @@ void congruence_columns(const Eigen::MatrixXd& v, const Eigen::Ref<const Eigen::
   else
     product.noalias() = v * wide;
   tall.resize(n * count, n);
-  for (Eigen::Index j = 0; j < count; ++j)
-    tall.middleRows(j * n, n) = product.middleCols(j * n, n);
+  for (Eigen::Index j = 0; j < count; ++j) tall.middleRows(j * n, n) = product.middleCols(j * n, n);
   if (into)
     product.noalias() = tall * v;
   else

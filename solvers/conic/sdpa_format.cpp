@@ -1,5 +1,6 @@
 #include "solvers/conic/sdpa_format.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -183,37 +184,65 @@ std::vector<bool> hermitian_blocks(const SdpaProblem& sdpa) {
   const int nblocks = static_cast<int>(sdpa.blocks.size());
   std::vector<bool> ok(nblocks, false);
   for (int k = 0; k < nblocks; ++k) ok[k] = sdpa.blocks[k] > 0 && sdpa.blocks[k] % 2 == 0;
-  std::map<std::tuple<int, int, int, int>, double> value;
-  std::map<std::pair<int, int>, double> magnitude;  // largest |entry| of each (block, matrix)
-  for (const SdpaEntry& e : sdpa.entries)
-    if (ok[e.block]) {
-      value[{e.block, e.matrix, e.row, e.col}] = e.value;
-      double& big = magnitude[{e.block, e.matrix}];
-      big = std::max(big, std::abs(e.value));
-    }
-  auto get = [&](int block, int matrix, int row, int col) {
-    if (row > col) std::swap(row, col);
-    const auto it = value.find({block, matrix, row, col});
-    return it == value.end() ? 0.0 : it->second;
+  // The candidate blocks' entries (upper triangle, duplicates summed as
+  // to_conic sums them), sorted so that each (block, matrix) is one run, in
+  // which entries are found by binary search.
+  struct Entry {
+    int block, matrix, row, col;
+    double value;
+    auto key() const { return std::tie(block, matrix, row, col); }
   };
+  std::vector<Entry> entries;
+  for (const SdpaEntry& e : sdpa.entries)
+    if (ok[e.block])
+      entries.push_back(
+          {e.block, e.matrix, std::min(e.row, e.col), std::max(e.row, e.col), e.value});
+  std::sort(entries.begin(), entries.end(),
+            [](const Entry& a, const Entry& b) { return a.key() < b.key(); });
+  std::size_t merged = 0;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    if (merged > 0 && entries[merged - 1].key() == entries[i].key())
+      entries[merged - 1].value += entries[i].value;
+    else
+      entries[merged++] = entries[i];
+  }
+  entries.resize(merged);
   // Entries computed as sums of complex products carry rounding of about one
   // unit in the last place of the largest entry; the structure is accepted
   // up to 1e-12 of that.
-  auto same = [&](int block, int matrix, double a, double b) {
-    return std::abs(a - b) <= 1e-12 * magnitude[{block, matrix}];
-  };
-  for (const auto& [key, v] : value) {
-    const auto [block, matrix, row, col] = key;
-    if (!ok[block]) continue;
+  for (std::size_t first = 0; first < entries.size();) {
+    const int block = entries[first].block, matrix = entries[first].matrix;
+    std::size_t last = first;
+    double magnitude = 0.0;  // largest |entry| of this (block, matrix)
+    for (; last < entries.size() && entries[last].block == block && entries[last].matrix == matrix;
+         ++last)
+      magnitude = std::max(magnitude, std::abs(entries[last].value));
     const int n = sdpa.blocks[block] / 2;
-    if (row < n && col < n) {
-      ok[block] = same(block, matrix, get(block, matrix, row + n, col + n), v);
-    } else if (row >= n && col >= n) {
-      ok[block] = same(block, matrix, get(block, matrix, row - n, col - n), v);
-    } else {  // upper-right quarter: (p, n + q) holds -B(p, q), B antisymmetric
-      const int p = row, q = col - n;
-      ok[block] = same(block, matrix, p != q ? get(block, matrix, q, n + p) : 0.0, p != q ? -v : v);
+    auto same = [&](double a, double b) { return std::abs(a - b) <= 1e-12 * magnitude; };
+    // The value at (row, col) of this (block, matrix), searched in its run.
+    auto get = [&](int row, int col) {
+      if (row > col) std::swap(row, col);
+      const auto end = entries.begin() + static_cast<std::ptrdiff_t>(last);
+      const auto it = std::lower_bound(
+          entries.begin() + static_cast<std::ptrdiff_t>(first), end, std::make_pair(row, col),
+          [](const Entry& a, const std::pair<int, int>& b) {
+            return std::tie(a.row, a.col) < std::tie(b.first, b.second);
+          });
+      return it != end && it->row == row && it->col == col ? it->value : 0.0;
+    };
+    for (std::size_t i = first; i < last && ok[block]; ++i) {
+      const int row = entries[i].row, col = entries[i].col;
+      const double v = entries[i].value;
+      if (row < n && col < n) {
+        ok[block] = same(get(row + n, col + n), v);
+      } else if (row >= n && col >= n) {
+        ok[block] = same(get(row - n, col - n), v);
+      } else {  // upper-right quarter: (p, n + q) holds -B(p, q), B antisymmetric
+        const int p = row, q = col - n;
+        ok[block] = same(p != q ? get(q, n + p) : 0.0, p != q ? -v : v);
+      }
     }
+    first = last;
   }
   return ok;
 }

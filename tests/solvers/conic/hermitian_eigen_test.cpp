@@ -49,8 +49,7 @@ void check(const Eigen::MatrixXcd& h, const Eigen::VectorXd& reference) {
   CHECK((v.adjoint() * v - Eigen::MatrixXcd::Identity(n, n)).stableNorm() <= 1e-13);
   // The projection from the decomposition against the one from the reference.
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> ref(h);
-  const Eigen::MatrixXcd plus = ref.eigenvectors() *
-                                ref.eigenvalues().cwiseMax(0.0).asDiagonal() *
+  const Eigen::MatrixXcd plus = ref.eigenvectors() * ref.eigenvalues().cwiseMax(0.0).asDiagonal() *
                                 ref.eigenvectors().adjoint();
   const Eigen::VectorXd z = hermitian_to_vector(h);
   Eigen::VectorXd projected(z.size());
@@ -121,9 +120,9 @@ TEST_CASE("small Hermitian eigen: random and structured matrices against Eigen",
     for (int trial = 0; trial < 20; ++trial) {
       Eigen::MatrixXcd m =
           Eigen::MatrixXcd::NullaryExpr(n, n, [&] { return std::complex<double>(g(rng), g(rng)); });
-      if (trial % 4 == 1) m = m.real().cast<std::complex<double>>();  // real symmetric
+      if (trial % 4 == 1) m = m.real().cast<std::complex<double>>();           // real symmetric
       if (trial % 4 == 2) m.triangularView<Eigen::StrictlyLower>().setZero();  // diagonal-heavy
-      if (trial % 4 == 3) m = m.diagonal().asDiagonal();                      // diagonal
+      if (trial % 4 == 3) m = m.diagonal().asDiagonal();                       // diagonal
       const Eigen::MatrixXcd h = 0.5 * (m + m.adjoint());
       INFO("order " << n << " trial " << trial);
       check(h, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(h).eigenvalues());
