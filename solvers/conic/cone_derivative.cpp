@@ -131,17 +131,17 @@ void DualConeDerivative::evaluate(const ConeSpec& cone, const Eigen::Ref<const E
   psd_.resize(cone.psd.size());
   for (std::size_t k = 0; k < cone.psd.size(); ++k) {
     const int n = cone.psd[k];
-    const Eigen::VectorXd lambda = decompose(z.segment(row, psd_rows(n)), n, psd_[k].vectors,
-                                             projected.segment(row, psd_rows(n)));
-    psd_[k].weights = derivative_weights(lambda);
+    psd_[k].values = decompose(z.segment(row, psd_rows(n)), n, psd_[k].vectors,
+                               projected.segment(row, psd_rows(n)));
+    psd_[k].weights = derivative_weights(psd_[k].values);
     row += psd_rows(n);
   }
   hpsd_.resize(cone.hpsd.size());
   for (std::size_t k = 0; k < cone.hpsd.size(); ++k) {
     const int n = cone.hpsd[k];
-    const Eigen::VectorXd lambda =
+    hpsd_[k].values =
         decompose(z.segment(row, n * n), n, hpsd_[k].basis, projected.segment(row, n * n));
-    hpsd_[k].weights = derivative_weights(lambda);
+    hpsd_[k].weights = derivative_weights(hpsd_[k].values);
     row += n * n;
   }
 }
@@ -259,6 +259,24 @@ void soc_change_basis(const Eigen::VectorXd& direction, const Eigen::Ref<const E
 }
 
 }  // namespace
+
+bool DualConeDerivative::residual_coordinates(int k, Eigen::Ref<Eigen::VectorXd> out) const {
+  const auto soc_count = static_cast<int>(soc_.size());
+  const auto psd_count = static_cast<int>(psd_.size());
+  if (k < soc_count) return false;
+  out.setZero();
+  // z = V diag(lambda) V^H and Pi(z) = V diag(max(lambda, 0)) V^H.
+  if (k < soc_count + psd_count) {
+    const Eigen::VectorXd& lambda = psd_[k - soc_count].values;
+    const auto n = static_cast<int>(lambda.size());
+    for (int j = 0, row = 0; j < n; row += n - j, ++j) out[row] = std::min(lambda[j], 0.0);
+  } else {
+    const Eigen::VectorXd& lambda = hpsd_[k - soc_count - psd_count].values;
+    const auto n = static_cast<int>(lambda.size());
+    for (int j = 0; j < n; ++j) out[j * (2 * n - j)] = std::min(lambda[j], 0.0);
+  }
+  return true;
+}
 
 void DualConeDerivative::change_basis(int k, const Eigen::Ref<const Eigen::MatrixXd>& in,
                                       Eigen::Ref<Eigen::MatrixXd> out, bool into) const {

@@ -32,6 +32,10 @@ class DualConeDerivative {
   void block_weights(int k, Eigen::VectorXd& out) const;
   void change_basis(int k, const Eigen::Ref<const Eigen::MatrixXd>& in,
                     Eigen::Ref<Eigen::MatrixXd> out, bool into) const;
+  // T'(z - Pi(z)) on block k without a basis change where the eigenbasis
+  // diagonalizes z (a PSD block: the packed diag(min(lambda, 0))); false for
+  // the second-order cones, whose callers use change_basis.
+  bool residual_coordinates(int k, Eigen::Ref<Eigen::VectorXd> out) const;
 
  private:
   // A PSD block X = V diag(lambda) V^H: D Pi[H] = V (B o (V^H H V)) V^H with
@@ -40,10 +44,12 @@ class DualConeDerivative {
   // non-positive lambda_j.
   struct RealBlock {
     Eigen::MatrixXd vectors, weights;
+    Eigen::VectorXd values;
   };
   struct ComplexBlock {
     HermitianBasis basis;
     Eigen::MatrixXd weights;
+    Eigen::VectorXd values;
   };
   // A second-order cone (t, x) outside K and -K: D Pi = 1/2 [[1, e'],
   // [e, (1 + t/r) I - (t/r) e e']] with r = ||x||, e = x / r.

@@ -235,12 +235,40 @@ Eigen::VectorXd ResidualMap::apply_newton(const Eigen::VectorXd& d) {
 bool ResidualMap::solve_newton(Eigen::VectorXd& rhs) {
   if (!decomposed_) decompose_derivative();
   if (!factored_) return false;
-  const int dim = n_ + m_;
   const double abs_w = std::abs(w_);
   const Eigen::VectorXd r_x = abs_w * rhs.head(n_);
   Eigen::VectorXd r_t(m_);
   for (const RowGroup& g : groups_)
     change_basis(g, abs_w * rhs.segment(g.first + n_, g.rows), r_t.segment(g.first, g.rows), true);
+  return solve_scaled(r_x, r_t, rhs[n_ + m_], rhs);
+}
+
+// |w| times the y rows of -N(z) are A x - tau b - (z - Pi(z)).
+bool ResidualMap::newton_direction(Eigen::VectorXd& direction) {
+  if (!decomposed_) decompose_derivative();
+  if (!factored_) return false;
+  const double abs_w = std::abs(w_);
+  const double tau = projected_[n_ + m_];
+  const Eigen::VectorXd r_x = -abs_w * value_.head(n_);
+  Eigen::VectorXd r_t(m_), local, residual;
+  for (const RowGroup& g : groups_) {
+    auto part = r_t.segment(g.first, g.rows);
+    if (g.block < 0 || !cone_derivative_.residual_coordinates(g.block, part)) {
+      change_basis(g, -abs_w * value_.segment(g.first + n_, g.rows), part, true);
+      continue;
+    }
+    residual = part;
+    gather(g, projected_, local);
+    part.noalias() = g.a_eigen * local;
+    part -= tau * g.b_eigen + residual;
+  }
+  return solve_scaled(r_x, r_t, -value_[n_ + m_], direction);
+}
+
+bool ResidualMap::solve_scaled(const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_t, double r_tau,
+                               Eigen::VectorXd& out) {
+  const int dim = n_ + m_;
+  const double abs_w = std::abs(w_);
   Eigen::VectorXd dx, d_t, ddx, dd_t, local;
   solve_reduced(r_x, r_t, dx, d_t);
   const double r_norm = std::sqrt(r_x.squaredNorm() + r_t.squaredNorm());
@@ -259,15 +287,16 @@ bool ResidualMap::solve_newton(Eigen::VectorXd& rhs) {
     dx += ddx;
     d_t += dd_t;
   }
+  out.resize(dim + 1);
   double b_p_dy = 0.0;
   for (const RowGroup& g : groups_) {
     const auto part = d_t.segment(g.first, g.rows);
     b_p_dy += g.b_eigen.dot(g.weight.cwiseProduct(part));
-    change_basis(g, part, rhs.segment(n_ + g.first, g.rows), false);
+    change_basis(g, part, out.segment(n_ + g.first, g.rows), false);
   }
-  rhs[dim] -= (-c_.dot(dx) - b_p_dy) / abs_w;
-  rhs.head(n_) = dx;
-  return rhs.allFinite();
+  out[dim] = r_tau - (-c_.dot(dx) - b_p_dy) / abs_w;
+  out.head(n_) = dx;
+  return out.allFinite();
 }
 
 RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, double ceiling,
@@ -276,8 +305,8 @@ RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, double ceil
   step.norm_before = step.norm_after = map.value().norm();
   if (ceiling <= 0.0) ceiling = step.norm_before;
   if (!map.assembles() || !std::isfinite(step.norm_before) || step.norm_before == 0.0) return step;
-  Eigen::VectorXd direction = -map.value();
-  if (!map.solve_newton(direction)) return step;
+  Eigen::VectorXd direction;
+  if (!map.newton_direction(direction)) return step;
   direction[direction.size() - 1] = 0.0;
   double length = 1.0;
   for (int k = 0; k <= backtracks; ++k, length *= 0.5) {

@@ -53,6 +53,10 @@ class ResidualMap {
   Eigen::VectorXd apply_newton(const Eigen::VectorXd& d);
   // Solves the Newton system in place; false when it is numerically singular.
   bool solve_newton(Eigen::VectorXd& rhs);
+  // solve_newton(-N(z)) at the point of the last evaluate(), into direction:
+  // the y rows of -N(z) are known in the eigenbases from a_eigen, b_eigen
+  // and the eigenvalues of z, so that they need no basis change.
+  bool newton_direction(Eigen::VectorXd& direction);
 
  private:
   // The rows of y whose derivative is one dense block (a single row for the
@@ -81,6 +85,10 @@ class ResidualMap {
   // factored reduced matrix.
   void solve_reduced(const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_t, Eigen::VectorXd& dx,
                      Eigen::VectorXd& d_t);
+  // The Newton solve from its scaled right-hand side (r_x, r_t, r_tau), into
+  // out (size n + m + 1).
+  bool solve_scaled(const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_t, double r_tau,
+                    Eigen::VectorXd& out);
   // The entries of x a group couples.
   static void gather(const RowGroup& g, const Eigen::VectorXd& x, Eigen::VectorXd& out);
   // T' and T of a group on each column of `in` (the identity on a scalar row).

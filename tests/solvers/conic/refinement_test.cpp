@@ -134,6 +134,13 @@ TEST_CASE("Newton steps from a perturbed solution converge quadratically", "[ref
   z += 1e-3 * Eigen::VectorXd::NullaryExpr(z.size(), [&] { return g(rng); });
   ResidualMap map(p.a, p.b, p.c, p.cone, 16);
   std::vector<double> norms{map.evaluate(z)};
+  // The Newton direction, which builds the right-hand side in the
+  // eigenbases, equals the generic solve of -N(z).
+  Eigen::VectorXd generic = -map.value();
+  REQUIRE(map.solve_newton(generic));
+  Eigen::VectorXd direction;
+  REQUIRE(map.newton_direction(direction));
+  CHECK((direction - generic).norm() <= 1e-10 * generic.norm());
   for (int k = 0; k < 4 && norms.back() > 1e-13; ++k) {
     const RefinementStep step = refinement_step(map, z);
     REQUIRE(step.improved);
