@@ -20,8 +20,9 @@ struct Settings {
   double acceleration_safeguard = 1.0;  // reject a step whose residual grows by more
   int check_interval = 1;               // iterations between termination checks
   // Newton refinement of the residual map (refinement.hpp): at most
-  // refine_steps steps per attempt, 0 turns it off; an attempt stops when a
-  // step cuts the residual by less than the factor refine_gain. Attempts: at
+  // refine_steps steps per attempt, 0 turns it off; an attempt stops when
+  // three steps in a row fail to cut the best residual by the factor
+  // refine_gain (the line search is nonmonotone). Attempts: at
   // the start of a warm solve; in a cold one once the iterate is within
   // refine_trigger times the tolerances, then again whenever it has come ten
   // times closer or run twice as many iterations; and at an iteration limit.
