@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 
 #include "solvers/conic/hermitian_eigen.hpp"
 #include "solvers/conic/psd_vector.hpp"
@@ -70,37 +71,31 @@ bool rank_one(const double* xr, const double* xi, int n, int& pivot) {
 
 }  // namespace
 
-void HermitianBasis::assign(const SmallHermitianEigen& eig) {
-  n_ = eig.order();
-  const std::size_t size = static_cast<std::size_t>(n_) * n_;
+template <class Entry>
+void HermitianBasis::set(int n, const Entry& entry) {
+  n_ = n;
+  const std::size_t size = static_cast<std::size_t>(n) * n;
   v_re_.resize(size);
   v_im_.resize(size);
   vh_re_.resize(size);
   vh_im_.resize(size);
-  for (int k = 0; k < n_; ++k)
-    for (int i = 0; i < n_; ++i) {
-      const double re = eig.vector_re(i, k), im = eig.vector_im(i, k);
-      v_re_[i + k * n_] = re;
-      v_im_[i + k * n_] = im;
-      vh_re_[k + i * n_] = re;
-      vh_im_[k + i * n_] = -im;
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < n; ++i) {
+      const std::complex<double> v = entry(i, k);
+      v_re_[i + k * n] = v.real();
+      v_im_[i + k * n] = v.imag();
+      vh_re_[k + i * n] = v.real();
+      vh_im_[k + i * n] = -v.imag();
     }
 }
 
+void HermitianBasis::assign(const SmallHermitianEigen& eig) {
+  set(eig.order(),
+      [&](int i, int k) { return std::complex<double>(eig.vector_re(i, k), eig.vector_im(i, k)); });
+}
+
 void HermitianBasis::assign(const Eigen::MatrixXcd& vectors) {
-  n_ = static_cast<int>(vectors.rows());
-  const std::size_t size = static_cast<std::size_t>(n_) * n_;
-  v_re_.resize(size);
-  v_im_.resize(size);
-  vh_re_.resize(size);
-  vh_im_.resize(size);
-  for (int k = 0; k < n_; ++k)
-    for (int i = 0; i < n_; ++i) {
-      v_re_[i + k * n_] = vectors(i, k).real();
-      v_im_[i + k * n_] = vectors(i, k).imag();
-      vh_re_[k + i * n_] = vectors(i, k).real();
-      vh_im_[k + i * n_] = -vectors(i, k).imag();
-    }
+  set(static_cast<int>(vectors.rows()), [&](int i, int k) { return vectors(i, k); });
 }
 
 void HermitianBasis::change(const Eigen::Ref<const Eigen::VectorXd>& in,

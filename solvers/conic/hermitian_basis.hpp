@@ -26,6 +26,10 @@ class HermitianBasis {
               bool into) const;
 
  private:
+  // V from entry(i, k), a std::complex<double>.
+  template <class Entry>
+  void set(int n, const Entry& entry);
+
   int n_ = 0;
   // V and V^H, column-major, split into real and imaginary parts.
   std::vector<double> v_re_, v_im_, vh_re_, vh_im_;

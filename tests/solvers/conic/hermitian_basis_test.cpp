@@ -10,6 +10,7 @@
 
 #include "solvers/conic/hermitian_basis.hpp"
 #include "solvers/conic/psd_vector.hpp"
+#include "test_support.hpp"
 
 using namespace isac::conic;
 

@@ -13,17 +13,11 @@
 
 #include "solvers/conic/hermitian_eigen.hpp"
 #include "solvers/conic/psd_vector.hpp"
+#include "test_support.hpp"
 
 using namespace isac::conic;
 
 namespace {
-
-Eigen::MatrixXcd random_unitary(int n, std::mt19937& rng) {
-  std::normal_distribution<double> g;
-  const Eigen::MatrixXcd m =
-      Eigen::MatrixXcd::NullaryExpr(n, n, [&] { return std::complex<double>(g(rng), g(rng)); });
-  return Eigen::HouseholderQR<Eigen::MatrixXcd>(m).householderQ();
-}
 
 Eigen::MatrixXcd vectors_of(const SmallHermitianEigen& eig) {
   const int n = eig.order();
@@ -100,7 +94,7 @@ TEST_CASE("small Hermitian eigen: known spectra at every order", "[conic][hermit
     spectra.push_back(Eigen::VectorXd::Zero(n));
     for (const double scale : {1.0, 1e-200, 1e200}) {
       for (const Eigen::VectorXd& spectrum : spectra) {
-        const Eigen::MatrixXcd u = random_unitary(n, rng);
+        const Eigen::MatrixXcd u = test::random_unitary(n, rng);
         Eigen::MatrixXcd h = u * (scale * spectrum).asDiagonal() * u.adjoint();
         h = 0.5 * (h + h.adjoint()).eval();
         Eigen::VectorXd sorted = scale * spectrum;

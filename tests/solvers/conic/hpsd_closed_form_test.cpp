@@ -20,13 +20,6 @@ using namespace isac::conic;
 
 namespace {
 
-Eigen::MatrixXcd random_unitary(int n, std::mt19937& rng) {
-  std::normal_distribution<double> g;
-  const Eigen::MatrixXcd m =
-      Eigen::MatrixXcd::NullaryExpr(n, n, [&] { return std::complex<double>(g(rng), g(rng)); });
-  return Eigen::HouseholderQR<Eigen::MatrixXcd>(m).householderQ();
-}
-
 struct Case {
   Eigen::MatrixXcd x;
   Eigen::MatrixXcd projection;
@@ -34,7 +27,7 @@ struct Case {
 
 Case make_case(const Eigen::VectorXd& lambda, std::mt19937& rng) {
   const auto n = static_cast<int>(lambda.size());
-  const Eigen::MatrixXcd u = random_unitary(n, rng);
+  const Eigen::MatrixXcd u = test::random_unitary(n, rng);
   Case c;
   c.x = u * lambda.cast<std::complex<double>>().asDiagonal() * u.adjoint();
   c.x = (0.5 * (c.x + c.x.adjoint())).eval();

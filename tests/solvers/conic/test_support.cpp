@@ -12,6 +12,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include <Eigen/QR>
 #include <catch2/catch.hpp>
 
 #include "solvers/conic/psd_vector.hpp"
@@ -100,6 +101,13 @@ SdpaProblem random_feasible_sdpa(const std::vector<int>& blocks, int m, std::mt1
           p.entries.push_back({0, static_cast<int>(k), row, col, f0(row, col)});
   }
   return p;
+}
+
+Eigen::MatrixXcd random_unitary(int n, std::mt19937& rng) {
+  std::normal_distribution<double> g;
+  const Eigen::MatrixXcd m =
+      Eigen::MatrixXcd::NullaryExpr(n, n, [&] { return std::complex<double>(g(rng), g(rng)); });
+  return Eigen::HouseholderQR<Eigen::MatrixXcd>(m).householderQ();
 }
 
 Eigen::MatrixXcd random_hermitian(int n, std::mt19937& rng, std::normal_distribution<double>& g) {

@@ -26,6 +26,9 @@ SdpaProblem random_feasible_sdpa(const std::vector<int>& blocks, int m, std::mt1
 // A random Hermitian n x n matrix: N(0,1) diagonal, CN entries above it.
 Eigen::MatrixXcd random_hermitian(int n, std::mt19937& rng, std::normal_distribution<double>& g);
 
+// A random n x n unitary (the Q of a complex Gaussian matrix).
+Eigen::MatrixXcd random_unitary(int n, std::mt19937& rng);
+
 // The cone rows of a Hermitian block (layout of cones.hpp).
 Eigen::VectorXd pack_hermitian(const Eigen::MatrixXcd& h);
 
