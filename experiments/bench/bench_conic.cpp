@@ -9,6 +9,11 @@
 //   repository root) build/bench_conic batch [COUNT]    same-sparsity batch on 1 and 2 threads
 //   build/bench_conic write [COUNT] [PREFIX]  write ISAC-shaped .dat-s files
 //
+// The ISAC modes time each instance BENCH_RUNS times (default 3) on each
+// side, the csdp processes first and then fresh solvers back to back, and
+// report the medians of each side's best run, then of the first runs alone
+// (ours right after a csdp process, with cold caches).
+//
 // Environment: BENCH_BLOCK_ROWS=N sets Settings::refine_max_block_rows (the
 // refinement's block limit), BENCH_TRIGGER=X and BENCH_GAIN=X its
 // refine_trigger and refine_gain; BENCH_TRACE=1 prints each warm and cold solve of
@@ -163,6 +168,13 @@ Settings bench_settings(double eps) {
   return s;
 }
 
+// Runs per ISAC instance, for both solvers; each side's time is its best run
+// (the machine is shared: single runs move by +-20% within minutes).
+int timing_runs() {
+  const char* v = std::getenv("BENCH_RUNS");
+  return v ? std::max(1, std::atoi(v)) : 3;
+}
+
 std::string temp_path(const std::string& tag) {
   return (std::filesystem::temp_directory_path() /
           ("bench_conic_" + tag + "_" + std::to_string(::getpid()) + ".dat-s"))
@@ -184,30 +196,50 @@ void bench_isac(int count, double eps, const std::vector<Shape>& shapes) {
   std::printf("ISAC-shaped instances, eps %.0e, %d per shape\n", eps, count);
   for (const Shape& shape : shapes) {
     std::mt19937 rng(12345);
-    std::vector<double> ours, csdp, iters, worst;
+    std::vector<double> ours, csdp, ours_first, csdp_first, iters, worst;
     int solved = 0, within = 0;
     for (int i = 0; i < count; ++i) {
       const SdpaProblem sdpa = isac_shaped(shape, rng);
       const std::string path = temp_path("isac");
       write_sdpa(sdpa, path);
-      const CsdpRun ref = run_csdp(path);
+      const ConicProblem prob = to_conic(sdpa);
+      // The csdp process timing_runs() times, then as many fresh solvers
+      // (setup + solve) back to back, as a sweep runs them: the first of
+      // ours starts right after a csdp process, as in a single run.
+      double ours_best = INFINITY, csdp_best = INFINITY;
+      CsdpRun ref;
+      for (int run = 0; run < timing_runs(); ++run) {
+        const CsdpRun r = run_csdp(path);
+        csdp_best = std::min(csdp_best, r.ms);
+        if (run == 0) {
+          ref = r;
+          csdp_first.push_back(r.ms);
+        }
+      }
+      for (int run = 0; run < timing_runs(); ++run) {
+        Solver solver;
+        solver.setup(prob, bench_settings(eps));
+        const Summary& s = solver.solve();
+        const double ms = s.setup_ms + s.solve_ms;
+        ours_best = std::min(ours_best, ms);
+        if (run > 0) continue;
+        ours_first.push_back(ms);
+        const double objective = 0.5 * (s.primal_objective + s.dual_objective);
+        const double err = relative(objective, ref.objective);
+        solved += s.status == Status::solved;
+        within += err <= 1e-6;
+        iters.push_back(s.iterations);
+        worst.push_back(err);
+      }
       std::filesystem::remove(path);
-      Solver solver;
-      solver.setup(to_conic(sdpa), bench_settings(eps));
-      const Summary& s = solver.solve();
-      const double objective = 0.5 * (s.primal_objective + s.dual_objective);
-      const double err = relative(objective, ref.objective);
-      solved += s.status == Status::solved;
-      within += err <= 1e-6;
-      ours.push_back(s.setup_ms + s.solve_ms);
-      csdp.push_back(ref.ms);
-      iters.push_back(s.iterations);
-      worst.push_back(err);
+      ours.push_back(ours_best);
+      csdp.push_back(csdp_best);
     }
     const double ours_med = median(ours), csdp_med = median(csdp);
     std::printf(
         "  %-26s m=%d: solved %d/%d, within 1e-6 of csdp %d/%d (worst %.1e), median %.3f ms "
-        "(setup+solve), %g iterations; csdp %.1f ms whole process; ratio %.1fx\n",
+        "(setup+solve), %g iterations; csdp %.1f ms whole process; ratio %.1fx "
+        "[best of %d runs each; first runs: %.3f ms, csdp %.1f ms, %.1fx]\n",
         shape.name,
         2 *
                 [&] {
@@ -217,7 +249,8 @@ void bench_isac(int count, double eps, const std::vector<Shape>& shapes) {
                 }() +
             shape.uavs,
         solved, count, within, count, *std::max_element(worst.begin(), worst.end()), ours_med,
-        median(iters), csdp_med, csdp_med / ours_med);
+        median(iters), csdp_med, csdp_med / ours_med, timing_runs(), median(ours_first),
+        median(csdp_first), median(csdp_first) / median(ours_first));
   }
 }
 
