@@ -1,3 +1,7 @@
+#include <cmath>
+#include <utility>
+#include <vector>
+
 #include <catch2/catch.hpp>
 
 #include "solvers/conic/solver.hpp"
@@ -12,30 +16,23 @@ TEST_CASE("settings validation names the bad field", "[settings]") {
     CHECK_THROWS_WITH(s.validate(), Contains(field));
     CHECK_THROWS_AS(s.validate(), std::invalid_argument);
   };
-  Settings s;
-  s.eps_abs = -1.0;
-  expect(s, "settings.eps_abs");
-  s = Settings{};
-  s.alpha = 2.0;
-  expect(s, "settings.alpha");
-  s = Settings{};
-  s.max_iters = 0;
-  expect(s, "settings.max_iters");
-  s = Settings{};
-  s.scale = 0.0;
-  expect(s, "settings.scale");
-  s = Settings{};
-  s.acceleration_memory = -1;
-  expect(s, "settings.acceleration_memory");
-  s = Settings{};
-  s.rho_x = std::nan("");
-  expect(s, "settings.rho_x");
-  s = Settings{};
-  s.refine_gain = 1.0;
-  expect(s, "settings.refine_gain");
-  s = Settings{};
-  s.refine_trigger = 0.5;
-  expect(s, "settings.refine_trigger");
+  // Each bad value alone, on otherwise default settings.
+  const std::vector<std::pair<const char*, void (*)(Settings&)>> cases{
+      {"settings.eps_abs", [](Settings& s) { s.eps_abs = -1.0; }},
+      {"settings.alpha", [](Settings& s) { s.alpha = 2.0; }},
+      {"settings.max_iters", [](Settings& s) { s.max_iters = 0; }},
+      {"settings.scale", [](Settings& s) { s.scale = 0.0; }},
+      {"settings.acceleration_memory", [](Settings& s) { s.acceleration_memory = -1; }},
+      {"settings.rho_x", [](Settings& s) { s.rho_x = std::nan(""); }},
+      {"settings.refine_gain", [](Settings& s) { s.refine_gain = 1.0; }},
+      {"settings.refine_trigger", [](Settings& s) { s.refine_trigger = 0.5; }},
+  };
+  for (const auto& [field, spoil] : cases) {
+    Settings s;
+    spoil(s);
+    INFO(field);
+    expect(s, field);
+  }
 }
 
 TEST_CASE("problem validation names the inconsistent field", "[settings]") {
