@@ -6,7 +6,7 @@
 // Householder reflections to a real tridiagonal one, whose implicit QR
 // rotations (Wilkinson shifts) are accumulated in a real matrix and applied
 // to the complex reflections once at the end, all in plain real arithmetic.
-// About three times faster at order 8 (experiments/bench/bench_hpsd.cpp).
+// About 1.8 times faster at order 8 (experiments/bench/bench_hpsd.cpp).
 #include <Eigen/Core>
 
 namespace isac::conic {
