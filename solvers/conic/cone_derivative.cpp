@@ -204,36 +204,23 @@ void DualConeDerivative::block_weights(int k, Eigen::VectorXd& out) const {
 
 namespace {
 
-// V' X V (into the eigenbasis) or V X V' (back) of each svec column of `in`
-// (a real PSD block): the columns' matrices side by side make the first
-// product one matrix product, stacked the second, so that a block's whole
-// share of A changes basis in two products.
-void congruence_columns(const Eigen::MatrixXd& v, const Eigen::Ref<const Eigen::MatrixXd>& in,
-                        Eigen::Ref<Eigen::MatrixXd> out, bool into, Eigen::MatrixXd (&scratch)[3]) {
+// V' X V (into the eigenbasis) or V X V' (back) of one svec vector (a real
+// PSD block), through two scratch matrices.
+void congruence(const Eigen::MatrixXd& v, const Eigen::Ref<const Eigen::VectorXd>& in,
+                Eigen::Ref<Eigen::VectorXd> out, bool into, Eigen::MatrixXd (&scratch)[2]) {
   const auto n = static_cast<int>(v.rows());
-  const Eigen::Index count = in.cols();
-  Eigen::MatrixXd& wide = scratch[0];
-  Eigen::MatrixXd& tall = scratch[1];
-  Eigen::MatrixXd& product = scratch[2];
-  wide.resize(n, n * count);
-  for (Eigen::Index j = 0; j < count; ++j) {
-    auto x = wide.middleCols(j * n, n);
-    svec_to_matrix(in.col(j), n, x);
+  Eigen::MatrixXd& x = scratch[0];
+  Eigen::MatrixXd& half = scratch[1];
+  x.resize(n, n);
+  svec_to_matrix(in, n, x);
+  if (into) {
+    half.noalias() = v.adjoint() * x;
+    x.noalias() = half * v;
+  } else {
+    half.noalias() = v * x;
+    x.noalias() = half * v.adjoint();
   }
-  if (into)
-    product.noalias() = v.adjoint() * wide;
-  else
-    product.noalias() = v * wide;
-  tall.resize(n * count, n);
-  for (Eigen::Index j = 0; j < count; ++j) tall.middleRows(j * n, n) = product.middleCols(j * n, n);
-  if (into)
-    product.noalias() = tall * v;
-  else
-    product.noalias() = tall * v.adjoint();
-  for (Eigen::Index j = 0; j < count; ++j) {
-    const auto x = product.middleRows(j * n, n);
-    matrix_to_svec(x, n, out.col(j));
-  }
+  matrix_to_svec(x, n, out);
 }
 
 // The second-order cone's basis change of one vector.
@@ -293,7 +280,8 @@ void DualConeDerivative::change_basis(int k, const Eigen::Ref<const Eigen::Matri
     return;
   }
   if (k < soc_count + psd_count)
-    congruence_columns(psd_[k - soc_count].vectors, in, out, into, real_scratch_);
+    for (Eigen::Index j = 0; j < in.cols(); ++j)
+      congruence(psd_[k - soc_count].vectors, in.col(j), out.col(j), into, real_scratch_);
   else
     for (Eigen::Index j = 0; j < in.cols(); ++j)
       hpsd_[k - soc_count - psd_count].basis.change(in.col(j), out.col(j), into);

@@ -66,7 +66,7 @@ class DualConeDerivative {
   std::vector<ComplexBlock> hpsd_;
   // Products of the basis changes (no allocation per call; an instance
   // serves one solver at a time).
-  mutable Eigen::MatrixXd real_scratch_[3];
+  mutable Eigen::MatrixXd real_scratch_[2];
 };
 
 }  // namespace isac::conic
