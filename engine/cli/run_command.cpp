@@ -45,7 +45,7 @@ struct RunOptions {
 int run(const RunOptions& o) {
   if (o.resume && o.force)
     throw std::invalid_argument("--resume and --force contradict each other: pick one");
-  const sweep::SweepPlan plan = sweep::load_job_file(o.job_file, algorithms::algorithm_names());
+  const params::SweepPlan plan = sweep::load_job_file(o.job_file, algorithms::algorithm_names());
   io::ResultsFile file = o.resume ? io::ResultsFile::resume(o.output, plan)
                                   : io::ResultsFile::create(o.output, plan, ISAC_VERSION, o.force);
   std::vector<bool> done(file.done().begin(), file.done().end());

@@ -9,8 +9,8 @@
 
 #include "engine/algorithms/registry.hpp"
 #include "engine/cli/commands.hpp"
+#include "engine/params/param_key.hpp"
 #include "engine/sweep/job_file.hpp"
-#include "engine/sweep/param_keys.hpp"
 
 namespace isac::cli {
 
@@ -30,7 +30,7 @@ void add_validate_command(CLI::App& app) {
   cmd->add_flag("--keys", *keys, "Print the table of every scenario key (Markdown) and exit");
   cmd->callback([files, keys] {
     if (*keys) {
-      std::cout << sweep::key_table_markdown();
+      std::cout << params::key_table_markdown();
       return;
     }
     if (files->empty()) throw std::invalid_argument("validate: give at least one job file");
@@ -38,7 +38,7 @@ void add_validate_command(CLI::App& app) {
     std::size_t invalid = 0;
     for (const std::string& file : *files) {
       try {
-        const sweep::SweepPlan plan = sweep::load_job_file(file, known);
+        const params::SweepPlan plan = sweep::load_job_file(file, known);
         std::cout << file << ": valid: " << counted(plan.points.size(), "point") << " x "
                   << counted(static_cast<std::size_t>(plan.realizations), "realization") << " x "
                   << counted(plan.algorithms.size(), "algorithm") << " = "

@@ -6,7 +6,8 @@
 #include "engine/model/energy.hpp"
 #include "engine/model/slot.hpp"
 #include "engine/model/trajectory.hpp"
-#include "engine/sweep/param_keys.hpp"
+#include "engine/params/closest_name.hpp"
+#include "engine/params/json_params.hpp"
 
 namespace isac::io {
 
@@ -145,15 +146,15 @@ nlohmann::json evaluate_json(const nlohmann::json& in, const std::string& where)
   for (const auto& [key, value] : in.items()) {
     std::vector<std::string> names(std::begin(kKeys), std::end(kKeys));
     if (std::find(names.begin(), names.end(), key) == names.end())
-      r.fail(key, "unknown key (did you mean '" + sweep::closest_name(key, names) + "'?)");
+      r.fail(key, "unknown key (did you mean '" + params::closest_name(key, names) + "'?)");
   }
 
   model::ScenarioParams p;
   if (in.contains("params")) {
     if (!in.at("params").is_object()) r.fail("params", "expected an object of job-file keys");
     try {
-      sweep::apply_json_params(in.at("params"), p, where);
-    } catch (const sweep::ParamError& e) {
+      p = params::params_from_json(in.at("params"), where);
+    } catch (const params::ParamError& e) {
       throw EvalInputError(e.what());
     }
   }

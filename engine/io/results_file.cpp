@@ -69,14 +69,14 @@ bool has_nan(const std::vector<double>& values) {
 
 }  // namespace
 
-ResultsFile::ResultsFile(std::string path, FileHandle file, std::vector<sweep::JobShapes> shapes)
+ResultsFile::ResultsFile(std::string path, FileHandle file, std::vector<params::JobShapes> shapes)
     : path_(std::move(path)), file_(std::move(file)), shapes_(std::move(shapes)) {}
 
-std::vector<sweep::JobShapes> ResultsFile::plan_shapes(const sweep::SweepPlan& plan) {
-  std::vector<sweep::JobShapes> shapes(plan.job_count());
+std::vector<params::JobShapes> ResultsFile::plan_shapes(const params::SweepPlan& plan) {
+  std::vector<params::JobShapes> shapes(plan.job_count());
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     shapes[i] = plan.shapes(i);
-    const sweep::JobShapes& s = shapes[i];
+    const params::JobShapes& s = shapes[i];
     if (s.uavs < 0 || s.slots < 0 || s.targets < 0 || s.history_capacity < 0) {
       throw std::logic_error("SweepPlan::shapes(" + std::to_string(i) + ") is negative");
     }
@@ -93,7 +93,7 @@ std::vector<std::int64_t> ResultsFile::offsets_of(std::size_t field) const {
   return offsets;
 }
 
-ResultsFile ResultsFile::create(const std::string& path, const sweep::SweepPlan& plan,
+ResultsFile ResultsFile::create(const std::string& path, const params::SweepPlan& plan,
                                 const std::string& engine_version, bool force) {
   silence_hdf5_errors();
   check_creatable(path, force);
@@ -124,7 +124,7 @@ ResultsFile ResultsFile::create(const std::string& path, const sweep::SweepPlan&
   return file;
 }
 
-ResultsFile ResultsFile::resume(const std::string& path, const sweep::SweepPlan& plan) {
+ResultsFile ResultsFile::resume(const std::string& path, const params::SweepPlan& plan) {
   silence_hdf5_errors();
   {
     // Judge the file read-only first: a file that is not ours is never
@@ -178,7 +178,7 @@ void ResultsFile::create_datasets() {
     const auto rank = static_cast<std::size_t>(field.rank);
     std::vector<std::int64_t> shape_rows;
     shape_rows.reserve(shapes_.size() * rank);
-    for (const sweep::JobShapes& s : shapes_) {
+    for (const params::JobShapes& s : shapes_) {
       const layout::ArrayShape shape = field.shape(s);
       shape_rows.insert(shape_rows.end(), shape.begin(), shape.begin() + field.rank);
     }

@@ -15,7 +15,7 @@
 
 #include "engine/algorithms/job_result.hpp"
 #include "engine/io/hdf5_handle.hpp"
-#include "engine/sweep/sweep_plan.hpp"
+#include "engine/params/sweep_plan.hpp"
 
 namespace isac::io {
 
@@ -26,13 +26,13 @@ class ResultsFile {
   // Makes a new file for `plan` (written as path + ".tmp", then renamed, so
   // `path` never holds a half-made file). Throws ResultsFileError if `path`
   // exists and !force, or cannot be created.
-  static ResultsFile create(const std::string& path, const sweep::SweepPlan& plan,
+  static ResultsFile create(const std::string& path, const params::SweepPlan& plan,
                             const std::string& engine_version, bool force);
 
   // Reopens a file made from the same job file (same hash, text and seed) to
   // write the jobs that are not done yet. Throws ResultsFileError if the file
   // is missing, not HDF5, not a results file, or made from another job file.
-  static ResultsFile resume(const std::string& path, const sweep::SweepPlan& plan);
+  static ResultsFile resume(const std::string& path, const params::SweepPlan& plan);
 
   ResultsFile(ResultsFile&&) noexcept = default;
   ResultsFile& operator=(ResultsFile&&) noexcept = default;
@@ -61,8 +61,8 @@ class ResultsFile {
     std::vector<std::int64_t> offsets;  // job_count + 1 entries
   };
 
-  ResultsFile(std::string path, FileHandle file, std::vector<sweep::JobShapes> shapes);
-  static std::vector<sweep::JobShapes> plan_shapes(const sweep::SweepPlan& plan);
+  ResultsFile(std::string path, FileHandle file, std::vector<params::JobShapes> shapes);
+  static std::vector<params::JobShapes> plan_shapes(const params::SweepPlan& plan);
   std::vector<std::int64_t> offsets_of(std::size_t field) const;
   void create_datasets();
   void open_datasets();
@@ -73,7 +73,7 @@ class ResultsFile {
 
   std::string path_;
   FileHandle file_;
-  std::vector<sweep::JobShapes> shapes_;
+  std::vector<params::JobShapes> shapes_;
   std::vector<DatasetHandle> scalars_;  // parallel to layout::scalar_fields()
   DatasetHandle status_;
   DatasetHandle history_length_;

@@ -50,43 +50,43 @@ const std::array<ScalarField, 12>& scalar_fields() {
 const std::array<ArrayField, 7>& array_fields() {
   static const std::array<ArrayField, 7> fields = {{
       {"energy_per_uav", 1,
-       [](const sweep::JobShapes& s) {
+       [](const params::JobShapes& s) {
          return ArrayShape{s.uavs, 1, 1};
        },
        [](const JobResult& r) -> const std::vector<double>& { return r.energy_per_uav; },
        [](JobResult& r) -> std::vector<double>& { return r.energy_per_uav; }, false},
       {"trajectory", 3,
-       [](const sweep::JobShapes& s) {
+       [](const params::JobShapes& s) {
          return ArrayShape{s.uavs, s.slots + 1, 3};
        },
        [](const JobResult& r) -> const std::vector<double>& { return r.trajectory; },
        [](JobResult& r) -> std::vector<double>& { return r.trajectory; }, false},
       {"slot_rates", 1,
-       [](const sweep::JobShapes& s) {
+       [](const params::JobShapes& s) {
          return ArrayShape{s.slots, 1, 1};
        },
        [](const JobResult& r) -> const std::vector<double>& { return r.slot_rates; },
        [](JobResult& r) -> std::vector<double>& { return r.slot_rates; }, false},
       {"slot_crbs", 2,
-       [](const sweep::JobShapes& s) {
+       [](const params::JobShapes& s) {
          return ArrayShape{s.slots, s.targets, 1};
        },
        [](const JobResult& r) -> const std::vector<double>& { return r.slot_crbs; },
        [](JobResult& r) -> std::vector<double>& { return r.slot_crbs; }, false},
       {"users", 2,
-       [](const sweep::JobShapes& s) {
+       [](const params::JobShapes& s) {
          return ArrayShape{s.users, 2, 1};
        },
        [](const JobResult& r) -> const std::vector<double>& { return r.users; },
        [](JobResult& r) -> std::vector<double>& { return r.users; }, false},
       {"targets", 2,
-       [](const sweep::JobShapes& s) {
+       [](const params::JobShapes& s) {
          return ArrayShape{s.targets, 2, 1};
        },
        [](const JobResult& r) -> const std::vector<double>& { return r.targets; },
        [](JobResult& r) -> std::vector<double>& { return r.targets; }, false},
       {"history", 1,
-       [](const sweep::JobShapes& s) {
+       [](const params::JobShapes& s) {
          return ArrayShape{s.history_capacity, 1, 1};
        },
        [](const JobResult& r) -> const std::vector<double>& { return r.history; },

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/algorithms/job_result.hpp"
-#include "engine/sweep/sweep_plan.hpp"
+#include "engine/params/sweep_plan.hpp"
 
 namespace isac::io::layout {
 
@@ -64,7 +64,7 @@ using ArrayShape = std::array<std::int64_t, 3>;
 struct ArrayField {
   const char* name;
   int rank;
-  ArrayShape (*shape)(const sweep::JobShapes&);
+  ArrayShape (*shape)(const params::JobShapes&);
   const std::vector<double>& (*get)(const algorithms::JobResult&);
   std::vector<double>& (*ref)(algorithms::JobResult&);
   // The stored block is the capacity; the job's data may be shorter (history,

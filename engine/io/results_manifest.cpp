@@ -20,12 +20,12 @@ void check_key(const std::string& key, const std::string& job_file) {
   }
 }
 
-SweptColumn make_column(const sweep::SweepPlan& plan, std::size_t k) {
+SweptColumn make_column(const params::SweepPlan& plan, std::size_t k) {
   SweptColumn column;
   column.key = plan.swept_keys[k];
   check_key(column.key, plan.job_file_path);
   column.numeric = true;
-  for (const sweep::ParameterPoint& point : plan.points) {
+  for (const params::ParameterPoint& point : plan.points) {
     if (point.swept_values.size() != plan.swept_keys.size()) {
       throw std::logic_error("SweepPlan: a point has " + std::to_string(point.swept_values.size()) +
                              " swept values for " + std::to_string(plan.swept_keys.size()) +
@@ -116,7 +116,7 @@ bool parse_number(const std::string& text, double& value) {
   return ec == std::errc() && ptr == end && std::isfinite(value);
 }
 
-ResultsManifest manifest_from_plan(const sweep::SweepPlan& plan,
+ResultsManifest manifest_from_plan(const params::SweepPlan& plan,
                                    const std::string& engine_version) {
   ResultsManifest m;
   m.format_version = layout::kFormatVersion;
@@ -128,13 +128,13 @@ ResultsManifest manifest_from_plan(const sweep::SweepPlan& plan,
   m.realizations = plan.realizations;
   m.algorithms = plan.algorithms;
   for (std::size_t k = 0; k < plan.swept_keys.size(); ++k) m.swept.push_back(make_column(plan, k));
-  for (const sweep::ParameterPoint& point : plan.points) m.point_json.push_back(point.json);
+  for (const params::ParameterPoint& point : plan.points) m.point_json.push_back(point.json);
   const std::size_t n = plan.job_count();
   m.job_point.resize(n);
   m.job_realization.resize(n);
   m.job_algorithm.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const sweep::JobSpec job = plan.job(i);
+    const params::JobSpec job = plan.job(i);
     m.job_point[i] = static_cast<std::int64_t>(job.point);
     m.job_realization[i] = job.realization;
     m.job_algorithm[i] = job.algorithm;

@@ -9,7 +9,7 @@
 
 #include <hdf5.h>
 
-#include "engine/sweep/sweep_plan.hpp"
+#include "engine/params/sweep_plan.hpp"
 
 namespace isac::io {
 
@@ -44,7 +44,7 @@ struct ResultsManifest {
 
 // Throws std::invalid_argument (naming the job file) for a swept key that
 // cannot be a dataset name, std::logic_error for an inconsistent plan.
-ResultsManifest manifest_from_plan(const sweep::SweepPlan& plan, const std::string& engine_version);
+ResultsManifest manifest_from_plan(const params::SweepPlan& plan, const std::string& engine_version);
 
 void write_manifest(hid_t file_id, const ResultsManifest& manifest, const std::string& path);
 

@@ -36,4 +36,8 @@ TrajectoryViolations trajectory_violations(const Trajectory& t, const ScenarioPa
   return v;
 }
 
+double cruise_altitude(const ScenarioParams& p, int u) {
+  return p.altitude_min + u * p.separation_min;
+}
+
 }  // namespace isac::model

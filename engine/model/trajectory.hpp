@@ -27,4 +27,10 @@ struct TrajectoryViolations {
 
 TrajectoryViolations trajectory_violations(const Trajectory& t, const ScenarioParams& p);
 
+// The altitude UAV u (0-based) of the straight-line baseline holds between its
+// first and last slot: altitude_min + u * separation_min, so that the UAVs of
+// one plan stay d_min apart. The baseline and the scenario checks that refuse
+// settings where it cannot fly both use it.
+double cruise_altitude(const ScenarioParams& p, int u);
+
 }  // namespace isac::model

@@ -10,11 +10,20 @@
 #include <optional>
 #include <sstream>
 
-#include "engine/sweep/param_keys.hpp"
+#include "engine/params/closest_name.hpp"
+#include "engine/params/param_key.hpp"
+#include "engine/params/scenario_checks.hpp"
+#include "engine/params/scenario_point.hpp"
 
 namespace isac::sweep {
 
 namespace {
+
+using params::Contradiction;
+using params::ParamKey;
+using params::ParamValue;
+using params::Problem;
+using params::scenario_keys;
 
 std::string join_lines(const std::vector<std::string>& lines) {
   std::string s;
@@ -24,10 +33,6 @@ std::string join_lines(const std::vector<std::string>& lines) {
 
 std::string plural(std::size_t n, const std::string& noun) {
   return n == 1 ? noun : noun + "s";
-}
-
-std::string num(double x) {
-  return to_toml_text(ParamValue::of_real(x));
 }
 
 ParamValue from_toml(const toml::node& n) {
@@ -96,15 +101,6 @@ struct RunSettings {
   std::vector<std::string> algorithms;
 };
 
-// A contradiction between keys at one point. `keys` are the keys involved,
-// the one most naturally at fault first; the problem is reported at the first
-// of them that the file gives.
-struct Contradiction {
-  std::string id;
-  std::vector<std::string> keys;
-  std::string message;
-};
-
 const std::vector<std::string>& run_keys() {
   static const std::vector<std::string> names{"realizations", "seed", "algorithms"};
   return names;
@@ -129,7 +125,7 @@ class JobFileReader {
   JobFileReader(std::string path, const std::vector<std::string>& known_algorithms)
       : path_(std::move(path)), known_algorithms_(known_algorithms) {}
 
-  SweepPlan read(std::string_view text);
+  params::SweepPlan read(std::string_view text);
 
  private:
   void read_entry(const Entry& e);
@@ -138,7 +134,7 @@ class JobFileReader {
   void read_scenario_key(const Entry& e, std::size_t key);
   std::size_t planned_points() const;
   void check_size();
-  void expand(SweepPlan& plan);
+  void expand(params::SweepPlan& plan);
   void report(const std::vector<Contradiction>& found);
   int line_of(std::string_view key) const;
   std::string format(const Problem& p) const;
@@ -171,12 +167,12 @@ void JobFileReader::read_entry(const Entry& e) {
   key_lines_[e.name] = e.line;
   if (std::find(run_keys().begin(), run_keys().end(), e.name) != run_keys().end()) {
     read_run_key(e);
-  } else if (const auto key = find_scenario_key(e.name)) {
+  } else if (const auto key = params::find_scenario_key(e.name)) {
     read_scenario_key(e, *key);
   } else {
     problems_.push_back(
         {e.line, e.name,
-         "unknown key; did you mean \"" + closest_name(e.name, all_key_names()) + "\"?"});
+         "unknown key; did you mean \"" + params::closest_name(e.name, all_key_names()) + "\"?"});
   }
 }
 
@@ -238,7 +234,7 @@ void JobFileReader::read_algorithms(const Entry& e) {
                known_algorithms_.end()) {
       std::string message = where + "unknown algorithm " + to_toml_text(n);
       if (!known_algorithms_.empty())
-        message += "; did you mean \"" + closest_name(n.text, known_algorithms_) +
+        message += "; did you mean \"" + params::closest_name(n.text, known_algorithms_) +
                    "\"? (known: " + known + ")";
       problems_.push_back({line, e.name, message});
     } else if (std::find(run_.algorithms.begin(), run_.algorithms.end(), n.text) !=
@@ -255,19 +251,19 @@ void JobFileReader::read_scenario_key(const Entry& e, std::size_t key) {
   KeyInput in;
   in.key = key;
   in.line = e.line;
-  in.swept = is_sweep(k, e.value);
+  in.swept = params::is_sweep(k, e.value);
   if (in.swept) {
     in.requested = e.value.items.size();
     if (e.value.items.empty())
       problems_.push_back({e.line, e.name, "an empty list sweeps over no values"});
     for (std::size_t i = 0; i < e.value.items.size(); ++i) {
       const std::string context = "sweep entry " + std::to_string(i + 1) + ": ";
-      if (auto v = check_value(k, e.value.items[i], e.line, context, problems_))
+      if (auto v = params::check_value(k, e.value.items[i], e.line, context, problems_))
         in.options.push_back(std::move(*v));
     }
   } else {
     in.requested = 1;
-    if (auto v = check_value(k, e.value, e.line, "", problems_))
+    if (auto v = params::check_value(k, e.value, e.line, "", problems_))
       in.options.push_back(std::move(*v));
   }
   if (in.options.empty()) broken_[key] = true;
@@ -320,148 +316,15 @@ void JobFileReader::check_size() {
   }
 }
 
-// Straight-line distances are compared with a relative slack so that a plan
-// that is exactly tight (e.g. 500 m at 10 m/s for 50 s) is accepted.
-bool exceeds(double a, double b) {
-  return a > b + 1e-9 * std::max(1.0, std::abs(b));
-}
-
-std::vector<Contradiction> contradictions(const model::ScenarioParams& p) {
-  std::vector<Contradiction> out;
-  const auto count_lengths = [&](const std::string& key, std::size_t size) {
-    if (size != static_cast<std::size_t>(p.uavs))
-      out.push_back({"length " + key,
-                     {key, "uavs"},
-                     key + " has " + std::to_string(size) + (size == 1 ? " entry" : " entries") +
-                         " but uavs = " + std::to_string(p.uavs) + " (one per UAV)"});
-  };
-  count_lengths("users_per_uav", p.users_per_uav.size());
-  count_lengths("targets_per_uav", p.targets_per_uav.size());
-  count_lengths("cluster_centres", p.cluster_centres.size());
-
-  const bool altitudes_ordered = !(p.altitude_min > p.altitude_max);
-  if (!altitudes_ordered)
-    out.push_back({"altitude order",
-                   {"altitude_min", "altitude_max"},
-                   "altitude_min = " + num(p.altitude_min) +
-                       " exceeds altitude_max = " + num(p.altitude_max)});
-  const bool speeds_ordered = !(p.speed_min > p.speed_max);
-  if (!speeds_ordered)
-    out.push_back({"speed order",
-                   {"speed_min", "speed_max"},
-                   "speed_min = " + num(p.speed_min) + " exceeds speed_max = " + num(p.speed_max)});
-  if (altitudes_ordered) {
-    for (const auto& [key, o] : {std::pair{"start", p.start}, std::pair{"end", p.end}}) {
-      if (o.z < p.altitude_min || o.z > p.altitude_max)
-        out.push_back({std::string(key) + " altitude",
-                       {key, "altitude_min", "altitude_max"},
-                       std::string(key) + " altitude " + num(o.z) +
-                           " is outside [altitude_min, altitude_max] = [" + num(p.altitude_min) +
-                           ", " + num(p.altitude_max) + "]"});
-    }
-  }
-
-  const double dx = p.end.x - p.start.x;
-  const double dy = p.end.y - p.start.y;
-  const double dz = p.end.z - p.start.z;
-  const double distance = std::hypot(dx, dy);
-  const double distance_3d = std::sqrt(dx * dx + dy * dy + dz * dz);
-  if (distance <= 1e-9 * std::max(1.0, p.area_size)) {
-    out.push_back({"no direction",
-                   {"end", "start"},
-                   "end is horizontally at start, so headings (measured from the direction "
-                   "start -> end) have no reference"});
-    return out;
-  }
-  const std::string from_to = num(distance) + " m from start";
-  if (exceeds(distance, p.speed_max * p.horizon))
-    out.push_back({"reach",
-                   {"horizon", "speed_max", "end", "start"},
-                   "end is " + from_to +
-                       " horizontally, farther than speed_max * horizon = " + num(p.speed_max) +
-                       " * " + num(p.horizon) + " = " + num(p.speed_max * p.horizon) + " m"});
-  if (exceeds(distance_3d, p.speed_max_3d * p.horizon))
-    out.push_back(
-        {"reach 3d",
-         {"horizon", "speed_max_3d", "end", "start"},
-         "end is " + num(distance_3d) +
-             " m from start, farther than speed_max_3d * horizon = " + num(p.speed_max_3d) + " * " +
-             num(p.horizon) + " = " + num(p.speed_max_3d * p.horizon) + " m"});
-  // Every slot moves at least speed_min * tau, of which at least cos(heading_max)
-  // goes towards end; beyond the start-end distance no trajectory lands on end.
-  const double least_advance = p.speed_min * p.horizon * std::cos(p.heading_max);
-  if (speeds_ordered && exceeds(least_advance, distance))
-    out.push_back({"overshoot",
-                   {"speed_min", "horizon", "heading_max", "end", "start"},
-                   "at speed_min = " + num(p.speed_min) + " m/s for horizon = " + num(p.horizon) +
-                       " s with headings within heading_max = " + num(p.heading_max) +
-                       " rad, every UAV advances at least " + num(least_advance) +
-                       " m towards end, more than the " + num(distance) + " m from start to end"});
-
-  // The straight-line baseline (MODEL.md 6) flies UAV u at altitude_min +
-  // u * separation_min, climbing there in the first slot and descending in the last.
-  const double top = p.altitude_min + (p.uavs - 1) * p.separation_min;
-  if (altitudes_ordered && p.uavs > 1 && exceeds(top, p.altitude_max)) {
-    out.push_back({"stack",
-                   {"separation_min", "uavs", "altitude_max", "altitude_min"},
-                   "the straight-line baseline flies UAV u at altitude_min + u * separation_min, "
-                   "up to " +
-                       num(p.altitude_min) + " + " + std::to_string(p.uavs - 1) + " * " +
-                       num(p.separation_min) + " = " + num(top) +
-                       " m, above altitude_max = " + num(p.altitude_max)});
-  } else if (altitudes_ordered) {
-    const double tau = p.horizon / p.slots;
-    const double step = distance / p.slots;
-    double worst_climb = 0;
-    for (int u = 0; u < p.uavs; ++u) {
-      const double cruise = p.altitude_min + u * p.separation_min;
-      worst_climb =
-          std::max({worst_climb, std::abs(cruise - p.start.z), std::abs(cruise - p.end.z)});
-    }
-    const double first_slot = std::hypot(step, worst_climb);
-    if (exceeds(first_slot, p.speed_max_3d * tau))
-      out.push_back(
-          {"climb",
-           {"speed_max_3d", "separation_min", "slots", "horizon", "altitude_min", "start", "end"},
-           "the straight-line baseline changes altitude by up to " + num(worst_climb) +
-               " m in its first or last slot, a 3D step of " + num(first_slot) +
-               " m, more than speed_max_3d * horizon / slots = " + num(p.speed_max_3d * tau) +
-               " m"});
-  }
-
-  for (std::size_t u = 0; u < p.cluster_centres.size(); ++u) {
-    const model::Point2 c = p.cluster_centres[u];
-    if (c.x < 0 || c.y < 0 || c.x > p.area_size || c.y > p.area_size) {
-      out.push_back(
-          {"centre",
-           {"cluster_centres", "area_size"},
-           "centre " + std::to_string(u + 1) + " [" + num(c.x) + ", " + num(c.y) +
-               "] is outside the area [0, area_size]^2 with area_size = " + num(p.area_size)});
-      break;
-    }
-  }
-  if (p.batch_size > p.replay_size)
-    out.push_back({"batch",
-                   {"batch_size", "replay_size"},
-                   "batch_size = " + std::to_string(p.batch_size) +
-                       " exceeds replay_size = " + std::to_string(p.replay_size)});
-  return out;
-}
-
 void JobFileReader::report(const std::vector<Contradiction>& found) {
   for (const Contradiction& c : found) {
     // A key whose value was unusable stands at its default: blaming it would mislead.
     bool involves_broken = false;
     for (const std::string& k : c.keys)
-      if (const auto i = find_scenario_key(k); i && broken_[*i]) involves_broken = true;
+      if (const auto i = params::find_scenario_key(k); i && broken_[*i]) involves_broken = true;
     if (involves_broken) continue;
-    std::string at = c.keys.front();
-    for (const std::string& k : c.keys) {
-      if (line_of(k) > 0) {
-        at = k;
-        break;
-      }
-    }
+    const std::string& at =
+        params::blamed_key(c, [&](const std::string& k) { return line_of(k) > 0; });
     const std::string id = c.id + "|" + at;
     auto it = std::find_if(merged_.begin(), merged_.end(),
                            [&](const MergedProblem& m) { return m.id == id; });
@@ -473,7 +336,7 @@ void JobFileReader::report(const std::vector<Contradiction>& found) {
   }
 }
 
-void JobFileReader::expand(SweepPlan& plan) {
+void JobFileReader::expand(params::SweepPlan& plan) {
   const auto& keys = scenario_keys();
   std::vector<const KeyInput*> swept;
   std::vector<const ParamValue*> given(keys.size(), nullptr);
@@ -490,19 +353,19 @@ void JobFileReader::expand(SweepPlan& plan) {
   std::vector<std::size_t> at(swept.size(), 0);
   for (bool done = false; !done;) {
     for (std::size_t s = 0; s < swept.size(); ++s) given[swept[s]->key] = &swept[s]->options[at[s]];
-    const PointValues values = complete_point(given);
-    ParameterPoint point;
-    point.params = to_params(values);
+    const params::PointValues values = params::complete_point(given);
+    params::ParameterPoint point;
+    point.params = params::to_params(values);
     for (const KeyInput* in : swept) point.swept_values.push_back(to_toml_text(values[in->key]));
     const std::size_t before = merged_.size();
-    report(contradictions(point.params));
+    report(params::contradictions(point.params));
     for (std::size_t m = before; m < merged_.size(); ++m) {
       for (std::size_t s = 0; s < swept.size(); ++s)
         merged_[m].first_point +=
             (s ? ", " : "") + plan.swept_keys[s] + " = " + point.swept_values[s];
     }
     if (problems_.empty() && merged_.empty()) {
-      point.json = to_json_text(values);
+      point.json = params::to_json_text(values);
       plan.points.push_back(std::move(point));
     }
     ++points_;
@@ -527,7 +390,7 @@ void JobFileReader::expand(SweepPlan& plan) {
   }
 }
 
-SweepPlan JobFileReader::read(std::string_view text) {
+params::SweepPlan JobFileReader::read(std::string_view text) {
   toml::table root;
   try {
     root = toml::parse(text, path_);
@@ -556,7 +419,7 @@ SweepPlan JobFileReader::read(std::string_view text) {
   }
   check_size();
 
-  SweepPlan plan;
+  params::SweepPlan plan;
   plan.job_file_path = path_;
   plan.job_file_text = std::string(text);
   plan.job_file_hash = fnv1a64(text);
@@ -588,12 +451,13 @@ std::uint64_t fnv1a64(std::string_view text) {
   return h;
 }
 
-SweepPlan parse_job_file(std::string_view text, const std::string& path,
-                         const std::vector<std::string>& known_algorithms) {
+params::SweepPlan parse_job_file(std::string_view text, const std::string& path,
+                                 const std::vector<std::string>& known_algorithms) {
   return JobFileReader(path, known_algorithms).read(text);
 }
 
-SweepPlan load_job_file(const std::string& path, const std::vector<std::string>& known_algorithms) {
+params::SweepPlan load_job_file(const std::string& path,
+                                const std::vector<std::string>& known_algorithms) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw JobFileError(

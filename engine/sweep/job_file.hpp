@@ -1,5 +1,5 @@
 #pragma once
-// Job files: TOML in, a checked and expanded SweepPlan out. Every problem of a
+// Job files: TOML in, a checked and expanded params::SweepPlan out. Every problem of a
 // file is collected before anything runs; see docs/job-files.md.
 #include <cstddef>
 #include <cstdint>
@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/sweep/sweep_plan.hpp"
+#include "engine/params/sweep_plan.hpp"
 
 namespace isac::sweep {
 
@@ -31,11 +31,12 @@ inline constexpr std::size_t kMaxPoints = 100'000;
 
 // Reads, checks and expands the job file at `path`. `known_algorithms` are the
 // names `algorithms` may use. Throws JobFileError.
-SweepPlan load_job_file(const std::string& path, const std::vector<std::string>& known_algorithms);
+params::SweepPlan load_job_file(const std::string& path,
+                                const std::vector<std::string>& known_algorithms);
 
 // The same for text already in memory; `path` only names it in messages.
-SweepPlan parse_job_file(std::string_view text, const std::string& path,
-                         const std::vector<std::string>& known_algorithms);
+params::SweepPlan parse_job_file(std::string_view text, const std::string& path,
+                                 const std::vector<std::string>& known_algorithms);
 
 std::uint64_t fnv1a64(std::string_view text);
 

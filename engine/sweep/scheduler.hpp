@@ -10,10 +10,13 @@
 #include <vector>
 
 #include "engine/algorithms/job_result.hpp"
+#include "engine/params/sweep_plan.hpp"
 #include "engine/sweep/progress.hpp"
-#include "engine/sweep/sweep_plan.hpp"
 
 namespace isac::sweep {
+
+using params::JobSpec;
+using params::SweepPlan;
 
 // (job index, its result); the same type as io::JobRecord, so that a batch
 // reaches the results file without a copy.

@@ -9,7 +9,7 @@ model::Trajectory straight_line(const model::ScenarioParams& p) {
   for (int u = 0; u < p.uavs; ++u) {
     model::Path& path = t.uav[u];
     path.resize(slots + 1);
-    const double cruise = p.altitude_min + u * p.separation_min;
+    const double cruise = model::cruise_altitude(p, u);
     for (int n = 0; n <= slots; ++n) {
       const double f = static_cast<double>(n) / slots;
       path[n] = {p.start.x + f * (p.end.x - p.start.x), p.start.y + f * (p.end.y - p.start.y),

@@ -156,7 +156,7 @@ void per_job(const Options& o) {
 }
 
 void sweep_throughput(const Options& o) {
-  sweep::SweepPlan plan;
+  params::SweepPlan plan;
   plan.job_file_text = "realizations = " + std::to_string(o.jobs) + "\n";
   plan.seed = 2026;
   plan.realizations = o.jobs;

@@ -14,7 +14,7 @@
 #include <unistd.h>
 
 #include "engine/io/results_file.hpp"
-#include "engine/sweep/sweep_plan.hpp"
+#include "engine/params/sweep_plan.hpp"
 
 namespace {
 
@@ -34,8 +34,8 @@ double status_mib(const std::string& field) {
   return 0;
 }
 
-isac::sweep::SweepPlan make_plan(std::size_t jobs, const std::string& algorithm) {
-  isac::sweep::SweepPlan plan;
+isac::params::SweepPlan make_plan(std::size_t jobs, const std::string& algorithm) {
+  isac::params::SweepPlan plan;
   plan.job_file_path = "bench.toml";
   plan.job_file_text = "# bench_results_write\n";
   plan.seed = 1;
@@ -44,7 +44,7 @@ isac::sweep::SweepPlan make_plan(std::size_t jobs, const std::string& algorithm)
   plan.swept_keys = {"p_max"};
   const std::size_t points = (jobs + 99) / 100;
   for (std::size_t p = 0; p < points; ++p) {
-    isac::sweep::ParameterPoint point;
+    isac::params::ParameterPoint point;
     point.params.p_max = 0.1 + 0.001 * static_cast<double>(p);
     point.swept_values = {std::to_string(point.params.p_max)};
     point.json = "{\"p_max\": " + point.swept_values[0] + "}";
@@ -53,7 +53,7 @@ isac::sweep::SweepPlan make_plan(std::size_t jobs, const std::string& algorithm)
   return plan;
 }
 
-isac::algorithms::JobResult make_result(const isac::sweep::JobShapes& s) {
+isac::algorithms::JobResult make_result(const isac::params::JobShapes& s) {
   isac::algorithms::JobResult r;
   r.sum_rate = 123.4;
   r.mean_spectral_efficiency = 2.468;
@@ -83,9 +83,9 @@ int main(int argc, char** argv) {
   const std::string path = dir + "/bench_results_write.h5";
   const std::string raw_path = dir + "/bench_results_write.bin";
 
-  isac::sweep::SweepPlan plan = make_plan(jobs, algorithm);
+  isac::params::SweepPlan plan = make_plan(jobs, algorithm);
   const std::size_t job_count = plan.job_count();
-  const isac::sweep::JobShapes shapes = plan.shapes(0);
+  const isac::params::JobShapes shapes = plan.shapes(0);
   std::vector<isac::io::JobRecord> records(batch, {0, make_result(shapes)});
   const double rss_before = status_mib("VmRSS");
 

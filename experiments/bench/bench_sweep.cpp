@@ -30,8 +30,8 @@ struct FileSink : sweep::ResultSink {
   io::ResultsFile& file;
 };
 
-sweep::SweepPlan plan_of(std::size_t jobs) {
-  sweep::SweepPlan plan;
+params::SweepPlan plan_of(std::size_t jobs) {
+  params::SweepPlan plan;
   plan.job_file_text = "realizations = " + std::to_string(jobs) + "\n";
   plan.seed = 1;
   plan.realizations = static_cast<int>(jobs);
@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--jobs")) jobs = std::strtoull(argv[i + 1], nullptr, 10);
     if (!std::strcmp(argv[i], "--out")) dir = argv[i + 1];
   }
-  const sweep::SweepPlan plan = plan_of(jobs);
+  const params::SweepPlan plan = plan_of(jobs);
   std::printf("fixed algorithm, defaults (U=3, M=3, V=(3,4,5), K=(2,3,4), N=50), %zu jobs\n", jobs);
   std::printf("%-28s %8s %10s %12s\n", "mode", "threads", "jobs/s", "peak RSS MB");
   double compute1 = 0;

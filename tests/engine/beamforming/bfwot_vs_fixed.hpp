@@ -12,7 +12,7 @@
 namespace isac::beamforming::test {
 
 inline void compare_bfwot_with_fixed(int realizations) {
-  const sweep::SweepPlan plan =
+  const params::SweepPlan plan =
       sweep::load_job_file(std::string(ISAC_SOURCE_DIR) + "/experiments/quick/fig_rate_vs_crb.toml",
                            algorithms::algorithm_names());
   REQUIRE(!plan.points.empty());

@@ -41,9 +41,9 @@ std::vector<std::string> test_algorithms() {
   return names;
 }
 
-sweep::ParameterPoint make_point(int uavs, int slots, std::vector<int> targets,
+params::ParameterPoint make_point(int uavs, int slots, std::vector<int> targets,
                                  const std::string& targets_text) {
-  sweep::ParameterPoint p;
+  params::ParameterPoint p;
   p.params.uavs = uavs;
   p.params.slots = slots;
   p.params.users_per_uav = std::vector<int>(static_cast<std::size_t>(uavs), 2);
@@ -56,8 +56,8 @@ sweep::ParameterPoint make_point(int uavs, int slots, std::vector<int> targets,
 
 }  // namespace
 
-sweep::SweepPlan make_plan(int realizations, const std::string& job_text) {
-  sweep::SweepPlan plan;
+params::SweepPlan make_plan(int realizations, const std::string& job_text) {
+  params::SweepPlan plan;
   plan.job_file_path = "experiments/test/io.toml";
   plan.job_file_text = job_text;
   plan.job_file_hash = fnv1a(job_text);
@@ -71,8 +71,8 @@ sweep::SweepPlan make_plan(int realizations, const std::string& job_text) {
   return plan;
 }
 
-algorithms::JobResult make_result(const sweep::SweepPlan& plan, std::size_t index) {
-  const sweep::JobShapes s = plan.shapes(index);
+algorithms::JobResult make_result(const params::SweepPlan& plan, std::size_t index) {
+  const params::JobShapes s = plan.shapes(index);
   const double i = static_cast<double>(index);
   algorithms::JobResult r;
   r.sum_rate = 10.0 + 0.5 * i + 1.0 / (i + 3.0);
@@ -100,7 +100,7 @@ algorithms::JobResult make_result(const sweep::SweepPlan& plan, std::size_t inde
   return r;
 }
 
-std::vector<JobRecord> make_records(const sweep::SweepPlan& plan,
+std::vector<JobRecord> make_records(const params::SweepPlan& plan,
                                     const std::vector<std::size_t>& indices) {
   std::vector<JobRecord> records;
   for (std::size_t i : indices) records.emplace_back(i, make_result(plan, i));

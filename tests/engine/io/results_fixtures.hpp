@@ -10,7 +10,7 @@
 #include "engine/algorithms/job_result.hpp"
 #include "engine/algorithms/registry.hpp"
 #include "engine/io/results_file.hpp"
-#include "engine/sweep/sweep_plan.hpp"
+#include "engine/params/sweep_plan.hpp"
 
 namespace isac::io::test {
 
@@ -32,13 +32,13 @@ std::uint64_t fnv1a(const std::string& text);
 
 // Points (U, N, targets per UAV): (2, 4, [1, 2]), (3, 5, [2, 1, 1]), (1, 3, [3]);
 // swept keys "uavs" (numeric) and "targets_per_uav" (TOML arrays).
-sweep::SweepPlan make_plan(int realizations = 3, const std::string& job_text = "seed = 7\n");
+params::SweepPlan make_plan(int realizations = 3, const std::string& job_text = "seed = 7\n");
 
 // A result of the shapes plan.shapes(index) asks for, every value a distinct
 // function of the index (so a row landing in the wrong place is detected).
-algorithms::JobResult make_result(const sweep::SweepPlan& plan, std::size_t index);
+algorithms::JobResult make_result(const params::SweepPlan& plan, std::size_t index);
 
-std::vector<JobRecord> make_records(const sweep::SweepPlan& plan,
+std::vector<JobRecord> make_records(const params::SweepPlan& plan,
                                     const std::vector<std::size_t>& indices);
 
 void require_same_result(const algorithms::JobResult& a, const algorithms::JobResult& b);

@@ -56,7 +56,7 @@ int wait_for(const Child& child) {
   return status;
 }
 
-void write_batches(const std::string& path, const sweep::SweepPlan& plan, std::size_t first,
+void write_batches(const std::string& path, const params::SweepPlan& plan, std::size_t first,
                    std::size_t batch, std::size_t batches, int progress) {
   ResultsFile file = ResultsFile::resume(path, plan);
   for (std::size_t b = 0; b < batches; ++b) {
@@ -68,7 +68,7 @@ void write_batches(const std::string& path, const sweep::SweepPlan& plan, std::s
   }
 }
 
-std::string uninterrupted(const TempDir& dir, const sweep::SweepPlan& plan) {
+std::string uninterrupted(const TempDir& dir, const params::SweepPlan& plan) {
   const std::string path = dir.file("whole.h5");
   ResultsFile file = ResultsFile::create(path, plan, "test", false);
   file.write(make_records(plan, range(0, plan.job_count())));
@@ -79,7 +79,7 @@ std::string uninterrupted(const TempDir& dir, const sweep::SweepPlan& plan) {
 // Resumes a crashed file: every row marked done must hold its job's data;
 // writing the rest must then give the uninterrupted file.
 std::size_t check_and_complete(const std::string& path, const std::string& whole,
-                               const sweep::SweepPlan& plan) {
+                               const params::SweepPlan& plan) {
   std::vector<std::size_t> missing;
   std::size_t done = 0;
   {
@@ -107,7 +107,7 @@ std::size_t check_and_complete(const std::string& path, const std::string& whole
 
 TEST_CASE("a writer killed with SIGKILL mid-way leaves a resumable file", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan(150);  // 900 jobs
+  const params::SweepPlan plan = make_plan(150);  // 900 jobs
   const std::string whole = uninterrupted(dir, plan);
   // The delay moves the kill around inside the next batch (rows written,
   // flushed, flags set) rather than always landing at the same step.
@@ -134,7 +134,7 @@ TEST_CASE("a writer killed with SIGKILL mid-way leaves a resumable file", "[io]"
 
 TEST_CASE("a writer that exits without closing leaves a resumable file", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan(5);
+  const params::SweepPlan plan = make_plan(5);
   const std::string whole = uninterrupted(dir, plan);
   const std::string path = dir.file("exited.h5");
   ResultsFile::create(path, plan, "test", false).close();

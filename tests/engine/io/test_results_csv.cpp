@@ -61,7 +61,7 @@ TEST_CASE("CSV numbers parse back to the same double", "[io]") {
 
 TEST_CASE("export writes a header and one row per done job", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan();
+  const params::SweepPlan plan = make_plan();
   const std::string path = dir.file("out.h5");
   const std::vector<std::size_t> jobs = {0, 7, 8};
   {
@@ -83,7 +83,7 @@ TEST_CASE("export writes a header and one row per done job", "[io]") {
     REQUIRE(std::getline(in, line));
     const std::vector<std::string> f = parse_csv_line(line);
     REQUIRE(f.size() == 18);
-    const sweep::JobSpec spec = plan.job(job);
+    const params::JobSpec spec = plan.job(job);
     const algorithms::JobResult r = make_result(plan, job);
     REQUIRE(f[0] == std::to_string(job));
     REQUIRE(f[1] == plan.algorithms[static_cast<std::size_t>(spec.algorithm)]);

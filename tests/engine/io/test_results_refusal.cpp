@@ -35,7 +35,7 @@ std::string error_of(const std::function<void()>& f) {
 
 TEST_CASE("create refuses an existing file unless forced", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan();
+  const params::SweepPlan plan = make_plan();
   const std::string path = dir.file("out.h5");
   {
     ResultsFile file = ResultsFile::create(path, plan, "test", false);
@@ -71,7 +71,7 @@ TEST_CASE("create refuses a path it cannot make", "[io]") {
 
 TEST_CASE("a swept key that cannot name a dataset is bad input", "[io]") {
   TempDir dir;
-  sweep::SweepPlan plan = make_plan();
+  params::SweepPlan plan = make_plan();
   plan.swept_keys[1] = "a/b";
   REQUIRE_THROWS_WITH(ResultsFile::create(dir.file("out.h5"), plan, "t", false),
                       Catch::Contains(plan.job_file_path) && Catch::Contains("a/b"));
@@ -80,7 +80,7 @@ TEST_CASE("a swept key that cannot name a dataset is bad input", "[io]") {
 
 TEST_CASE("resume and the reader refuse files that are not ours", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan();
+  const params::SweepPlan plan = make_plan();
 
   SECTION("an HDF5 file of someone else") {
     const std::string path = dir.file("foreign.h5");

@@ -15,7 +15,7 @@ using namespace isac::io::test;
 
 namespace {
 
-void write_in_batches(ResultsFile& file, const sweep::SweepPlan& plan,
+void write_in_batches(ResultsFile& file, const params::SweepPlan& plan,
                       const std::vector<std::size_t>& jobs, std::size_t batch) {
   for (std::size_t b = 0; b < jobs.size(); b += batch) {
     const std::vector<std::size_t> slice(jobs.begin() + b,
@@ -24,7 +24,7 @@ void write_in_batches(ResultsFile& file, const sweep::SweepPlan& plan,
   }
 }
 
-std::string uninterrupted(const TempDir& dir, const sweep::SweepPlan& plan) {
+std::string uninterrupted(const TempDir& dir, const params::SweepPlan& plan) {
   const std::string path = dir.file("whole.h5");
   std::vector<std::size_t> jobs(plan.job_count());
   std::iota(jobs.begin(), jobs.end(), 0);
@@ -38,7 +38,7 @@ std::string uninterrupted(const TempDir& dir, const sweep::SweepPlan& plan) {
 
 TEST_CASE("resume reports the done jobs and completes to an identical file", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan(4);
+  const params::SweepPlan plan = make_plan(4);
   const std::string whole = uninterrupted(dir, plan);
 
   const std::string path = dir.file("resumed.h5");
@@ -67,32 +67,32 @@ TEST_CASE("resume reports the done jobs and completes to an identical file", "[i
 
 TEST_CASE("resume refuses a file made from another job file or seed", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan();
+  const params::SweepPlan plan = make_plan();
   const std::string path = dir.file("out.h5");
   ResultsFile::create(path, plan, "test", false).close();
 
   SECTION("different job-file text") {
-    const sweep::SweepPlan other = make_plan(3, "seed = 7\nslots = 5\n");
+    const params::SweepPlan other = make_plan(3, "seed = 7\nslots = 5\n");
     REQUIRE_THROWS_WITH(ResultsFile::resume(path, other),
                         Catch::Contains(path) && Catch::Contains("different job file"));
   }
   SECTION("same text, different hash") {
-    sweep::SweepPlan other = plan;
+    params::SweepPlan other = plan;
     other.job_file_hash ^= 1;
     REQUIRE_THROWS_AS(ResultsFile::resume(path, other), ResultsFileError);
   }
   SECTION("different seed") {
-    sweep::SweepPlan other = plan;
+    params::SweepPlan other = plan;
     other.seed = 8;
     REQUIRE_THROWS_WITH(ResultsFile::resume(path, other), Catch::Contains("seed 7"));
   }
   SECTION("different expansion (realizations)") {
-    sweep::SweepPlan other = plan;
+    params::SweepPlan other = plan;
     other.realizations = 2;
     REQUIRE_THROWS_AS(ResultsFile::resume(path, other), ResultsFileError);
   }
   SECTION("different array shapes") {
-    sweep::SweepPlan other = plan;
+    params::SweepPlan other = plan;
     other.points[2].params.slots = 9;
     REQUIRE_THROWS_WITH(ResultsFile::resume(path, other), Catch::Contains("shapes"));
   }

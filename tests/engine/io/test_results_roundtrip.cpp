@@ -15,7 +15,7 @@ using namespace isac::io::test;
 
 namespace {
 
-std::vector<std::size_t> all_jobs(const sweep::SweepPlan& plan) {
+std::vector<std::size_t> all_jobs(const params::SweepPlan& plan) {
   std::vector<std::size_t> v(plan.job_count());
   std::iota(v.begin(), v.end(), 0);
   return v;
@@ -25,7 +25,7 @@ std::vector<std::size_t> all_jobs(const sweep::SweepPlan& plan) {
 
 TEST_CASE("a written file reads back the manifest of its plan", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan();
+  const params::SweepPlan plan = make_plan();
   const std::string path = dir.file("out.h5");
   ResultsFile::create(path, plan, "isac 9.8.7", false).close();
 
@@ -49,7 +49,7 @@ TEST_CASE("a written file reads back the manifest of its plan", "[io]") {
   REQUIRE(m.swept[1].texts == std::vector<std::string>{"[1, 2]", "[2, 1, 1]", "[3]"});
   REQUIRE(reader.job_count() == plan.job_count());
   for (std::size_t i = 0; i < plan.job_count(); ++i) {
-    const sweep::JobSpec j = plan.job(i);
+    const params::JobSpec j = plan.job(i);
     REQUIRE(m.job_point[i] == static_cast<std::int64_t>(j.point));
     REQUIRE(m.job_realization[i] == j.realization);
     REQUIRE(m.job_algorithm[i] == j.algorithm);
@@ -60,7 +60,7 @@ TEST_CASE("a written file reads back the manifest of its plan", "[io]") {
 
 TEST_CASE("every job's scalars and arrays read back exactly", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan();
+  const params::SweepPlan plan = make_plan();
   const std::string path = dir.file("out.h5");
   {
     ResultsFile file = ResultsFile::create(path, plan, "test", false);
@@ -89,7 +89,7 @@ TEST_CASE("every job's scalars and arrays read back exactly", "[io]") {
 
 TEST_CASE("out-of-order and scattered writes land in their own rows", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan(4);
+  const params::SweepPlan plan = make_plan(4);
   const std::size_t n = plan.job_count();
   const std::string path = dir.file("out.h5");
   std::vector<std::size_t> written;
@@ -122,7 +122,7 @@ TEST_CASE("out-of-order and scattered writes land in their own rows", "[io]") {
 
 TEST_CASE("a bad batch is refused whole, before anything is written", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan();
+  const params::SweepPlan plan = make_plan();
   const std::string path = dir.file("out.h5");
   ResultsFile file = ResultsFile::create(path, plan, "test", false);
   std::vector<JobRecord> batch = make_records(plan, {0, 1, 2});
@@ -162,7 +162,7 @@ TEST_CASE("a bad batch is refused whole, before anything is written", "[io]") {
 
 TEST_CASE("a job written twice is a bug upstream", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan();
+  const params::SweepPlan plan = make_plan();
   ResultsFile file = ResultsFile::create(dir.file("out.h5"), plan, "test", false);
   file.write(make_records(plan, {4}));
   REQUIRE_THROWS_AS(file.write(make_records(plan, {5, 4})), std::logic_error);
@@ -171,7 +171,7 @@ TEST_CASE("a job written twice is a bug upstream", "[io]") {
 
 TEST_CASE("a plan without jobs makes a valid, empty file", "[io]") {
   TempDir dir;
-  sweep::SweepPlan plan = make_plan();
+  params::SweepPlan plan = make_plan();
   plan.points.clear();
   const std::string path = dir.file("empty.h5");
   ResultsFile file = ResultsFile::create(path, plan, "test", false);
@@ -185,7 +185,7 @@ TEST_CASE("a plan without jobs makes a valid, empty file", "[io]") {
 
 TEST_CASE("a failed job may come without arrays", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan();
+  const params::SweepPlan plan = make_plan();
   const std::string path = dir.file("out.h5");
   {
     ResultsFile file = ResultsFile::create(path, plan, "test", false);

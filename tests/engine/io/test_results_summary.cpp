@@ -18,7 +18,7 @@ namespace {
 // satisfaction 0.5, 0.5, 1, 1 and per-UAV energies whose UAV means are
 // 10, 20, 30, 40; job (point 1, realization 2, algorithm 1) is the only done
 // job of its group; nothing else is written.
-std::string make_file(const TempDir& dir, const sweep::SweepPlan& plan) {
+std::string make_file(const TempDir& dir, const params::SweepPlan& plan) {
   const std::string path = dir.file("out.h5");
   ResultsFile file = ResultsFile::create(path, plan, "test", false);
   std::vector<JobRecord> batch;
@@ -56,7 +56,7 @@ const SummaryRow& row_of(const ResultsSummary& s, std::size_t point, int algorit
 
 TEST_CASE("summary means, intervals and counts match a hand computation", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan(4);
+  const params::SweepPlan plan = make_plan(4);
   const std::string path = make_file(dir, plan);
   const ResultsSummary s = summarize(ResultsReader(path));
   REQUIRE(s.jobs == plan.job_count());
@@ -89,7 +89,7 @@ TEST_CASE("summary means, intervals and counts match a hand computation", "[io]"
 
 TEST_CASE("summary table and JSON carry the swept values and the numbers", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan(4);
+  const params::SweepPlan plan = make_plan(4);
   const std::string path = make_file(dir, plan);
   const ResultsSummary s = summarize(ResultsReader(path));
 

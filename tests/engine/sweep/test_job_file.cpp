@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "engine/params/param_key.hpp"
 #include "engine/sweep/job_file.hpp"
-#include "engine/sweep/param_keys.hpp"
 
 using namespace isac;
 
@@ -26,7 +26,7 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-sweep::SweepPlan plan_of(const std::string& text) {
+params::SweepPlan plan_of(const std::string& text) {
   return sweep::parse_job_file(text, "job.toml", kKnown);
 }
 
@@ -51,7 +51,7 @@ TEST_CASE("FNV-1a 64 matches its published test vectors", "[job_file]") {
 
 TEST_CASE("a quick sweep over the CRB threshold", "[job_file]") {
   const std::string path = fixture("quick.toml");
-  const sweep::SweepPlan plan = sweep::load_job_file(path, kKnown);
+  const params::SweepPlan plan = sweep::load_job_file(path, kKnown);
   const std::string text = read_text(path);
   CHECK(plan.job_file_path == path);
   CHECK(plan.job_file_text == text);
@@ -68,7 +68,7 @@ TEST_CASE("a quick sweep over the CRB threshold", "[job_file]") {
     CHECK(plan.points[i].params.crb_threshold == gamma[i]);
     CHECK(plan.points[i].swept_values == Lines{text_of[i]});
     const auto json = nlohmann::json::parse(plan.points[i].json);
-    CHECK(json.size() == sweep::scenario_keys().size());
+    CHECK(json.size() == params::scenario_keys().size());
     CHECK(json["crb_threshold"] == gamma[i]);
     CHECK(json["p_max_dbm"] == 30.0);
     CHECK(json["noise_dbm"] == -110.0);
@@ -76,7 +76,7 @@ TEST_CASE("a quick sweep over the CRB threshold", "[job_file]") {
 }
 
 TEST_CASE("the cartesian product turns the last swept key fastest", "[job_file]") {
-  const sweep::SweepPlan plan = sweep::load_job_file(fixture("sweep_order.toml"), kKnown);
+  const params::SweepPlan plan = sweep::load_job_file(fixture("sweep_order.toml"), kKnown);
   CHECK(plan.swept_keys == Lines{"slots", "p_max_dbm", "users_per_uav"});
   REQUIRE(plan.points.size() == 12);
   const std::vector<int> slots{20, 50};
@@ -98,7 +98,7 @@ TEST_CASE("the cartesian product turns the last swept key fastest", "[job_file]"
 }
 
 TEST_CASE("every key reaches its field of ScenarioParams", "[job_file]") {
-  const sweep::SweepPlan plan = sweep::load_job_file(fixture("full.toml"), kKnown);
+  const params::SweepPlan plan = sweep::load_job_file(fixture("full.toml"), kKnown);
   CHECK(plan.swept_keys.empty());
   REQUIRE(plan.points.size() == 1);
   CHECK(plan.points[0].swept_values.empty());
@@ -148,7 +148,7 @@ TEST_CASE("every key reaches its field of ScenarioParams", "[job_file]") {
 }
 
 TEST_CASE("an empty job file is one point of defaults", "[job_file]") {
-  const sweep::SweepPlan plan = plan_of("# nothing\n");
+  const params::SweepPlan plan = plan_of("# nothing\n");
   REQUIRE(plan.points.size() == 1);
   CHECK(plan.algorithms == Lines{"fixed"});
   CHECK(plan.realizations == 1);

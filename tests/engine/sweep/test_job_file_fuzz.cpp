@@ -42,11 +42,11 @@ struct Outcome {
 
 void check_variant(const std::string& text, Outcome& outcome) {
   try {
-    const sweep::SweepPlan plan = sweep::parse_job_file(text, "fuzz.toml", kKnown);
+    const params::SweepPlan plan = sweep::parse_job_file(text, "fuzz.toml", kKnown);
     ++outcome.plans;
     REQUIRE(!plan.points.empty());
     REQUIRE(plan.job_count() <= sweep::kMaxJobs);
-    for (const sweep::ParameterPoint& point : plan.points) {
+    for (const params::ParameterPoint& point : plan.points) {
       REQUIRE(finite_params(point.params));
       REQUIRE(point.json.find("nan") == std::string::npos);
       REQUIRE(point.json.find("inf") == std::string::npos);

@@ -9,14 +9,14 @@ using namespace isac;
 
 namespace {
 
-sweep::SweepPlan small_plan() {
-  sweep::SweepPlan plan;
+params::SweepPlan small_plan() {
+  params::SweepPlan plan;
   plan.seed = 9;
   plan.realizations = 6;
   plan.algorithms = {"fixed"};
   plan.swept_keys = {"crb_threshold"};
   for (double gamma : {5e-7, 1e-6, 1e-5}) {
-    sweep::ParameterPoint pt;
+    params::ParameterPoint pt;
     pt.params.slots = 10;
     pt.params.horizon = 10;
     pt.params.start = {0, 250, 150};
@@ -57,7 +57,7 @@ void require_identical(const algorithms::JobResult& a, const algorithms::JobResu
 
 // Runs every job of the plan on 1 thread into `one` and on 2 into `two`
 // (opt.threads is set here; opt is left on 2).
-void run_on_one_and_two_threads(const sweep::SweepPlan& plan, sweep::SchedulerOptions& opt,
+void run_on_one_and_two_threads(const params::SweepPlan& plan, sweep::SchedulerOptions& opt,
                                 MemorySink& one, MemorySink& two) {
   opt.threads = 1;
   sweep::run_sweep(plan, {}, one, opt, nullptr);
@@ -70,14 +70,14 @@ void run_on_one_and_two_threads(const sweep::SweepPlan& plan, sweep::SchedulerOp
 }  // namespace
 
 TEST_CASE("job order is (point, realization, algorithm), algorithm fastest") {
-  sweep::SweepPlan plan = small_plan();
+  params::SweepPlan plan = small_plan();
   plan.algorithms = {"fixed", "fixed"};
   REQUIRE(plan.job_count() == 36);
-  const sweep::JobSpec j = plan.job(2 * 12 + 3 * 2 + 1);
+  const params::JobSpec j = plan.job(2 * 12 + 3 * 2 + 1);
   CHECK(j.point == 2);
   CHECK(j.realization == 3);
   CHECK(j.algorithm == 1);
-  const sweep::JobShapes s = plan.shapes(5);
+  const params::JobShapes s = plan.shapes(5);
   CHECK(s.uavs == 3);
   CHECK(s.slots == 10);
   CHECK(s.targets == 9);
@@ -85,7 +85,7 @@ TEST_CASE("job order is (point, realization, algorithm), algorithm fastest") {
 }
 
 TEST_CASE("results are bit-identical for 1 and 2 threads and for any subset") {
-  const sweep::SweepPlan plan = small_plan();
+  const params::SweepPlan plan = small_plan();
   MemorySink one, two, part;
   sweep::SchedulerOptions opt;
   opt.batch_size = 4;
@@ -110,11 +110,11 @@ TEST_CASE("results are bit-identical for 1 and 2 threads and for any subset") {
 TEST_CASE("learned algorithms give bit-identical results on 1 and 2 threads") {
   // Their agents are seeded from (seed, realization, algorithm, round), so
   // neither the thread nor the order in which jobs run can change a bit.
-  sweep::SweepPlan plan = small_plan();
+  params::SweepPlan plan = small_plan();
   plan.realizations = 2;
   plan.algorithms = {"twobf", "proposed", "a2c"};
   plan.points.resize(2);
-  for (sweep::ParameterPoint& pt : plan.points) {
+  for (params::ParameterPoint& pt : plan.points) {
     pt.params.end = {100, 250, 150};
     pt.params.algorithm.rl_episodes = 3;
     pt.params.algorithm.rl_hidden = 16;
@@ -133,7 +133,7 @@ TEST_CASE("learned algorithms give bit-identical results on 1 and 2 threads") {
 }
 
 TEST_CASE("a stop request ends the sweep early and keeps what was written") {
-  const sweep::SweepPlan plan = small_plan();
+  const params::SweepPlan plan = small_plan();
   MemorySink sink;
   std::atomic<bool> stop{true};
   sweep::SchedulerOptions opt;
@@ -149,7 +149,7 @@ TEST_CASE("a failing sink stops the sweep and its error reaches the caller") {
       throw std::runtime_error("disk full");
     }
   } sink;
-  const sweep::SweepPlan plan = small_plan();
+  const params::SweepPlan plan = small_plan();
   sweep::SchedulerOptions opt;
   opt.threads = 2;
   opt.batch_size = 2;

@@ -7,29 +7,29 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "engine/sweep/param_keys.hpp"
+#include "engine/params/closest_name.hpp"
+#include "engine/params/json_params.hpp"
+#include "engine/params/param_key.hpp"
+#include "engine/params/scenario_point.hpp"
 
 using namespace isac;
-using sweep::ParamValue;
+using params::ParamValue;
 
 namespace {
 
 model::ScenarioParams defaults_from_registry() {
-  const std::vector<const ParamValue*> none(sweep::scenario_keys().size(), nullptr);
-  return sweep::to_params(sweep::complete_point(none));
+  const std::vector<const ParamValue*> none(params::scenario_keys().size(), nullptr);
+  return params::to_params(params::complete_point(none));
 }
 
 model::ScenarioParams from_json_text(const std::string& text) {
-  model::ScenarioParams p;
-  sweep::apply_json_params(nlohmann::json::parse(text), p, "in.json");
-  return p;
+  return params::params_from_json(nlohmann::json::parse(text), "in.json");
 }
 
 std::string json_error(const std::string& text) {
-  model::ScenarioParams p;
   try {
-    sweep::apply_json_params(nlohmann::json::parse(text), p, "in.json");
-  } catch (const sweep::ParamError& e) {
+    params::params_from_json(nlohmann::json::parse(text), "in.json");
+  } catch (const params::ParamError& e) {
     return e.what();
   }
   return "(no error)";
@@ -56,11 +56,10 @@ void check_same(const model::ScenarioParams& a, const model::ScenarioParams& b) 
   CHECK(a.altitude_max == b.altitude_max);
   CHECK(a.speed_max_3d == b.speed_max_3d);
   CHECK(a.separation_min == b.separation_min);
-  // Decibel keys go through pow(): equal to rounding.
-  CHECK(a.alpha0 == Approx(b.alpha0).epsilon(1e-13));
-  CHECK(a.noise_power == Approx(b.noise_power).epsilon(1e-13));
-  CHECK(a.p_max == Approx(b.p_max).epsilon(1e-13));
-  CHECK(a.rcs == Approx(b.rcs).epsilon(1e-13));
+  CHECK(a.alpha0 == b.alpha0);
+  CHECK(a.noise_power == b.noise_power);
+  CHECK(a.p_max == b.p_max);
+  CHECK(a.rcs == b.rcs);
   CHECK(a.los_c == b.los_c);
   CHECK(a.los_d == b.los_d);
   CHECK(a.kappa == b.kappa);
@@ -139,7 +138,7 @@ TEST_CASE(
                                              "user_radius",
                                              "target_radius"};
   std::vector<std::string> registry;
-  for (const auto& k : sweep::scenario_keys()) registry.push_back(k.name);
+  for (const auto& k : params::scenario_keys()) registry.push_back(k.name);
   std::vector<std::string> expected = model_table;
   expected.push_back("energy_preset");
   for (const char* k : {"bf_max_iterations", "bf_tolerance", "bf_comm_step", "bcd_max_iterations",
@@ -148,37 +147,39 @@ TEST_CASE(
   std::sort(registry.begin(), registry.end());
   std::sort(expected.begin(), expected.end());
   CHECK(registry == expected);
-  for (const auto& k : sweep::scenario_keys()) {
+  for (const auto& k : params::scenario_keys()) {
     INFO(k.name);
-    CHECK(k.apply != nullptr);
     CHECK(!k.meaning.empty());
+    CHECK(std::holds_alternative<std::monostate>(k.field) == (k.name == "energy_preset"));
   }
 }
 
-TEST_CASE("registry defaults equal ScenarioParams{}", "[param_keys]") {
+// The defaults are ScenarioParams{}'s, read in job-file units: converting
+// them back (dB to linear) must give exactly the same parameters.
+TEST_CASE("registry defaults read back to exactly ScenarioParams{}", "[param_keys]") {
   check_same(defaults_from_registry(), model::ScenarioParams{});
 }
 
 TEST_CASE("registry defaults in job-file units are the MODEL.md table's", "[param_keys]") {
   const auto value = [](const char* name) {
-    return sweep::scenario_keys()[*sweep::find_scenario_key(name)].default_value;
+    return params::scenario_keys()[*params::find_scenario_key(name)].default_value;
   };
   CHECK(value("alpha0_db").real == -70.0);
   CHECK(value("noise_dbm").real == -110.0);
   CHECK(value("p_max_dbm").real == 30.0);
   CHECK(value("rcs_dbsm").real == -17.0);
   CHECK(value("heading_max").real == Approx(5 * 3.141592653589793 / 12).epsilon(1e-15));
-  CHECK(sweep::to_toml_text(value("users_per_uav")) == "[3, 4, 5]");
-  CHECK(sweep::to_toml_text(value("cluster_centres")) ==
+  CHECK(params::to_toml_text(value("users_per_uav")) == "[3, 4, 5]");
+  CHECK(params::to_toml_text(value("cluster_centres")) ==
         "[[125.0, 125.0], [250.0, 400.0], [375.0, 125.0]]");
 }
 
 TEST_CASE("dB and dBm convert to linear units", "[param_keys]") {
-  CHECK(sweep::dbm_to_watts(30.0) == Approx(1.0).epsilon(1e-15));
-  CHECK(sweep::dbm_to_watts(0.0) == Approx(1e-3).epsilon(1e-15));
-  CHECK(sweep::dbm_to_watts(-110.0) == Approx(1e-14).epsilon(1e-14));
-  CHECK(sweep::db_to_linear(-70.0) == Approx(1e-7).epsilon(1e-14));
-  CHECK(sweep::db_to_linear(3.0) == Approx(1.9952623149688795).epsilon(1e-15));
+  CHECK(params::dbm_to_watts(30.0) == Approx(1.0).epsilon(1e-15));
+  CHECK(params::dbm_to_watts(0.0) == Approx(1e-3).epsilon(1e-15));
+  CHECK(params::dbm_to_watts(-110.0) == Approx(1e-14).epsilon(1e-14));
+  CHECK(params::db_to_linear(-70.0) == Approx(1e-7).epsilon(1e-14));
+  CHECK(params::db_to_linear(3.0) == Approx(1.9952623149688795).epsilon(1e-15));
   const auto p =
       from_json_text(R"({"p_max_dbm": 20, "noise_dbm": -90.5, "alpha0_db": -60, "rcs_dbsm": 10})");
   CHECK(p.p_max == Approx(0.1).epsilon(1e-14));
@@ -188,12 +189,12 @@ TEST_CASE("dB and dBm convert to linear units", "[param_keys]") {
 }
 
 TEST_CASE("edit distance and the closest name", "[param_keys]") {
-  CHECK(sweep::edit_distance("kitten", "sitting") == 3);
-  CHECK(sweep::edit_distance("flaw", "lawn") == 2);
-  CHECK(sweep::edit_distance("", "abc") == 3);
-  CHECK(sweep::edit_distance("uavs", "uavs") == 0);
-  CHECK(sweep::closest_name("pmax_dbm", {"p_max_dbm", "noise_dbm", "alpha0_db"}) == "p_max_dbm");
-  CHECK(sweep::closest_name("anntenas", {"uavs", "antennas"}) == "antennas");
+  CHECK(params::edit_distance("kitten", "sitting") == 3);
+  CHECK(params::edit_distance("flaw", "lawn") == 2);
+  CHECK(params::edit_distance("", "abc") == 3);
+  CHECK(params::edit_distance("uavs", "uavs") == 0);
+  CHECK(params::closest_name("pmax_dbm", {"p_max_dbm", "noise_dbm", "alpha0_db"}) == "p_max_dbm");
+  CHECK(params::closest_name("anntenas", {"uavs", "antennas"}) == "antennas");
 }
 
 TEST_CASE("TOML text of values reads back through toml++ as the same value", "[param_keys]") {
@@ -206,11 +207,11 @@ TEST_CASE("TOML text of values reads back through toml++ as the same value", "[p
       ParamValue::of_string("tab\there \"quoted\" back\\slash"),
       ParamValue::of_array({ParamValue::of_integer(3), ParamValue::of_integer(4)}),
   };
-  CHECK(sweep::to_toml_text(values[0]) == "1e-06");
-  CHECK(sweep::to_toml_text(values[1]) == "500.0");
-  CHECK(sweep::to_toml_text(values[6]) == "[3, 4]");
+  CHECK(params::to_toml_text(values[0]) == "1e-06");
+  CHECK(params::to_toml_text(values[1]) == "500.0");
+  CHECK(params::to_toml_text(values[6]) == "[3, 4]");
   for (const ParamValue& v : values) {
-    const std::string text = sweep::to_toml_text(v);
+    const std::string text = params::to_toml_text(v);
     INFO(text);
     const toml::table t = toml::parse("x = " + text);
     const toml::node& n = *t.get("x");
@@ -235,24 +236,21 @@ TEST_CASE("TOML text of values reads back through toml++ as the same value", "[p
 }
 
 TEST_CASE("number ranges", "[param_keys]") {
-  const sweep::NumberRange heading{0, 1.5, true, false};
+  const params::NumberRange heading{0, 1.5, true, false};
   CHECK(!heading.contains(0.0));
   CHECK(heading.contains(1.5));
   CHECK(!heading.contains(1.5000001));
   CHECK(!heading.contains(std::nan("")));
   CHECK(heading.describe() == "in (0, 1.5]");
-  CHECK(sweep::NumberRange{}.describe() == "finite");
-  CHECK(!sweep::NumberRange{}.contains(INFINITY));
+  CHECK(params::NumberRange{}.describe() == "finite");
+  CHECK(!params::NumberRange{}.contains(INFINITY));
 }
 
-TEST_CASE("JSON params override the given keys only", "[param_keys][json]") {
-  model::ScenarioParams p;
-  p.slots = 7;
-  sweep::apply_json_params(
-      nlohmann::json::parse(R"({"uavs": 2, "users_per_uav": 6, "cluster_centres": [[1, 2], [3, 4]],
-                                "start": [0, 0, 160], "crb_threshold": 5e-7})"),
-      p, "in.json");
-  CHECK(p.slots == 7);  // not given: kept
+TEST_CASE("JSON params set the given keys, the others keep their defaults", "[param_keys][json]") {
+  const model::ScenarioParams p = from_json_text(
+      R"({"uavs": 2, "users_per_uav": 6, "cluster_centres": [[1, 2], [3, 4]],
+          "start": [0, 0, 160], "crb_threshold": 5e-7})");
+  CHECK(p.slots == model::ScenarioParams{}.slots);
   CHECK(p.uavs == 2);
   CHECK(p.users_per_uav == std::vector<int>{6, 6});  // one integer: the same for every UAV
   REQUIRE(p.cluster_centres.size() == 2);
@@ -296,25 +294,23 @@ TEST_CASE("energy presets supply the defaults of the energy constants", "[param_
 
 TEST_CASE("a point's JSON reads back through the JSON path to the same parameters",
           "[param_keys][json]") {
-  const auto& keys = sweep::scenario_keys();
+  const auto& keys = params::scenario_keys();
   std::vector<std::optional<ParamValue>> given(keys.size());
-  given[*sweep::find_scenario_key("uavs")] = ParamValue::of_integer(2);
-  given[*sweep::find_scenario_key("targets_per_uav")] = ParamValue::of_integer(3);
-  given[*sweep::find_scenario_key("p_max_dbm")] = ParamValue::of_real(23.5);
-  given[*sweep::find_scenario_key("energy_preset")] = ParamValue::of_string("zeng2019");
+  given[*params::find_scenario_key("uavs")] = ParamValue::of_integer(2);
+  given[*params::find_scenario_key("targets_per_uav")] = ParamValue::of_integer(3);
+  given[*params::find_scenario_key("p_max_dbm")] = ParamValue::of_real(23.5);
+  given[*params::find_scenario_key("energy_preset")] = ParamValue::of_string("zeng2019");
   std::vector<const ParamValue*> pointers;
   for (const auto& g : given) pointers.push_back(g ? &*g : nullptr);
-  const sweep::PointValues values = sweep::complete_point(pointers);
-  const model::ScenarioParams direct = sweep::to_params(values);
-  const std::string json = sweep::to_json_text(values);
+  const params::PointValues values = params::complete_point(pointers);
+  const model::ScenarioParams direct = params::to_params(values);
+  const std::string json = params::to_json_text(values);
   const nlohmann::json parsed = nlohmann::json::parse(json);
   CHECK(parsed.size() == keys.size());
   CHECK(parsed["p_max_dbm"] == 23.5);
   CHECK(parsed["targets_per_uav"] == nlohmann::json::parse("[3, 3]"));
   CHECK(parsed["energy_c0"] == 79.86);
-  model::ScenarioParams via_json;
-  sweep::apply_json_params(parsed, via_json, "point.json");
-  check_same(via_json, direct);
+  check_same(params::params_from_json(parsed, "point.json"), direct);
   CHECK(direct.p_max == Approx(std::pow(10.0, -0.65)).epsilon(1e-14));
 }
 
@@ -323,5 +319,5 @@ TEST_CASE("docs/job-files.md holds the registry's key table", "[param_keys][docs
   REQUIRE(in.good());
   std::stringstream text;
   text << in.rdbuf();
-  CHECK(text.str().find(sweep::key_table_markdown()) != std::string::npos);
+  CHECK(text.str().find(params::key_table_markdown()) != std::string::npos);
 }

@@ -9,7 +9,7 @@
 
 #include "engine/model/params.hpp"
 
-namespace isac::sweep {
+namespace isac::params {
 
 struct ParameterPoint {
   model::ScenarioParams params;
@@ -51,4 +51,4 @@ struct SweepPlan {
   JobShapes shapes(std::size_t index) const;
 };
 
-}  // namespace isac::sweep
+}  // namespace isac::params

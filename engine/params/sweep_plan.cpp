@@ -1,8 +1,8 @@
-#include "engine/sweep/sweep_plan.hpp"
+#include "engine/params/sweep_plan.hpp"
 
 #include "engine/algorithms/registry.hpp"
 
-namespace isac::sweep {
+namespace isac::params {
 
 JobSpec SweepPlan::job(std::size_t index) const {
   JobSpec j;
@@ -26,4 +26,4 @@ JobShapes SweepPlan::shapes(std::size_t index) const {
   return s;
 }
 
-}  // namespace isac::sweep
+}  // namespace isac::params

@@ -1,0 +1,58 @@
+#include "engine/params/json_params.hpp"
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "engine/params/closest_name.hpp"
+#include "engine/params/param_key.hpp"
+#include "engine/params/scenario_checks.hpp"
+#include "engine/params/scenario_point.hpp"
+
+namespace isac::params {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& where, const std::vector<Problem>& problems) {
+  std::string message = where + ": " + problems.front().key + ": " + problems.front().message;
+  if (problems.size() > 1)
+    message += " (and " + std::to_string(problems.size() - 1) + " more problems)";
+  throw ParamError(message);
+}
+
+}  // namespace
+
+model::ScenarioParams params_from_json(const nlohmann::json& params, const std::string& where) {
+  if (!params.is_object())
+    throw ParamError(where + ": params: expected an object, got " + describe(from_json(params)));
+  const auto& keys = scenario_keys();
+  const std::vector<std::string> names = scenario_key_names();
+  std::vector<Problem> problems;
+  std::vector<std::optional<ParamValue>> checked(keys.size());
+  for (const auto& [name, json_value] : params.items()) {
+    const auto index = find_scenario_key(name);
+    if (!index) {
+      if (name == "realizations" || name == "seed" || name == "algorithms")
+        problems.push_back({0, name, "is a job-file setting, not a scenario parameter"});
+      else
+        problems.push_back(
+            {0, name, "unknown key; did you mean \"" + closest_name(name, names) + "\"?"});
+      continue;
+    }
+    const ParamKey& key = keys[*index];
+    const ParamValue v = from_json(json_value);
+    if (is_sweep(key, v)) {
+      problems.push_back({0, name, "a list of values is a sweep, which only job files take"});
+      continue;
+    }
+    checked[*index] = check_value(key, v, 0, "", problems);
+  }
+  if (!problems.empty()) fail(where, problems);
+
+  std::vector<const ParamValue*> given(keys.size(), nullptr);
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    if (checked[i]) given[i] = &*checked[i];
+  return to_params(complete_point(given));
+}
+
+}  // namespace isac::params

@@ -1,0 +1,24 @@
+#pragma once
+// Scenario parameters given as a JSON object of job-file keys (`isac eval`):
+// the same keys, ranges, presets and checks across keys as a job file, one
+// point and no sweeps.
+#include <nlohmann/json_fwd.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "engine/model/params.hpp"
+
+namespace isac::params {
+
+// Bad scenario parameters in JSON input: one line naming the key.
+class ParamError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// The scenario of a JSON object of job-file keys, the others at their
+// defaults. Throws ParamError whose what() is one line `WHERE: key: message`
+// (the first problem, and how many more).
+model::ScenarioParams params_from_json(const nlohmann::json& params, const std::string& where);
+
+}  // namespace isac::params
