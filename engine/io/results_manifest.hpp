@@ -44,7 +44,8 @@ struct ResultsManifest {
 
 // Throws std::invalid_argument (naming the job file) for a swept key that
 // cannot be a dataset name, std::logic_error for an inconsistent plan.
-ResultsManifest manifest_from_plan(const params::SweepPlan& plan, const std::string& engine_version);
+ResultsManifest manifest_from_plan(const params::SweepPlan& plan,
+                                   const std::string& engine_version);
 
 void write_manifest(hid_t file_id, const ResultsManifest& manifest, const std::string& path);
 

@@ -42,7 +42,7 @@ std::vector<std::string> test_algorithms() {
 }
 
 params::ParameterPoint make_point(int uavs, int slots, std::vector<int> targets,
-                                 const std::string& targets_text) {
+                                  const std::string& targets_text) {
   params::ParameterPoint p;
   p.params.uavs = uavs;
   p.params.slots = slots;
