@@ -45,7 +45,7 @@ isac_test(cli engine/cli isac_io)
 isac_test(conic solvers/conic isac_conic)
 isac_test(rl rl isac_rl)
 
-# `isac eval` against the independent Python reading of MODEL.md
+# `isac eval` against the independent Python reading of docs/model.md
 # (tests/reference/model_reference.py), with Debian's interpreter.
 find_program(ISAC_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(ISAC_SYSTEM_PYTHON)

@@ -1,5 +1,5 @@
 #pragma once
-// Block coordinate descent over beams and trajectory (MODEL.md 6, the
+// Block coordinate descent over beams and trajectory (docs/model.md §6.4, the
 // `proposed` and `a2c` algorithms). The two blocks are passed in, so the
 // same loop serves both learners and the tests can drive it with steps of
 // known effect.

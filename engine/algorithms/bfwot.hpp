@@ -1,5 +1,5 @@
 #pragma once
-// `bfwot` (beamforming without trajectory, MODEL.md 6): the FP beamforming of
+// `bfwot` (beamforming without trajectory, docs/model.md §6.2): the FP beamforming of
 // engine/beamforming on the straight-line trajectory.
 #include "engine/algorithms/job_result.hpp"
 #include "engine/scenario/realization.hpp"

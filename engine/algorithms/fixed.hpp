@@ -8,7 +8,7 @@
 
 namespace isac::algorithms {
 
-// The fixed beams of MODEL.md 6 (model::fixed_beams) of every slot, for the
+// The fixed beams of docs/model.md §6.3 (model::fixed_beams) of every slot, for the
 // channels of some trajectory (also used by `twobf`).
 std::vector<model::SlotBeams> fixed_slot_beams(const model::ScenarioParams& p,
                                                const scenario::Realization& r,

@@ -1,6 +1,6 @@
 #pragma once
-// `twobf` (trajectory without beamforming, MODEL.md 6): a DDPG trajectory
-// for the fixed beams of MODEL.md 6, which the environment recomputes from
+// `twobf` (trajectory without beamforming, docs/model.md §6.2): a DDPG trajectory
+// for the fixed beams of docs/model.md §6.3, which the environment recomputes from
 // the channels at the positions actually flown (UavEnvSettings::
 // fixed_beams_at_positions); the solution is that trajectory with those
 // beams. One trajectory step, seeded with agent_seed(r, "twobf", 0), with

@@ -1,5 +1,5 @@
 #pragma once
-// Beamforming for a fixed trajectory (MODEL.md 6(a), paper Algorithms 1-2):
+// Beamforming for a fixed trajectory (docs/model.md §6.5, paper Algorithms 1-2):
 // fractional programming for the communication beams, a CRB-constrained
 // sensing step, energy (8d) handled exactly, rank-one beams at the end.
 //
@@ -35,7 +35,7 @@ struct BeamformingResult {
 
 // channels[n] are the channels of slot n from the trajectory's position
 // o[n+1] (algorithms::trajectory_channels). `start` (optional, [N]) is a
-// feasible point to start from; without it the fixed beams of MODEL.md 6
+// feasible point to start from; without it the fixed beams of docs/model.md §6.3
 // (model::fixed_beams) are the start. Uses p.algorithm.bf_* settings.
 BeamformingResult optimize_beams(const model::ScenarioParams& p, const model::GroundNodes& nodes,
                                  const model::Trajectory& trajectory,

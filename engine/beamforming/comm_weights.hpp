@@ -1,6 +1,6 @@
 #pragma once
-// The fractional-programming weights of the communication step (MODEL.md
-// 6(a), Shen & Yu 2018, natural logs) at the current beams of one slot:
+// The fractional-programming weights of the communication step (docs/model.md
+// §6.5, Shen & Yu 2018, natural logs) at the current beams of one slot:
 //   chi_v = S_v / Theta_v               (Lagrangian dual transform)
 //   psi_v = sqrt((1 + chi_v) S_v) / (S_v + Theta_v)   (quadratic transform)
 // With them fixed, the G-update maximizes the concave surrogate

@@ -1,5 +1,5 @@
 #pragma once
-// Rank-one extraction from a relaxed covariance (MODEL.md 6(a)): the
+// Rank-one extraction from a relaxed covariance (docs/model.md §6.5): the
 // principal eigenvector scaled to sqrt(lambda1), and lambda2/lambda1 as the
 // measure of how far the relaxation was from rank one.
 #include "engine/model/complex_types.hpp"

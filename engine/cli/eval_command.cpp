@@ -1,4 +1,4 @@
-// `isac eval FILE.json`: the explicit-input model evaluation of MODEL.md 8.
+// `isac eval FILE.json`: the explicit-input model evaluation of docs/model.md §8.
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -9,8 +9,8 @@
 namespace isac::cli {
 
 void add_eval_command(CLI::App& app) {
-  auto* cmd =
-      app.add_subcommand("eval", "Metrics of one slot from explicit JSON inputs (MODEL.md 8)");
+  auto* cmd = app.add_subcommand(
+      "eval", "Metrics of one slot from explicit JSON inputs (docs/model.md §8)");
   auto file = std::make_shared<std::string>();
   auto indent = std::make_shared<int>(-1);
   cmd->add_option("file", *file, "Input JSON file ('-' for standard input)")->required();

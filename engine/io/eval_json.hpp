@@ -1,5 +1,5 @@
 #pragma once
-// The `isac eval` contract of MODEL.md section 8: one slot's metrics (and a
+// The `isac eval` contract of docs/model.md §8: one slot's metrics (and a
 // trajectory's flight energy) from fully explicit JSON inputs.
 #include <nlohmann/json.hpp>
 #include <stdexcept>

@@ -1,5 +1,5 @@
 #pragma once
-// Probabilistic LoS channel of MODEL.md section 2.
+// Probabilistic LoS channel of docs/model.md §2.
 #include "engine/model/complex_types.hpp"
 #include "engine/model/geometry.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Rotary-wing flight energy of MODEL.md section 5.
+// Rotary-wing flight energy of docs/model.md §5.
 #include <vector>
 
 #include "engine/model/params.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The fixed beams of the TWOBF baseline (MODEL.md 6): a steering beam towards
+// The fixed beams of the TWOBF baseline (docs/model.md §6.3): a steering beam towards
 // each target with the least power that meets its CRB, and MRT for the users
 // with the rest of P_max split equally.
 #include "engine/model/slot.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Distances and elevation angle between a UAV and a ground point (MODEL.md 2).
+// Distances and elevation angle between a UAV and a ground point (docs/model.md §2).
 #include "engine/model/params.hpp"
 
 namespace isac::model {

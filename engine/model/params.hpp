@@ -1,5 +1,5 @@
 #pragma once
-// Scenario parameters of MODEL.md section 1, in SI/linear units. The job-file
+// Scenario parameters of docs/model.md §1, in SI/linear units. The job-file
 // layer (engine/sweep) converts dB/dBm keys; everything here is linear.
 #include <array>
 #include <vector>
@@ -14,7 +14,7 @@ struct Point2 {
   double x = 0, y = 0;
 };
 
-// Rotary-wing propulsion constants of MODEL.md section 5.
+// Rotary-wing propulsion constants of docs/model.md §5.
 struct EnergyConstants {
   double c0 = 798.6;                 // blade profile power at hover (W)
   double c1 = 88.6;                  // induced power at hover (W)

@@ -1,5 +1,5 @@
 #pragma once
-// Echo model and Cramer-Rao bound of the elevation angle (MODEL.md section 4).
+// Echo model and Cramer-Rao bound of the elevation angle (docs/model.md §4).
 #include "engine/model/channel.hpp"
 
 namespace isac::model {

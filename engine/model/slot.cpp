@@ -45,7 +45,7 @@ SlotMetrics evaluate_slot(const SlotChannels& ch, const SlotBeams& beams, const 
   m.crb.resize(targets);
   m.power.assign(uavs, 0.0);
 
-  // Incoherent interference (MODEL.md 3): a sum of received powers. Beam g_w
+  // Incoherent interference (docs/model.md §3): a sum of received powers. Beam g_w
   // leaves UAV owner(w) and reaches user v through column v of that UAV's
   // channel matrix; the inner product is spelt out in real arithmetic
   // because this loop is most of the cost of scoring a slot.

@@ -1,6 +1,6 @@
 #pragma once
 // One time slot: who is where, the fading draws, the channels they make, the
-// beams, and the metrics of MODEL.md sections 3-4 for those beams.
+// beams, and the metrics of docs/model.md §3-4 for those beams.
 #include <vector>
 
 #include "engine/model/sensing.hpp"

@@ -398,7 +398,7 @@ std::vector<Contradiction> contradictions(const model::ScenarioParams& p) {
                        " rad, every UAV advances at least " + num(least_advance) +
                        " m towards end, more than the " + num(distance) + " m from start to end"});
 
-  // The straight-line baseline (MODEL.md 6) flies UAV u at altitude_min +
+  // The straight-line baseline (docs/model.md §6.3) flies UAV u at altitude_min +
   // u * separation_min, climbing there in the first slot and descending in the last.
   const double top = p.altitude_min + (p.uavs - 1) * p.separation_min;
   if (altitudes_ordered && p.uavs > 1 && exceeds(top, p.altitude_max)) {

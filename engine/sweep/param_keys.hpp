@@ -1,5 +1,5 @@
 #pragma once
-// The registry of every scenario key of a job file (MODEL.md section 1): its
+// The registry of every scenario key of a job file (docs/model.md §1): its
 // shape, default, unit, range and how it lands in model::ScenarioParams. It
 // knows nothing of TOML, so `isac eval` applies the same keys to JSON input
 // with the same ranges and messages.

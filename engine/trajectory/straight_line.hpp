@@ -1,5 +1,5 @@
 #pragma once
-// The BFWOT trajectory of MODEL.md 6: every UAV flies the straight segment
+// The BFWOT trajectory of docs/model.md §6.3: every UAV flies the straight segment
 // o_0 -> o_f at constant horizontal speed; UAV u holds altitude
 // altitude_min + u * separation_min, climbing there in the first slot and
 // descending to o_f in the last.

@@ -1,5 +1,5 @@
 #pragma once
-// The trajectory step of MODEL.md 6(b) (paper Algorithm 3): an agent learns
+// The trajectory step of docs/model.md §6.6 (paper Algorithm 3): an agent learns
 // to fly one realization with the beams held fixed (the UavEnvironment), and
 // the greedy policy's trajectory is the result. DDPG is the proposed learner,
 // A2C the baseline's. Every agent is seeded explicitly by its caller.

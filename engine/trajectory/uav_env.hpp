@@ -1,5 +1,5 @@
 #pragma once
-// The UAV trajectory environment of MODEL.md 6(b) (paper Algorithm 3): one
+// The UAV trajectory environment of docs/model.md §6.6 (paper Algorithm 3): one
 // episode flies all U UAVs through the N slots of one realization with the
 // beams of each slot held fixed.
 //
@@ -35,7 +35,7 @@ struct UavEnvSettings {
   double penalty = 10.0;            // xi, per violated constraint
   double correction_penalty = 1.0;  // per a_max tau of projection correction
   // TWOBF: instead of beams held fixed as vectors, every slot uses the fixed
-  // beams of MODEL.md 6 (model::fixed_beams: MRT and least-power steering)
+  // beams of docs/model.md §6.3 (model::fixed_beams: MRT and least-power steering)
   // computed from the channels at the positions actually flown, the beams a
   // TWOBF solution would transmit there. The constructor's beams must then be
   // empty.

@@ -1,5 +1,5 @@
 #pragma once
-// The action map and the projection of the UAV environment (MODEL.md 6(b)).
+// The action map and the projection of the UAV environment (docs/model.md §6.6).
 //
 // A UAV's action (a_h, heading, H) in the tanh box [-1, 1]^3 maps to a
 // horizontal speed in [speed_min, speed_max], a heading in

@@ -60,7 +60,7 @@ void print(const char* name, int realization, const Run& r) {
 int main(int argc, char** argv) {
   const int realizations = argc > 1 ? std::max(1, std::atoi(argv[1])) : 1;
   const int repeat = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
-  model::ScenarioParams p;  // the defaults of MODEL.md
+  model::ScenarioParams p;  // the defaults of docs/model.md §1
   p.algorithm.bf_max_iterations = argc > 3 ? std::max(1, std::atoi(argv[3])) : 200;
   for (int r = 0; r < realizations; ++r) {
     const scenario::Realization real = scenario::make_realization(p, 2026, r);

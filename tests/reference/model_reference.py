@@ -1,4 +1,4 @@
-"""An independent reading of MODEL.md sections 2-5 in plain Python (cmath,
+"""An independent reading of docs/model.md §2-5 in plain Python (cmath,
 no numpy), written from the spec rather than from the C++ code, used to check
 `isac eval` on random cases."""
 import cmath

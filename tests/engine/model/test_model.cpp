@@ -1,4 +1,4 @@
-// Model checks against closed forms and finite differences (MODEL.md 2-5).
+// Model checks against closed forms and finite differences (docs/model.md §2-5).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-// The key registry: names and defaults against MODEL.md section 1, unit
+// The key registry: names and defaults against docs/model.md §1, unit
 // conversions against their closed forms, value text against toml++'s own
 // reading of it, and the JSON path of `isac eval`.
 #include <toml++/toml.h>
@@ -96,8 +96,8 @@ void check_same(const model::ScenarioParams& a, const model::ScenarioParams& b) 
 }  // namespace
 
 TEST_CASE(
-    "the registry holds exactly the keys of MODEL.md section 1, energy_preset and the algorithm "
-    "settings",
+    "the registry holds exactly the keys of docs/model.md section 1, energy_preset and the "
+    "algorithm settings",
     "[param_keys]") {
   const std::vector<std::string> model_table{"uavs",
                                              "antennas",
@@ -159,7 +159,7 @@ TEST_CASE("registry defaults equal ScenarioParams{}", "[param_keys]") {
   check_same(defaults_from_registry(), model::ScenarioParams{});
 }
 
-TEST_CASE("registry defaults in job-file units are the MODEL.md table's", "[param_keys]") {
+TEST_CASE("registry defaults in job-file units are docs/model.md section 1's", "[param_keys]") {
   const auto value = [](const char* name) {
     return sweep::scenario_keys()[*sweep::find_scenario_key(name)].default_value;
   };

@@ -1,4 +1,4 @@
-// The trajectory step (MODEL.md 6(b)): DDPG and A2C learners on the UAV
+// The trajectory step (docs/model.md §6.6): DDPG and A2C learners on the UAV
 // environment give feasible trajectories, DDPG agents batched across jobs
 // train bit-identically to agents trained alone, and the TWOBF environment
 // rewards the fixed beams recomputed at the positions flown.

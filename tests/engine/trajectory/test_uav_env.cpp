@@ -1,4 +1,4 @@
-// The UAV trajectory environment (MODEL.md 6(b)): projection feasibility and
+// The UAV trajectory environment (docs/model.md §6.6): projection feasibility and
 // optimality, start and end points, and the reward against the engine's slot
 // metrics recomputed here with the penalties as stated.
 #include <catch2/catch.hpp>
@@ -21,7 +21,7 @@ using isac::trajectory::UavEnvironment;
 
 namespace {
 
-// MODEL.md 6(b)'s action map, written out independently of the environment.
+// The action map of docs/model.md §6.6, written out independently of the environment.
 Vec3 desired_waypoint(const Vec3& from, const float* a, const isac::model::ScenarioParams& p) {
   auto unit = [](double x) { return (std::clamp(x, -1.0, 1.0) + 1) / 2; };
   const double speed = p.speed_min + unit(a[0]) * (p.speed_max - p.speed_min);
