@@ -21,8 +21,8 @@ conic::Settings default_conic_settings() {
   s.eps_rel = 1e-6;
   s.warm_start = true;
   s.max_iters = 20000;
-  // The Newton refinement slows the FP's warm-started steps down (0.75-1.1 s
-  // against 0.55-0.65 s per default realization; docs/model.md).
+  // The Newton refinement slows the FP's warm-started, loosely solved steps
+  // down (docs/model.md §6.5, measured in docs/performance.md).
   s.refine_steps = 0;
   return s;
 }

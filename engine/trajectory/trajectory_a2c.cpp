@@ -10,7 +10,7 @@ namespace {
 
 // Synchronous A2C on a handful of copies of the environment; the values
 // follow rl/'s validated Pendulum settings where the problem allows
-// (docs/model.md, "Trajectory step and BCD").
+// (docs/model.md §6.6).
 constexpr int kEnvironments = 4;
 constexpr int kRolloutSteps = 10;
 
