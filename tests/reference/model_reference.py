@@ -1,5 +1,5 @@
 """An independent reading of docs/model.md §2-5 in plain Python (cmath,
-no numpy), written from the spec rather than from the C++ code, used to check
+no numpy), written from docs/model.md rather than from the C++ code, used to check
 `isac eval` on random cases."""
 import cmath
 import math

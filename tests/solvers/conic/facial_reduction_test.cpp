@@ -234,10 +234,10 @@ TEST_CASE(
 
 TEST_CASE("a combined certificate that only cancels to rounding level is not used (hinf1)",
           "[facial_reduction][sdplib][csdp]") {
-  // hinf1's second search returned lambda of order 1e8 on matrices left
+  // hinf1's second search returns lambda of order 1e8 on matrices left
   // nearly vanishing by the first face: c'lambda = 0 to the solver's
-  // tolerance there proves nothing, and that face cut the optimum from
-  // 2.0326 to 0.8745 (CSDP agreed on the reduced problem).
+  // tolerance there proves nothing, and that face would cut the optimum from
+  // 2.0326 to 0.8745 (CSDP agrees on the problem so reduced).
   const FacialReduction r =
       reduce_faces(read_sdpa(std::string(ISAC_DATA_DIR) + "/sdplib/hinf1.dat-s"));
   const CsdpResult ref = run_csdp(r.reduced, "hinf1");

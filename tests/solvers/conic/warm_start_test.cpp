@@ -1,7 +1,7 @@
 // A small change of the data re-solved from the previous solution must reach
-// the optimum of a cold solve with at most a third of its iterations (the
-// target of issue 3, met through the Newton refinement; docs/performance.md
-// has the measured ratios), and fewer iterations even without refinement.
+// the optimum of a cold solve with at most a third of its iterations (which
+// the Newton refinement makes possible; docs/performance.md has the measured
+// ratios), and fewer iterations even without refinement.
 #include <random>
 
 #include <catch2/catch.hpp>
