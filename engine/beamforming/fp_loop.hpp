@@ -37,8 +37,9 @@ struct FpOptions {
 
 // The settings the loop uses by default: eps 1e-6 at the tightest (the steps
 // of a converging slot are accurate well beyond the FP tolerance; every step
-// is checked on the true objective anyway), warm starts across FP iterations (72 against 112
-// iterations per solve cold on a default realization), at most 20000 iterations.
+// is checked on the true objective anyway), warm starts across FP iterations
+// (consecutive steps of a slot differ little, so a warm solve needs fewer
+// iterations; docs/performance.md, Beamforming), at most 20000 iterations.
 conic::Settings default_conic_settings();
 
 BeamformingResult run_fp(const model::ScenarioParams& p, const model::GroundNodes& nodes,

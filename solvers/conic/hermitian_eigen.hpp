@@ -5,8 +5,8 @@
 // Householder code and in calls to hypot; here the matrix is reduced by
 // Householder reflections to a real tridiagonal one, whose implicit QR
 // rotations (Wilkinson shifts) are accumulated in a real matrix and applied
-// to the complex reflections once at the end, all in plain real arithmetic.
-// About 1.8 times faster at order 8 (experiments/bench/bench_hpsd.cpp).
+// to the complex reflections once at the end, all in plain real arithmetic
+// (timings against Eigen's solver: docs/performance.md, Conic solver).
 #include <Eigen/Core>
 
 namespace isac::conic {

@@ -2,7 +2,7 @@
 // Closed-form projections of Hermitian blocks of order 2 and 3 onto the PSD
 // cone, in the packed layout of cones.hpp. The beamforming problems solve
 // hundreds of programs with a dozen 3x3 blocks each, where Eigen's iterative
-// eigen solver was a third of the solver's time.
+// eigen solver would take a third of the solver's time.
 #include <Eigen/Core>
 
 namespace isac::conic {

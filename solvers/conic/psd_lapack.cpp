@@ -38,8 +38,9 @@ bool LapackPsdProjector::project(Eigen::Ref<Eigen::VectorXd> z, int n, int& posi
   diagonal_.head(n) = tridiagonal_.diagonal();
   off_diagonal_.head(n - 1) = tridiagonal_.subDiagonal();
   // Every eigenvalue lies in [-|X|_F, |X|_F]; the interval (vl, vu] of one
-  // sign then holds exactly the wanted ones. (All eigenpairs at once, RANGE
-  // 'A', measured slower: MRRR is slow on the clustered spectra here.)
+  // sign then holds exactly the wanted ones. One sign only, because MRRR is
+  // slow on the clustered spectra of the other side (docs/performance.md,
+  // Conic solver).
   const double bound = m.norm() + 1.0;
   const bool want_positive = 2 * positives <= n;
   const double vl = want_positive ? 0.0 : -bound;
