@@ -95,7 +95,7 @@ std::vector<Contradiction> contradictions(const model::ScenarioParams& p) {
                        " rad, every UAV advances at least " + num(least_advance) +
                        " m towards end, more than the " + num(distance) + " m from start to end"});
 
-  // The straight-line baseline (docs/model.md, baseline trajectory) flies UAV u
+  // The straight-line baseline (docs/model.md §6.3) flies UAV u
   // at its cruise altitude, climbing there in the first slot and descending in
   // the last.
   const double top = model::cruise_altitude(p, p.uavs - 1);
