@@ -1,7 +1,5 @@
 // `isac eval FILE.json`: the explicit-input model evaluation of docs/model.md §8.
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "engine/cli/commands.hpp"
 #include "engine/io/eval_json.hpp"
@@ -14,18 +12,14 @@ void add_eval_command(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   auto indent = std::make_shared<int>(-1);
   cmd->add_option("file", *file, "Input JSON file ('-' for standard input)")->required();
-  cmd->add_option("--indent", *indent, "Pretty-print with this indent (default: one line)");
+  // nlohmann's serializer reads past its buffer for indents of about a
+  // thousand; no one needs more than a few.
+  cmd->add_option("--indent", *indent, "Pretty-print with this indent, 0 to 16 (default: one line)")
+      ->check(CLI::Range(0, 16));
   cmd->callback([file, indent] {
-    std::stringstream text;
-    if (*file == "-") {
-      text << std::cin.rdbuf();
-    } else {
-      std::ifstream in(*file);
-      if (!in) throw io::EvalInputError(*file + ": cannot open");
-      text << in.rdbuf();
-    }
+    const std::string text = io::read_eval_input(*file);
     const std::string where = *file == "-" ? "<stdin>" : *file;
-    const nlohmann::json input = io::parse_json_text(text.str(), where);
+    const nlohmann::json input = io::parse_json_text(text, where);
     std::cout << io::evaluate_json(input, where).dump(*indent) << "\n";
   });
 }

@@ -1,13 +1,18 @@
 #include "engine/io/eval_json.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <limits>
+#include <sstream>
 
 #include "engine/model/energy.hpp"
 #include "engine/model/slot.hpp"
 #include "engine/model/trajectory.hpp"
 #include "engine/params/closest_name.hpp"
 #include "engine/params/json_params.hpp"
+#include "engine/params/param_value.hpp"
 
 namespace isac::io {
 
@@ -101,6 +106,42 @@ class Reader {
   std::string where_;
 };
 
+// Where and why a parse failed, from nlohmann's SAX interface, which reports
+// the position of every error (json::parse loses it for out-of-range numbers).
+struct ErrorPosition final : nlohmann::json_sax<json> {
+  std::size_t byte = 0;
+  std::string message = "unreadable";
+
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& e) override {
+    byte = position;
+    message = e.what();
+    // Keep nlohmann's own words, without its exception id.
+    const auto syntax = message.find("syntax error");
+    if (syntax != std::string::npos) {
+      message = message.substr(syntax);
+    } else if (const auto id_end = message.find("] "); id_end != std::string::npos) {
+      message = message.substr(id_end + 2);
+    }
+    // The last token read is quoted in the message: a long one is cut.
+    constexpr std::size_t kShown = 160;
+    if (message.size() > kShown) message = message.substr(0, kShown) + "...";
+    return false;
+  }
+};
+
 // M is the length of the first beam or fading vector present.
 std::size_t antenna_count(const Reader& r, const json& in) {
   for (const char* key : {"g", "nlos_echo", "isens"}) {
@@ -115,13 +156,33 @@ std::size_t antenna_count(const Reader& r, const json& in) {
 
 }  // namespace
 
+std::string read_eval_input(const std::string& file) {
+  std::stringstream text;
+  if (file == "-") {
+    text << std::cin.rdbuf();
+    return text.str();
+  }
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw EvalInputError(file + ": cannot read: is a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw EvalInputError(file + ": cannot open");
+  text << in.rdbuf();
+  if (in.bad()) throw EvalInputError(file + ": cannot read");
+  return text.str();
+}
+
 nlohmann::json parse_json_text(const std::string& text, const std::string& where) {
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception&) {
+    // A syntax error or a number out of range (1e400): read the text again
+    // to learn where, since only parse errors carry a position.
+    ErrorPosition at;
+    json::sax_parse(text, &at);
     // nlohmann reports a byte offset; people look for a line and column.
     std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+    for (std::size_t i = 0; i + 1 < at.byte && i < text.size(); ++i) {
       if (text[i] == '\n') {
         ++line;
         column = 1;
@@ -129,11 +190,8 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& where
         ++column;
       }
     }
-    std::string msg = e.what();
-    const auto colon = msg.find("syntax error");
-    if (colon != std::string::npos) msg = msg.substr(colon);
     throw EvalInputError(where + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                         ": invalid JSON: " + msg);
+                         ": invalid JSON: " + at.message);
   }
 }
 
@@ -146,7 +204,8 @@ nlohmann::json evaluate_json(const nlohmann::json& in, const std::string& where)
   for (const auto& [key, value] : in.items()) {
     std::vector<std::string> names(std::begin(kKeys), std::end(kKeys));
     if (std::find(names.begin(), names.end(), key) == names.end())
-      r.fail(key, "unknown key (did you mean '" + params::closest_name(key, names) + "'?)");
+      r.fail(params::key_text(key),
+             "unknown key (did you mean '" + params::closest_name(key, names) + "'?)");
   }
 
   model::ScenarioParams p;

@@ -16,6 +16,10 @@ class EvalInputError : public std::invalid_argument {
 // `where` names the input in messages (its file name).
 nlohmann::json evaluate_json(const nlohmann::json& input, const std::string& where);
 
+// The text of FILE, or of standard input for "-". A directory or an
+// unreadable file is EvalInputError.
+std::string read_eval_input(const std::string& file);
+
 // Parses JSON text; a syntax error becomes one line `WHERE:LINE:COLUMN: ...`.
 nlohmann::json parse_json_text(const std::string& text, const std::string& where);
 

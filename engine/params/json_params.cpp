@@ -14,7 +14,8 @@ namespace isac::params {
 namespace {
 
 [[noreturn]] void fail(const std::string& where, const std::vector<Problem>& problems) {
-  std::string message = where + ": " + problems.front().key + ": " + problems.front().message;
+  std::string message =
+      where + ": " + key_text(problems.front().key) + ": " + problems.front().message;
   if (problems.size() > 1)
     message += " (and " + std::to_string(problems.size() - 1) + " more problems)";
   throw ParamError(message);
@@ -34,6 +35,8 @@ model::ScenarioParams params_from_json(const nlohmann::json& params, const std::
     if (!index) {
       if (name == "realizations" || name == "seed" || name == "algorithms")
         problems.push_back({0, name, "is a job-file setting, not a scenario parameter"});
+      else if (!problems.empty())  // only the first is shown: spare the search
+        problems.push_back({0, name, "unknown key"});
       else
         problems.push_back(
             {0, name, "unknown key; did you mean \"" + closest_name(name, names) + "\"?"});
@@ -52,7 +55,14 @@ model::ScenarioParams params_from_json(const nlohmann::json& params, const std::
   std::vector<const ParamValue*> given(keys.size(), nullptr);
   for (std::size_t i = 0; i < keys.size(); ++i)
     if (checked[i]) given[i] = &*checked[i];
-  return to_params(complete_point(given));
+  const model::ScenarioParams p = to_params(complete_point(given));
+  for (const Contradiction& c : contradictions(p)) {
+    const std::string& at =
+        blamed_key(c, [&](const std::string& k) { return given[key_index(k)] != nullptr; });
+    problems.push_back({0, at, c.message});
+  }
+  if (!problems.empty()) fail(where, problems);
+  return p;
 }
 
 }  // namespace isac::params

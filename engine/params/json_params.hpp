@@ -17,8 +17,9 @@ class ParamError : public std::invalid_argument {
 };
 
 // The scenario of a JSON object of job-file keys, the others at their
-// defaults. Throws ParamError whose what() is one line `WHERE: key: message`
-// (the first problem, and how many more).
+// defaults, after the same checks as a job file's point (each value, then
+// across keys). Throws ParamError whose what() is one line
+// `WHERE: key: message` (the first problem, and how many more).
 model::ScenarioParams params_from_json(const nlohmann::json& params, const std::string& where);
 
 }  // namespace isac::params

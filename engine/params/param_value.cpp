@@ -1,5 +1,6 @@
 #include "engine/params/param_value.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -70,6 +71,15 @@ std::string quote_short(std::string_view s) {
   std::size_t cut = kShownChars;
   while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
   return quote_text(s.substr(0, cut)) + "...";
+}
+
+std::string key_text(std::string_view name) {
+  const bool plain = !name.empty() && name.size() <= kShownChars &&
+                     std::none_of(name.begin(), name.end(), [](char c) {
+                       const auto u = static_cast<unsigned char>(c);
+                       return u < 0x20 || u == 0x7f || c == '"' || c == '\\';
+                     });
+  return plain ? std::string(name) : quote_short(name);
 }
 
 std::string to_toml_text(const ParamValue& v) {

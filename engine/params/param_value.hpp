@@ -36,6 +36,10 @@ std::string quote_text(std::string_view s);
 // that a message stays one readable line whatever the input holds.
 std::string quote_short(std::string_view s);
 inline constexpr std::size_t kShownChars = 40;
+// A key's name as a message shows it: as written when it is short and has no
+// control characters, else quoted and cut like a value (a NUL inside a key
+// would otherwise end the message there).
+std::string key_text(std::string_view name);
 // What a message says about a value: `a float (2.5)`, `a string ("x")`.
 std::string describe(const ParamValue& v);
 

@@ -63,7 +63,11 @@ std::vector<Contradiction> contradictions(const model::ScenarioParams& p) {
   const double dz = p.end.z - p.start.z;
   const double distance = std::hypot(dx, dy);
   const double distance_3d = std::sqrt(dx * dx + dy * dy + dz * dz);
-  if (distance <= 1e-9 * std::max(1.0, p.area_size)) {
+  // "At start" to rounding of the coordinates themselves (not of area_size,
+  // which the positions need not relate to).
+  const double scale = std::max(
+      {1.0, std::abs(p.start.x), std::abs(p.start.y), std::abs(p.end.x), std::abs(p.end.y)});
+  if (distance <= 1e-9 * scale) {
     out.push_back({"no direction",
                    {"end", "start"},
                    "end is horizontally at start, so headings (measured from the direction "
@@ -118,13 +122,13 @@ std::vector<Contradiction> contradictions(const model::ScenarioParams& p) {
     }
     const double first_slot = std::hypot(step, worst_climb);
     if (exceeds(first_slot, p.speed_max_3d * tau))
-      out.push_back(
-          {"climb",
-           {"speed_max_3d", "separation_min", "slots", "horizon", "altitude_min", "start", "end"},
-           "the straight-line baseline changes altitude by up to " + num(worst_climb) +
-               " m in its first or last slot, a 3D step of " + num(first_slot) +
-               " m, more than speed_max_3d * horizon / slots = " + num(p.speed_max_3d * tau) +
-               " m"});
+      out.push_back({"climb",
+                     {"speed_max_3d", "separation_min", "slots", "horizon", "altitude_min", "start",
+                      "end", "uavs"},
+                     "the straight-line baseline changes altitude by up to " + num(worst_climb) +
+                         " m in its first or last slot, a 3D step of " + num(first_slot) +
+                         " m, more than speed_max_3d * horizon / slots = " +
+                         num(p.speed_max_3d * tau) + " m"});
   }
 
   for (std::size_t u = 0; u < p.cluster_centres.size(); ++u) {

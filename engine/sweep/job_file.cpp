@@ -14,6 +14,7 @@
 #include "engine/params/param_key.hpp"
 #include "engine/params/scenario_checks.hpp"
 #include "engine/params/scenario_point.hpp"
+#include "engine/sweep/toml_guard.hpp"
 
 namespace isac::sweep {
 
@@ -150,12 +151,13 @@ class JobFileReader {
   bool too_large_ = false;
   std::size_t points_ = 0;
   std::vector<MergedProblem> merged_;
+  std::size_t unknown_keys_ = 0;
 };
 
 std::string JobFileReader::format(const Problem& p) const {
   std::string s = path_;
   if (p.line > 0) s += ":" + std::to_string(p.line);
-  return s + ": " + p.key + ": " + p.message;
+  return s + ": " + params::key_text(p.key) + ": " + p.message;
 }
 
 int JobFileReader::line_of(std::string_view key) const {
@@ -169,6 +171,8 @@ void JobFileReader::read_entry(const Entry& e) {
     read_run_key(e);
   } else if (const auto key = params::find_scenario_key(e.name)) {
     read_scenario_key(e, *key);
+  } else if (++unknown_keys_ > kShownProblems) {  // not shown: spare the search
+    problems_.push_back({e.line, e.name, "unknown key"});
   } else {
     problems_.push_back(
         {e.line, e.name,
@@ -232,7 +236,7 @@ void JobFileReader::read_algorithms(const Entry& e) {
       problems_.push_back({line, e.name, where + "expected an algorithm name, got " + describe(n)});
     } else if (std::find(known_algorithms_.begin(), known_algorithms_.end(), n.text) ==
                known_algorithms_.end()) {
-      std::string message = where + "unknown algorithm " + to_toml_text(n);
+      std::string message = where + "unknown algorithm " + params::quote_short(n.text);
       if (!known_algorithms_.empty())
         message += "; did you mean \"" + params::closest_name(n.text, known_algorithms_) +
                    "\"? (known: " + known + ")";
@@ -391,6 +395,8 @@ void JobFileReader::expand(params::SweepPlan& plan) {
 }
 
 params::SweepPlan JobFileReader::read(std::string_view text) {
+  if (const auto guard = toml_guard(text))
+    throw JobFileError({format({guard->line, "syntax", guard->message})});
   toml::table root;
   try {
     root = toml::parse(text, path_);
@@ -431,7 +437,11 @@ params::SweepPlan JobFileReader::read(std::string_view text) {
     std::stable_sort(problems_.begin(), problems_.end(),
                      [](const Problem& a, const Problem& b) { return a.line < b.line; });
     std::vector<std::string> lines;
-    for (const Problem& p : problems_) lines.push_back(format(p));
+    for (std::size_t i = 0; i < std::min(problems_.size(), kShownProblems); ++i)
+      lines.push_back(format(problems_[i]));
+    if (problems_.size() > kShownProblems)
+      lines.push_back(path_ + ": and " + std::to_string(problems_.size() - kShownProblems) +
+                      " more problems");
     throw JobFileError(std::move(lines));
   }
   return plan;

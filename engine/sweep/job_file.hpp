@@ -23,6 +23,9 @@ class JobFileError : public std::invalid_argument {
   std::vector<std::string> problems_;
 };
 
+// Most problems a JobFileError lists; a last line counts the others.
+inline constexpr std::size_t kShownProblems = 50;
+
 // Largest expansion a job file may ask for.
 inline constexpr std::size_t kMaxJobs = 10'000'000;
 // Every point carries its parameters and their JSON, so points are bounded

@@ -28,8 +28,13 @@ def make_case(rng):
         params["noise_dbm"] = rng.uniform(-120, -90)
         params["alpha0_db"] = rng.uniform(-80, -60)
         params["kappa"] = rng.uniform(0.1, 2)
-        params["horizon"] = rng.uniform(10, 100)
-        params["slots"] = rng.randint(2, 100)
+        params["horizon"] = T = rng.uniform(10, 100)
+        params["slots"] = N = rng.randint(2, 100)
+        # `params` is a scenario that must pass the job-file checks across
+        # keys: the default straight line (500 m, climbing up to 10 m in one
+        # slot) must be flyable in T seconds. Speeds enter no eval output.
+        params["speed_max"] = max(20.0, 1.01 * 500 / T)
+        params["speed_max_3d"] = max(20.0, 1.01 * math.hypot(500, 10 * N) / T)
     case = {
         "params": params,
         "uavs": [[rng.uniform(0, 500), rng.uniform(0, 500), rng.uniform(150, 200)] for _ in range(U)],

@@ -101,6 +101,20 @@ TEST_CASE("help and version exit 0; bad flags exit 2 with one line") {
   CHECK(run_isac("run x.toml -o y.h5 --threads 0").code == 2);
 }
 
+TEST_CASE("eval: an indent beyond 16 is a bad flag, not a heap over-read") {
+  // nlohmann's serializer read past its buffer for --indent around 1100.
+  TempDir d;
+  const std::string in = d.file("in.json", "{}");
+  for (const char* indent : {"2000", "100000", "-2"}) {
+    const Output o = run_isac("eval " + in + " --indent " + indent);
+    INFO(indent);
+    CHECK(o.code == 2);
+    CHECK(lines(o.err) == 1);
+    CHECK(o.out.empty());
+  }
+  CHECK(run_isac("eval " + d.path.string() + " --indent 2").code == 2);  // a directory
+}
+
 TEST_CASE("an invalid job file is refused before anything is written") {
   TempDir d;
   const std::string job =

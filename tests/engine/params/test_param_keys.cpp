@@ -248,7 +248,7 @@ TEST_CASE("number ranges", "[param_keys]") {
 
 TEST_CASE("JSON params set the given keys, the others keep their defaults", "[param_keys][json]") {
   const model::ScenarioParams p = from_json_text(
-      R"({"uavs": 2, "users_per_uav": 6, "cluster_centres": [[1, 2], [3, 4]],
+      R"({"uavs": 2, "users_per_uav": 6, "targets_per_uav": 1, "cluster_centres": [[1, 2], [3, 4]],
           "start": [0, 0, 160], "crb_threshold": 5e-7})");
   CHECK(p.slots == model::ScenarioParams{}.slots);
   CHECK(p.uavs == 2);
@@ -298,6 +298,11 @@ TEST_CASE("a point's JSON reads back through the JSON path to the same parameter
   std::vector<std::optional<ParamValue>> given(keys.size());
   given[*params::find_scenario_key("uavs")] = ParamValue::of_integer(2);
   given[*params::find_scenario_key("targets_per_uav")] = ParamValue::of_integer(3);
+  given[*params::find_scenario_key("users_per_uav")] =
+      ParamValue::of_array({ParamValue::of_integer(2), ParamValue::of_integer(5)});
+  given[*params::find_scenario_key("cluster_centres")] = ParamValue::of_array(
+      {ParamValue::of_array({ParamValue::of_real(100), ParamValue::of_real(100)}),
+       ParamValue::of_array({ParamValue::of_real(400), ParamValue::of_real(400)})});
   given[*params::find_scenario_key("p_max_dbm")] = ParamValue::of_real(23.5);
   given[*params::find_scenario_key("energy_preset")] = ParamValue::of_string("zeng2019");
   std::vector<const ParamValue*> pointers;
