@@ -2,11 +2,13 @@
 // Residuals, objectives and certificates of an iterate of the embedding,
 // evaluated on the original (unscaled) data.
 #include <algorithm>
+#include <optional>
 
 #include <Eigen/Core>
 
 #include "solvers/conic/problem.hpp"
 #include "solvers/conic/settings.hpp"
+#include "solvers/conic/summary.hpp"
 
 namespace isac::conic {
 
@@ -38,5 +40,10 @@ struct IterateQuality {
 IterateQuality assess(const ConicProblem& problem, const Settings& settings,
                       const Eigen::VectorXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& s,
                       double tau);
+
+// The status an assessed iterate ends the solve with: solved within the
+// tolerances, else infeasible or unbounded when its certificate is within
+// eps_infeas; none while the iterations should go on.
+std::optional<Status> termination_status(const IterateQuality& quality, const Settings& settings);
 
 }  // namespace isac::conic
