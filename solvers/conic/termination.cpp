@@ -47,11 +47,4 @@ IterateQuality assess(const ConicProblem& problem, const Settings& settings,
   return q;
 }
 
-std::optional<Status> termination_status(const IterateQuality& quality, const Settings& settings) {
-  if (quality.optimal()) return Status::solved;
-  if (quality.infeasibility <= settings.eps_infeas) return Status::infeasible;
-  if (quality.unboundedness <= settings.eps_infeas) return Status::unbounded;
-  return std::nullopt;
-}
-
 }  // namespace isac::conic

@@ -1,6 +1,7 @@
 #pragma once
 // Residuals, objectives and certificates of an iterate of the embedding,
-// evaluated on the original (unscaled) data.
+// evaluated on the original (unscaled) data, and the status they end a solve
+// with.
 #include <algorithm>
 #include <optional>
 
@@ -43,7 +44,14 @@ IterateQuality assess(const ConicProblem& problem, const Settings& settings,
 
 // The status an assessed iterate ends the solve with: solved within the
 // tolerances, else infeasible or unbounded when its certificate is within
-// eps_infeas; none while the iterations should go on.
-std::optional<Status> termination_status(const IterateQuality& quality, const Settings& settings);
+// eps_infeas; none while the iterations should go on. Inline: it runs at
+// every check, where a call's cost shows on the smallest problems.
+inline std::optional<Status> termination_status(const IterateQuality& quality,
+                                                const Settings& settings) {
+  if (quality.optimal()) return Status::solved;
+  if (quality.infeasibility <= settings.eps_infeas) return Status::infeasible;
+  if (quality.unboundedness <= settings.eps_infeas) return Status::unbounded;
+  return std::nullopt;
+}
 
 }  // namespace isac::conic
