@@ -55,6 +55,9 @@ void Solver::Workspace::begin(const ConicSolution* start, bool continue_previous
   accel->reset();
 }
 
+// The splitting iterations: a step; every check_interval iterations a
+// termination check and, when due, a Newton attempt; then either a change of
+// the scale, which restarts the sequence, or an accelerated next point.
 Solver::Workspace::Stop Solver::Workspace::iterate(Progress& progress) {
   int iter = 0;
   for (; iter < settings.max_iters; ++iter) {
