@@ -4,11 +4,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <tuple>
+
+#include <unistd.h>
 
 #include "solvers/conic/psd_vector.hpp"
 
@@ -67,16 +71,64 @@ std::vector<std::string> tokens(const std::string& line) {
   return out;
 }
 
-// Integer tokens at the start of a header line, stopping at the first word
-// such as "=mDIM" that SDPLIB appends as a comment.
-std::vector<long> leading_ints(const std::string& line) {
+// A header line (m, the number of blocks, the block sizes): integer tokens,
+// optionally followed by a comment such as SDPLIB's "=mDIM". A comment starts
+// at the first token that does not begin like a number; a number-like token
+// that is not an integer is an error, so that nothing is silently dropped.
+std::vector<long> header_ints(const std::string& line, const LineReader& reader) {
   std::vector<long> out;
   for (const std::string& token : tokens(line)) {
+    if (token.find_first_of("0123456789+-.") != 0) break;
     long v = 0;
-    if (!parse_int(token, v)) break;
+    if (!parse_int(token, v)) reader.fail("expected an integer, found '" + token + "'");
     out.push_back(v);
   }
   return out;
+}
+
+// The integers of a header line that must hold exactly `count` of them.
+std::vector<long> header_line(const std::string& line, std::size_t count, const std::string& what,
+                              const LineReader& reader) {
+  const std::vector<long> values = header_ints(line, reader);
+  if (values.size() != count) {
+    reader.fail("expected " + what + " on one line (" + std::to_string(count) +
+                (count == 1 ? " integer" : " integers") + "), found " +
+                std::to_string(values.size()));
+  }
+  return values;
+}
+
+// The solver indexes rows with int; it keeps about 80 vectors of all rows
+// (with the default settings, 60 of them the Anderson acceleration's history
+// of 30) and a few n x n work matrices for the largest PSD block. Block
+// sizes that overflow the index or cannot fit in this machine's memory are
+// refused here, before anything of that size is allocated.
+void check_problem_size(const SdpaProblem& p, const LineReader& reader) {
+  std::int64_t rows = 0;
+  std::int64_t largest = 0;
+  for (const int size : p.blocks) {
+    const std::int64_t n = std::abs(static_cast<std::int64_t>(size));
+    rows += size < 0 ? n : n * (n + 1) / 2;
+    if (size > 0) largest = std::max(largest, n);
+  }
+  if (rows > std::numeric_limits<int>::max() / 2) {
+    reader.fail("the blocks need " + std::to_string(rows) +
+                " rows, more than the solver's index range (" +
+                std::to_string(std::numeric_limits<int>::max() / 2) + ")");
+  }
+  const double bytes =
+      8.0 * (80.0 * static_cast<double>(rows) +
+             6.0 * static_cast<double>(largest) * static_cast<double>(largest) + 8.0 * p.m);
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page_size = sysconf(_SC_PAGESIZE);
+  const double memory = pages > 0 && page_size > 0 ? double(pages) * double(page_size) : 0.0;
+  if (memory > 0.0 && bytes > memory) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "the blocks need about %.3g GB of memory to solve; this machine has %.3g GB",
+                  bytes / 1e9, memory / 1e9);
+    reader.fail(text);
+  }
 }
 
 }  // namespace
@@ -86,45 +138,41 @@ SdpaProblem parse_sdpa(std::istream& in, const std::string& name) {
   std::string line;
   SdpaProblem p;
   if (!reader.next(line)) reader.fail("missing the number of constraint matrices m");
-  const std::vector<long> m_line = leading_ints(line);
-  if (m_line.empty() || m_line[0] < 1 || m_line[0] > 10000000)
-    reader.fail("expected the number of constraint matrices m >= 1");
-  p.m = static_cast<int>(m_line[0]);
+  const long m = header_line(line, 1, "the number of constraint matrices m", reader)[0];
+  if (m < 1 || m > 10000000) reader.fail("expected the number of constraint matrices m >= 1");
+  p.m = static_cast<int>(m);
 
   if (!reader.next(line)) reader.fail("missing the number of blocks");
-  const std::vector<long> nb_line = leading_ints(line);
-  if (nb_line.empty() || nb_line[0] < 1 || nb_line[0] > 10000000)
-    reader.fail("expected the number of blocks >= 1");
-  const int nblocks = static_cast<int>(nb_line[0]);
+  const long nb = header_line(line, 1, "the number of blocks", reader)[0];
+  if (nb < 1 || nb > 10000000) reader.fail("expected the number of blocks >= 1");
+  const int nblocks = static_cast<int>(nb);
 
-  while (static_cast<int>(p.blocks.size()) < nblocks) {
-    if (!reader.next(line)) reader.fail("missing block sizes");
-    for (const long size : leading_ints(line)) {
-      if (static_cast<int>(p.blocks.size()) == nblocks) break;
-      if (size == 0 || std::abs(size) > 100000) reader.fail("block size must be a nonzero integer");
-      p.blocks.push_back(static_cast<int>(size));
-    }
-    if (leading_ints(line).empty()) reader.fail("expected block sizes");
+  if (!reader.next(line)) reader.fail("missing block sizes");
+  for (const long size :
+       header_line(line, static_cast<std::size_t>(nblocks), "the block sizes", reader)) {
+    if (size == 0 || std::abs(size) > 100000) reader.fail("block size must be a nonzero integer");
+    p.blocks.push_back(static_cast<int>(size));
   }
+  check_problem_size(p, reader);
 
+  if (!reader.next(line)) reader.fail("missing the objective vector c");
+  const auto words = tokens(line);
+  if (words.size() != static_cast<std::size_t>(p.m)) {
+    reader.fail("expected the objective vector c on one line (" + std::to_string(p.m) +
+                " numbers), found " + std::to_string(words.size()) + " tokens");
+  }
   p.c.resize(p.m);
-  int filled = 0;
-  while (filled < p.m) {
-    if (!reader.next(line)) reader.fail("missing entries of the objective vector c");
-    const auto words = tokens(line);
-    for (const std::string& word : words) {
-      if (filled == p.m) break;
-      double v = 0.0;
-      if (!parse_double(word, v))
-        reader.fail("bad number '" + word + "' in the objective vector c");
-      p.c[filled++] = v;
-    }
+  for (int i = 0; i < p.m; ++i) {
+    if (!parse_double(words[i], p.c[i]))
+      reader.fail("bad number '" + words[i] + "' in the objective vector c");
   }
 
   std::map<std::tuple<int, int, int, int>, std::size_t> seen;
   while (reader.next(line)) {
     const auto words = tokens(line);
-    if (words.size() < 5) reader.fail("expected 'matrix block row col value'");
+    if (words.size() != 5)
+      reader.fail("expected 'matrix block row col value' (5 tokens), found " +
+                  std::to_string(words.size()));
     long matrix = 0, block = 0, row = 0, col = 0;
     double value = 0.0;
     if (!parse_int(words[0], matrix) || !parse_int(words[1], block) || !parse_int(words[2], row) ||
@@ -155,6 +203,8 @@ SdpaProblem parse_sdpa(std::istream& in, const std::string& name) {
 }
 
 SdpaProblem read_sdpa(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw SdpaError(path + ":0: is a directory");
   std::ifstream in(path);
   if (!in) throw SdpaError(path + ":0: cannot open file");
   return parse_sdpa(in, path);
@@ -175,9 +225,10 @@ void write_sdpa(const SdpaProblem& p, std::ostream& out) {
 
 void write_sdpa(const SdpaProblem& p, const std::string& path) {
   std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) throw SdpaError(path + ": cannot be opened for writing");
   write_sdpa(p, out);
-  if (!out) throw std::runtime_error("write failed for " + path);
+  out.close();
+  if (!out) throw SdpaError(path + ": could not be written completely");
 }
 
 std::vector<bool> hermitian_blocks(const SdpaProblem& sdpa) {

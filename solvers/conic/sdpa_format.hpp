@@ -37,7 +37,7 @@ struct SdpaProblem {
 
 SdpaProblem read_sdpa(const std::string& path);
 SdpaProblem parse_sdpa(std::istream& in, const std::string& name);
-// Full precision (round-trips exactly). Throws std::runtime_error on I/O failure.
+// Full precision (round-trips exactly). Throws SdpaError when `path` cannot be written.
 void write_sdpa(const SdpaProblem& problem, const std::string& path);
 void write_sdpa(const SdpaProblem& problem, std::ostream& out);
 

@@ -112,3 +112,38 @@ TEST_CASE("Hermitian detection accepts rounding and rejects broken structure", "
   p.entries.push_back({1, 0, 0, 2, 0.5});  // a real B diagonal: not Hermitian
   CHECK(hermitian_blocks(p) == std::vector<bool>{false, false});
 }
+
+TEST_CASE("SDPA reader refuses a line with the wrong count of tokens", "[sdpa]") {
+  // 3 blocks declared, 2 sizes given: the c line must not be taken as the third.
+  CHECK_THROWS_WITH(parse("1\n3\n2 2\n1\n0 1 1 1 1\n"),
+                    Contains("mem.dat-s:3:") && Contains("block sizes"));
+  CHECK_THROWS_WITH(parse("1\n2\n2 2 2\n1\n0 1 1 1 1\n"), Contains("mem.dat-s:3:"));
+  CHECK_THROWS_WITH(parse("1 2\n1\n2\n1\n0 1 1 1 1\n"), Contains("mem.dat-s:1:"));
+  CHECK_THROWS_WITH(parse("2\n1\n2\n1\n0 1 1 1 1\n"), Contains("mem.dat-s:4:"));
+  CHECK_THROWS_WITH(parse("1\n1\n2\n1 2\n0 1 1 1 1\n"), Contains("mem.dat-s:4:"));
+  CHECK_THROWS_WITH(parse("1\n1\n2\n1\n0 1 1 1 1 5\n"), Contains("mem.dat-s:5:"));
+  CHECK_THROWS_WITH(parse("1\n1\n2.5\n1\n"), Contains("mem.dat-s:3:"));
+  // Header words after the numbers stay comments.
+  CHECK(parse("1 =mDIM\n1 =nBLOCK\n2 =bLOCKsTRUCT\n1\n0 1 1 1 1\n").blocks == std::vector<int>{2});
+}
+
+TEST_CASE("SDPA reader refuses block sizes the solver cannot index or hold", "[sdpa]") {
+  // Order 70000 overflowed int n(n+1)/2; 46341 is the first order to do so.
+  CHECK_THROWS_WITH(parse("1\n1\n70000\n1\n0 1 1 1 1\n"),
+                    Contains("mem.dat-s:3:") && Contains("index range"));
+  CHECK_THROWS_WITH(parse("1\n1\n46341\n1\n"), Contains("index range"));
+  CHECK_THROWS_WITH(parse("1\n2\n40000 40000\n1\n"), Contains("index range"));
+  // Indexable, but no machine this runs on has the 590 GB it needs.
+  CHECK_THROWS_WITH(parse("1\n1\n40000\n1\n0 1 1 1 1\n"),
+                    Contains("mem.dat-s:3:") && Contains("GB of memory"));
+  CHECK(parse("1\n1\n-100000\n1\n0 1 7 7 1\n").blocks == std::vector<int>{-100000});
+}
+
+TEST_CASE("SDPA reader names a directory and an unwritable output", "[sdpa]") {
+  CHECK_THROWS_WITH(read_sdpa(ISAC_DATA_DIR), Contains("is a directory"));
+  SdpaProblem p;
+  p.m = 1;
+  p.blocks = {1};
+  p.c = Eigen::VectorXd::Ones(1);
+  CHECK_THROWS_AS(write_sdpa(p, "/nonexistent/dir/x.dat-s"), std::invalid_argument);
+}
