@@ -42,6 +42,8 @@ isac_test(algorithms engine/algorithms isac_algorithms)
 isac_test(sweep engine/sweep isac_sweep)
 isac_test(io engine/io isac_io)
 isac_test(cli engine/cli isac_io)
+# The CLI tests damage results files with the io tests' editing helpers.
+target_sources(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/engine/io/results_damage.cpp)
 isac_test(conic solvers/conic isac_conic)
 isac_test(rl rl isac_rl)
 

@@ -13,6 +13,7 @@
 #include "engine/algorithms/solution_metrics.hpp"
 #include "engine/beamforming/sdp_export.hpp"
 #include "engine/cli/commands.hpp"
+#include "engine/io/output_file.hpp"
 #include "engine/scenario/realization.hpp"
 #include "engine/sweep/job_file.hpp"
 #include "engine/trajectory/straight_line.hpp"
@@ -51,7 +52,8 @@ void export_sdp(const ExportOptions& o) {
       o.step == "comm" ? beamforming::StepKind::comm : beamforming::StepKind::sensing;
   const conic::ConicProblem program =
       beamforming::step_program(p, r.nodes, trajectory, channels, o.slot, o.iteration, step);
-  conic::write_sdpa(beamforming::step_sdpa(program), o.output);
+  const conic::SdpaProblem sdpa = beamforming::step_sdpa(program);
+  io::write_output_file(o.output, [&](std::ostream& out) { conic::write_sdpa(sdpa, out); });
 }
 
 }  // namespace

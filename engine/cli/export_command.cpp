@@ -1,10 +1,9 @@
 // `isac export OUT.h5 --csv [-o FILE]`: one CSV row per done job.
-#include <fstream>
 #include <iostream>
 
 #include "engine/cli/commands.hpp"
+#include "engine/io/output_file.hpp"
 #include "engine/io/results_csv.hpp"
-#include "engine/io/results_error.hpp"
 
 namespace isac::cli {
 
@@ -17,20 +16,19 @@ void add_export_command(CLI::App& app) {
   // CSV is the only format so far; the flag keeps room for others.
   cmd->add_flag("--csv", *csv, "Write CSV (job, algorithm, realization, swept keys, scalars)")
       ->required();
-  cmd->add_option("-o,--output", *output, "Write to this file instead of standard output");
-  cmd->callback([file, output, csv] {  // csv: CLI11 writes the flag through this pointer
-    const io::ResultsReader reader(*file);
-    if (output->empty()) {
-      io::write_results_csv(reader, std::cout);
-      std::cout.flush();
-      return;
-    }
-    std::ofstream out(*output);
-    if (!out) throw io::ResultsFileError(*output, "cannot be opened for writing");
-    io::write_results_csv(reader, out);
-    out.close();
-    if (!out) throw io::ResultsFileError(*output, "could not be written completely");
-  });
+  CLI::Option* output_given =
+      cmd->add_option("-o,--output", *output, "Write to this file instead of standard output");
+  cmd->callback(
+      [file, output, output_given, csv] {  // csv: CLI11 writes the flag through this pointer
+        const io::ResultsReader reader(*file);
+        if (output_given->count() == 0) {
+          io::write_results_csv(reader, std::cout);
+          std::cout.flush();
+          return;
+        }
+        io::write_output_file(
+            *output, [&](std::ostream& out) { io::write_results_csv(reader, out); }, *file);
+      });
 }
 
 }  // namespace isac::cli

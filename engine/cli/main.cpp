@@ -7,9 +7,17 @@
 #include <iostream>
 #include <stdexcept>
 
+#include <hdf5.h>
+
 #include "engine/cli/commands.hpp"
+#include "engine/cli/stop_signals.hpp"
 
 int main(int argc, char** argv) {
+  isac::cli::hold_stop_signals();
+  // Before any other HDF5 call: HDF5's exit handler closes files still open,
+  // and on a file whose writes failed (a full disk) that close crashes in
+  // H5F__close_cb. Every file is closed by its owner before exit anyway.
+  H5dont_atexit();
   CLI::App app{"isac: multi-UAV integrated sensing and communication engine"};
   app.set_version_flag("--version", std::string("isac ") + ISAC_VERSION);
   app.require_subcommand(1);
@@ -21,6 +29,11 @@ int main(int argc, char** argv) {
   isac::cli::add_summary_command(app);
   isac::cli::add_export_command(app);
   isac::cli::add_validate_command(app);
+  for (CLI::App* command : app.get_subcommands({})) {
+    if (command->get_name() != "run") {
+      command->preparse_callback([](std::size_t) { isac::cli::release_stop_signals(); });
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -26,7 +26,9 @@ struct RlOptions {
   long eval_every = 0;  // 0: the algorithm's default
   int eval_episodes = 10;
   bool json = false;
+  bool quiet = false;
   std::string output;
+  bool output_given = false;
 };
 
 class RlOutputError : public std::invalid_argument {
@@ -153,8 +155,14 @@ void run_pendulum(const RlOptions& o) {
   if (o.steps <= 0) throw RlOutputError("--steps: must be positive");
   if (o.eval_every < 0) throw RlOutputError("--eval-every: must be non-negative");
   if (o.eval_episodes <= 0) throw RlOutputError("--eval-episodes: must be positive");
+  if (o.output_given && o.output.empty())
+    throw RlOutputError("-o '': is not a file name (the output path is empty)");
   std::unique_ptr<CurveFile> file;
   if (!o.output.empty()) file = std::make_unique<CurveFile>(o.output);
+  // Training takes minutes at the default steps: say so, unless --quiet.
+  if (!o.quiet)
+    std::cerr << "isac rl: training " << o.algo << " on Pendulum-v1 for " << o.steps
+              << " steps (seed " << o.seed << ")\n";
   rl::LearningCurve curve;
   if (o.algo == "ddpg") {
     rl::Pendulum env, eval_env;
@@ -178,6 +186,9 @@ void run_pendulum(const RlOptions& o) {
     curve = rl::train_a2c(envs, eval_env, cfg, s);
   }
   if (file) file->write(curve, o.seed);
+  if (!o.quiet)
+    std::cerr << "isac rl: done in " << curve.seconds << " s"
+              << (file ? "; curve in " + o.output : std::string()) << "\n";
   if (o.json)
     print_json(curve, o);
   else
@@ -201,8 +212,13 @@ void add_rl_command(CLI::App& app) {
   pendulum->add_option("--eval-episodes", o->eval_episodes, "Episodes per evaluation")
       ->capture_default_str();
   pendulum->add_flag("--json", o->json, "Print one JSON object (key eval_mean_return)");
-  pendulum->add_option("-o,--output", o->output, "Write the curve to this HDF5 file");
-  pendulum->callback([o] { run_pendulum(*o); });
+  pendulum->add_flag("-q,--quiet", o->quiet, "Nothing on stderr");
+  CLI::Option* output =
+      pendulum->add_option("-o,--output", o->output, "Write the curve to this HDF5 file");
+  pendulum->callback([o, output] {
+    o->output_given = output->count() > 0;
+    run_pendulum(*o);
+  });
 }
 
 }  // namespace isac::cli

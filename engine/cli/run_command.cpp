@@ -2,12 +2,11 @@
 // threads, stream results into HDF5; `--resume` completes an interrupted file.
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <iostream>
 
 #include "engine/algorithms/registry.hpp"
 #include "engine/cli/commands.hpp"
+#include "engine/cli/stop_signals.hpp"
 #include "engine/io/results_file.hpp"
 #include "engine/sweep/job_file.hpp"
 #include "engine/sweep/scheduler.hpp"
@@ -15,14 +14,6 @@
 namespace isac::cli {
 
 namespace {
-
-// A signal handler can only reach static storage: this flag is the one
-// process-wide state of `isac run`, read by the scheduler between jobs.
-std::atomic<bool> g_stop_requested{false};
-
-extern "C" void request_stop(int) {
-  g_stop_requested.store(true);
-}
 
 class FileSink : public sweep::ResultSink {
  public:
@@ -43,28 +34,23 @@ struct RunOptions {
 };
 
 int run(const RunOptions& o) {
+  const StopOnSignals signals;
   if (o.resume && o.force)
     throw std::invalid_argument("--resume and --force contradict each other: pick one");
   const sweep::SweepPlan plan = sweep::load_job_file(o.job_file, algorithms::algorithm_names());
-  io::ResultsFile file = o.resume ? io::ResultsFile::resume(o.output, plan)
+  io::ResultsFile file = o.resume ? io::ResultsFile::resume_or_create(o.output, plan, ISAC_VERSION)
                                   : io::ResultsFile::create(o.output, plan, ISAC_VERSION, o.force);
   std::vector<bool> done(file.done().begin(), file.done().end());
   const std::size_t already = file.done_count();
-
-  g_stop_requested = false;
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
 
   sweep::ProgressMeter progress("isac run", plan.job_count(), already,
                                 o.quiet ? nullptr : &std::cerr, isatty(STDERR_FILENO) != 0);
   FileSink sink(file);
   sweep::SchedulerOptions options;
   options.threads = o.threads;
-  options.stop = &g_stop_requested;
+  options.stop = signals.flag();
   const sweep::SweepStats stats = sweep::run_sweep(plan, done, sink, options, &progress);
   file.close();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
 
   if (stats.interrupted) {
     std::cerr << "isac run: interrupted after " << stats.completed << " new jobs; "
@@ -88,7 +74,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "Results file (HDF5)")->required();
   cmd->add_option("-t,--threads", o->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
-  cmd->add_flag("--resume", o->resume, "Complete an interrupted results file");
+  cmd->add_flag("--resume", o->resume,
+                "Complete an interrupted results file (starts the run if there is none yet)");
   cmd->add_flag("--force", o->force, "Overwrite an existing results file");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   cmd->callback([o] {

@@ -1,5 +1,6 @@
 // `isac validate JOB.toml...`: checks job files without running anything.
-// Prints one summary line per valid file; for an invalid one, every problem on
+// Prints one summary line per valid file (with the size its results file
+// will take); for an invalid one, every problem on
 // its own line (FILE:LINE: key: message), then fails with exit code 2.
 #include <iostream>
 #include <memory>
@@ -9,6 +10,7 @@
 
 #include "engine/algorithms/registry.hpp"
 #include "engine/cli/commands.hpp"
+#include "engine/io/results_size.hpp"
 #include "engine/sweep/job_file.hpp"
 #include "engine/sweep/param_keys.hpp"
 
@@ -42,7 +44,8 @@ void add_validate_command(CLI::App& app) {
         std::cout << file << ": valid: " << counted(plan.points.size(), "point") << " x "
                   << counted(static_cast<std::size_t>(plan.realizations), "realization") << " x "
                   << counted(plan.algorithms.size(), "algorithm") << " = "
-                  << counted(plan.job_count(), "job") << "\n";
+                  << counted(plan.job_count(), "job") << "; results file about "
+                  << io::format_bytes(io::results_file_bytes(plan)) << "\n";
       } catch (const sweep::JobFileError& e) {
         ++invalid;
         for (const std::string& line : e.problems()) std::cerr << line << "\n";

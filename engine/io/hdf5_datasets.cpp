@@ -52,6 +52,16 @@ hsize_t element_count(const DataspaceHandle& space, const std::string& path,
 
 }  // namespace
 
+hsize_t chunk_rows(hsize_t rows, hsize_t row_bytes) {
+  return std::clamp<hsize_t>(kChunkBytes / std::max<hsize_t>(row_bytes, 1), 1,
+                             std::max<hsize_t>(rows, 1));
+}
+
+hsize_t allocated_bytes(hsize_t rows, hsize_t row_bytes) {
+  const hsize_t chunk = chunk_rows(rows, row_bytes);
+  return (std::max<hsize_t>(rows, 1) + chunk - 1) / chunk * chunk * std::max<hsize_t>(row_bytes, 1);
+}
+
 GroupHandle create_group(hid_t file_id, const std::string& path, const std::string& file) {
   const PropertyListHandle lcpl = link_properties(file);
   return GroupHandle(H5Gcreate2(file_id, path.c_str(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), file,
@@ -70,7 +80,7 @@ DatasetHandle create_row_dataset(hid_t file_id, const std::string& path, hid_t t
   for (std::size_t d = 1; d < dims.size(); ++d) row_bytes *= std::max<hsize_t>(dims[d], 1);
   std::vector<hsize_t> chunk = dims;
   for (hsize_t& c : chunk) c = std::max<hsize_t>(c, 1);
-  chunk[0] = std::clamp<hsize_t>(kChunkBytes / row_bytes, 1, std::max<hsize_t>(dims[0], 1));
+  chunk[0] = chunk_rows(dims[0], row_bytes);
 
   const PropertyListHandle dcpl(H5Pcreate(H5P_DATASET_CREATE), file, "H5Pcreate(dataset)");
   check_hdf5(H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()), file,
@@ -107,6 +117,23 @@ std::vector<hsize_t> dataset_dims(const DatasetHandle& dataset, const std::strin
   check_hdf5(H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr), file,
              "H5Sget_simple_extent_dims(" + path + ")");
   return dims;
+}
+
+std::size_t checked_element_count(hid_t file_id, const std::vector<hsize_t>& dims,
+                                  std::size_t element_bytes, const std::string& path,
+                                  const std::string& file) {
+  hsize_t file_bytes = 0;
+  check_hdf5(H5Fget_filesize(file_id, &file_bytes), file, "H5Fget_filesize");
+  hsize_t count = 1;
+  for (const hsize_t d : dims) {
+    if (__builtin_mul_overflow(count, d, &count)) count = ~hsize_t{0};
+  }
+  // Row datasets are allocated in full at creation, so their bytes are in
+  // the file; 1 MiB of slack covers the smallest files' rounding.
+  if (count > 0 && count > (file_bytes + (hsize_t{1} << 20)) / element_bytes) {
+    throw Hdf5Error(file, "reading " + path + ": its shape claims more data than the file holds");
+  }
+  return static_cast<std::size_t>(count);
 }
 
 void write_rows(const DatasetHandle& dataset, hid_t memory_type, hsize_t first, hsize_t count,
@@ -156,7 +183,8 @@ std::vector<std::string> read_string_list(hid_t file_id, const std::string& path
   if (!is_string_dataset(file_id, path, file)) {
     throw Hdf5Error(file, "reading " + path + " as strings");
   }
-  std::vector<char*> texts(dims[0], nullptr);
+  // A variable-length string costs at least its 16-byte heap reference.
+  std::vector<char*> texts(checked_element_count(file_id, dims, 16, path, file), nullptr);
   if (texts.empty()) return {};
   const DatatypeHandle type = utf8_string_type(file);
   const DataspaceHandle space(H5Dget_space(dataset.get()), file, "H5Dget_space(" + path + ")");

@@ -28,6 +28,11 @@ DatasetHandle create_row_dataset(hid_t file_id, const std::string& path,
   return create_row_dataset(file_id, path, native_type<T>(), dims, file);
 }
 
+// Rows per chunk of a row dataset, and the bytes its chunks take on disk
+// (whole chunks are allocated, so the last one may pass the last row).
+hsize_t chunk_rows(hsize_t rows, hsize_t row_bytes);
+hsize_t allocated_bytes(hsize_t rows, hsize_t row_bytes);
+
 // Opens with the chunk cache disabled: rows then go straight to the file on
 // H5Dwrite instead of waiting in a cache that a kill would lose.
 DatasetHandle open_dataset(hid_t file_id, const std::string& path, const std::string& file);
@@ -48,12 +53,18 @@ void write_rows(const DatasetHandle& dataset, hsize_t first, hsize_t count, cons
   write_rows(dataset, native_type<T>(), first, count, data, path, file);
 }
 
+// The element count of `dims`, refusing (Hdf5Error) a dataset that claims
+// more bytes than the whole file holds: its shape was edited, and reading it
+// would allocate memory for data that cannot be there.
+std::size_t checked_element_count(hid_t file_id, const std::vector<hsize_t>& dims,
+                                  std::size_t element_bytes, const std::string& path,
+                                  const std::string& file);
+
 template <class T>
 std::vector<T> read_all(hid_t file_id, const std::string& path, const std::string& file) {
   const DatasetHandle dataset = open_dataset(file_id, path, file);
   const std::vector<hsize_t> dims = dataset_dims(dataset, path, file);
-  std::size_t size = 1;
-  for (hsize_t d : dims) size *= d;
+  const std::size_t size = checked_element_count(file_id, dims, sizeof(T), path, file);
   std::vector<T> values(size);
   if (!dims.empty() && size > 0) {
     read_rows(dataset, native_type<T>(), 0, dims[0], values.data(), path, file);

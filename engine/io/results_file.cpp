@@ -12,6 +12,8 @@
 #include "engine/io/results_layout.hpp"
 #include "engine/io/results_manifest.hpp"
 #include "engine/io/results_reader.hpp"
+#include "engine/io/results_size.hpp"
+#include "engine/io/results_validation.hpp"
 
 namespace isac::io {
 
@@ -19,17 +21,23 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void check_creatable(const std::string& path, bool force) {
+// What can be judged before taking the lock (whose file sits beside `path`).
+void check_path(const std::string& path) {
+  if (path.empty()) throw ResultsFileError("''", "is not a file name (the output path is empty)");
   std::error_code ec;
   const fs::path target(path);
   if (fs::is_directory(target, ec)) throw ResultsFileError(path, "is a directory");
-  if (fs::exists(target, ec) && !force) {
-    throw ResultsFileError(path, "exists; use --force to overwrite or --resume to continue");
-  }
   const fs::path parent = target.parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec)) {
     throw ResultsFileError(path,
                            "cannot be created: directory " + parent.string() + " does not exist");
+  }
+}
+
+void check_creatable(const std::string& path, bool force) {
+  std::error_code ec;
+  if (fs::exists(path, ec) && !force) {
+    throw ResultsFileError(path, "exists; use --force to overwrite or --resume to continue");
   }
 }
 
@@ -93,48 +101,99 @@ std::vector<std::int64_t> ResultsFile::offsets_of(std::size_t field) const {
   return offsets;
 }
 
+std::string ResultsFile::temporary_path(const std::string& path) {
+  return path + ".isac-tmp";
+}
+
 ResultsFile ResultsFile::create(const std::string& path, const sweep::SweepPlan& plan,
                                 const std::string& engine_version, bool force) {
+  check_path(path);
+  OutputLock lock = OutputLock::acquire(path);
+  return create_locked(std::move(lock), path, plan, engine_version, force);
+}
+
+ResultsFile ResultsFile::resume(const std::string& path, const sweep::SweepPlan& plan) {
+  check_path(path);
+  OutputLock lock = OutputLock::acquire(path);
+  return resume_locked(std::move(lock), path, plan);
+}
+
+ResultsFile ResultsFile::resume_or_create(const std::string& path, const sweep::SweepPlan& plan,
+                                          const std::string& engine_version) {
+  check_path(path);
+  OutputLock lock = OutputLock::acquire(path);
+  std::error_code ec;
+  if (fs::exists(path, ec)) return resume_locked(std::move(lock), path, plan);
+  return create_locked(std::move(lock), path, plan, engine_version, false);
+}
+
+ResultsFile ResultsFile::create_locked(OutputLock lock, const std::string& path,
+                                       const sweep::SweepPlan& plan,
+                                       const std::string& engine_version, bool force) {
   silence_hdf5_errors();
   check_creatable(path, force);
+  require_free_space(path, results_file_bytes(plan));
   const ResultsManifest manifest = manifest_from_plan(plan, engine_version);
-  const std::string temporary = path + ".tmp";
+  std::vector<sweep::JobShapes> shapes = plan_shapes(plan);
+  // The lock is held, so a temporary file left here can only be from a
+  // creation that died; it is rebuilt from scratch.
+  const std::string temporary = temporary_path(path);
   try {
-    {
-      // Default (earliest) file format on purpose: with the 1.10 "latest"
-      // superblock, a writer killed with the file open leaves a flag that
-      // makes every later open fail until `h5clear -s`.
-      const hid_t id = H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-      if (id < 0) {
-        throw ResultsFileError(path, "cannot be created (" + hdf5_error_detail() + ")");
-      }
-      ResultsFile building(temporary, FileHandle(id, temporary, "H5Fcreate"), plan_shapes(plan));
-      write_manifest(building.file_.get(), manifest, temporary);
-      building.create_datasets();
-      building.close();
-    }
+    build_temporary(temporary, manifest, shapes);
     fs::rename(temporary, path);
+  } catch (const Hdf5Error& e) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw ResultsFileError(path, std::string("cannot be created: ") + e.what());
+  } catch (const fs::filesystem_error& e) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw ResultsFileError(path, std::string("cannot be created: ") + e.code().message());
   } catch (...) {
     std::error_code ignored;
     fs::remove(temporary, ignored);
     throw;
   }
-  ResultsFile file(path, open_for_writing(path), plan_shapes(plan));
+  ResultsFile file(path, open_for_writing(path), std::move(shapes));
+  file.lock_ = std::move(lock);
   file.open_datasets();
   return file;
 }
 
-ResultsFile ResultsFile::resume(const std::string& path, const sweep::SweepPlan& plan) {
+void ResultsFile::build_temporary(const std::string& temporary, const ResultsManifest& manifest,
+                                  const std::vector<sweep::JobShapes>& shapes) {
+  // Default (earliest) file format on purpose: with the 1.10 "latest"
+  // superblock, a writer killed with the file open leaves a flag that makes
+  // every later open fail until `h5clear -s`.
+  const hid_t id = H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (id < 0) throw Hdf5Error(temporary, "H5Fcreate");
+  ResultsFile building(temporary, FileHandle(id, temporary, "H5Fcreate"), shapes);
+  try {
+    write_manifest(building.file_.get(), manifest, temporary);
+    building.create_datasets();
+    building.close();
+  } catch (const Hdf5Error&) {
+    // A file whose writes failed (a full disk) must still be closed with
+    // every object in it, or HDF5 tries again at exit on freed state.
+    building.abandon();
+    throw;
+  }
+}
+
+ResultsFile ResultsFile::resume_locked(OutputLock lock, const std::string& path,
+                                       const sweep::SweepPlan& plan) {
   silence_hdf5_errors();
   {
-    // Judge the file read-only first: a file that is not ours is never
-    // opened for writing, not even briefly.
+    // Judge the file read-only first (ResultsReader checks every dataset's
+    // shape): a file that is not ours or is damaged is never opened for
+    // writing, not even briefly.
     const ResultsReader existing(path);
     require_same_plan(existing.manifest(),
                       manifest_from_plan(plan, existing.manifest().engine_version), path);
   }
   FileHandle handle = open_for_writing(path);
   ResultsFile file(path, std::move(handle), plan_shapes(plan));
+  file.lock_ = std::move(lock);
   try {
     file.open_datasets();
     for (std::size_t f = 0; f < file.arrays_.size(); ++f) {
@@ -149,12 +208,12 @@ ResultsFile ResultsFile::resume(const std::string& path, const sweep::SweepPlan&
     }
     file.done_ = read_all<std::uint8_t>(file.file_.get(), layout::kDone, path);
   } catch (const Hdf5Error& e) {
-    throw ResultsFileError(path, std::string("is damaged: ") + e.what());
+    throw_damaged(path, e);
   }
   if (file.done_.size() != file.shapes_.size()) {
-    throw ResultsFileError(
-        path, "is damaged: " + std::string(layout::kDone) + " does not have one row per job");
+    throw_damaged(path, std::string(layout::kDone) + " does not have one row per job");
   }
+  check_done_flags(file.done_, path);
   return file;
 }
 
@@ -318,16 +377,26 @@ void ResultsFile::flush() {
   check_hdf5(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), path_, "H5Fflush");
 }
 
-void ResultsFile::close() {
-  if (!file_.valid()) return;
-  flush();
+void ResultsFile::release_datasets() {
   scalars_.clear();
   arrays_.clear();
   status_ = DatasetHandle();
   history_length_ = DatasetHandle();
   wall_time_ = DatasetHandle();
   done_dataset_ = DatasetHandle();
+}
+
+void ResultsFile::close() {
+  if (!file_.valid()) return;
+  flush();
+  release_datasets();
   file_.close(path_, "H5Fclose");
+  lock_ = OutputLock();
+}
+
+void ResultsFile::abandon() noexcept {
+  release_datasets();
+  file_ = FileHandle();
 }
 
 }  // namespace isac::io

@@ -15,6 +15,8 @@
 
 #include "engine/algorithms/job_result.hpp"
 #include "engine/io/hdf5_handle.hpp"
+#include "engine/io/output_lock.hpp"
+#include "engine/io/results_manifest.hpp"
 #include "engine/sweep/sweep_plan.hpp"
 
 namespace isac::io {
@@ -23,16 +25,32 @@ using JobRecord = std::pair<std::size_t, algorithms::JobResult>;
 
 class ResultsFile {
  public:
-  // Makes a new file for `plan` (written as path + ".tmp", then renamed, so
-  // `path` never holds a half-made file). Throws ResultsFileError if `path`
-  // exists and !force, or cannot be created.
+  // Every way to open a results file for writing first takes its OutputLock
+  // (output_lock.hpp) and keeps it until the file is closed: a
+  // second writer on the same path, with or without --force, is refused
+  // (ResultsFileError) instead of racing the first.
+
+  // Makes a new file for `plan`, written as temporary_path(path) and then
+  // renamed, so `path` never holds a half-made file. Throws ResultsFileError
+  // if `path` is empty, exists and !force, cannot be created, or would not
+  // fit in the free space of its file system.
   static ResultsFile create(const std::string& path, const sweep::SweepPlan& plan,
                             const std::string& engine_version, bool force);
 
   // Reopens a file made from the same job file (same hash, text and seed) to
   // write the jobs that are not done yet. Throws ResultsFileError if the file
-  // is missing, not HDF5, not a results file, or made from another job file.
+  // is missing, not HDF5, not a results file, damaged, or made from another
+  // job file; it is then left untouched.
   static ResultsFile resume(const std::string& path, const sweep::SweepPlan& plan);
+
+  // resume() when `path` exists, create() otherwise (a run killed before its
+  // file was complete left none): what `isac run --resume` does, so that a
+  // retry loop can always resume.
+  static ResultsFile resume_or_create(const std::string& path, const sweep::SweepPlan& plan,
+                                      const std::string& engine_version);
+
+  // The name a file is built under before it is renamed to `path`.
+  static std::string temporary_path(const std::string& path);
 
   ResultsFile(ResultsFile&&) noexcept = default;
   ResultsFile& operator=(ResultsFile&&) noexcept = default;
@@ -52,7 +70,8 @@ class ResultsFile {
   // its rows are then stored as zeros.
   void write(std::span<const JobRecord> batch);
 
-  // Flushes and closes, reporting a failure (the destructor closes silently).
+  // Flushes and closes, reporting a failure (the destructor closes silently),
+  // then releases the lock.
   void close();
 
  private:
@@ -62,6 +81,15 @@ class ResultsFile {
   };
 
   ResultsFile(std::string path, FileHandle file, std::vector<sweep::JobShapes> shapes);
+  static ResultsFile create_locked(OutputLock lock, const std::string& path,
+                                   const sweep::SweepPlan& plan, const std::string& engine_version,
+                                   bool force);
+  static ResultsFile resume_locked(OutputLock lock, const std::string& path,
+                                   const sweep::SweepPlan& plan);
+  static void build_temporary(const std::string& temporary, const ResultsManifest& manifest,
+                              const std::vector<sweep::JobShapes>& shapes);
+  void release_datasets();
+  void abandon() noexcept;
   static std::vector<sweep::JobShapes> plan_shapes(const sweep::SweepPlan& plan);
   std::vector<std::int64_t> offsets_of(std::size_t field) const;
   void create_datasets();
@@ -81,6 +109,7 @@ class ResultsFile {
   DatasetHandle done_dataset_;
   std::vector<ArrayStore> arrays_;  // parallel to layout::array_fields()
   std::vector<std::uint8_t> done_;
+  OutputLock lock_;  // last: released after the file is closed
 };
 
 }  // namespace isac::io

@@ -8,6 +8,7 @@
 #include "engine/io/hdf5_datasets.hpp"
 #include "engine/io/results_error.hpp"
 #include "engine/io/results_layout.hpp"
+#include "engine/io/results_validation.hpp"
 
 namespace isac::io {
 
@@ -34,12 +35,35 @@ const layout::ArrayField& array_field(const std::string& name) {
   throw std::invalid_argument("unknown per-job array '" + name + "'");
 }
 
+// Whether a stored shape row has non-negative entries whose product is `size`.
+bool shape_fits(const std::vector<std::int64_t>& shape, std::int64_t size) {
+  std::int64_t product = 1;
+  for (const std::int64_t d : shape) {
+    if (d < 0 || __builtin_mul_overflow(product, d, &product)) return false;
+  }
+  return product == size;
+}
+
 }  // namespace
 
 ResultsReader::ResultsReader(const std::string& path) : path_(path) {
   silence_hdf5_errors();
   file_ = open_for_reading(path_);
   manifest_ = read_manifest(file_.get(), path_);
+  check_layout();
+}
+
+void ResultsReader::check_layout() const {
+  try {
+    check_results_layout(file_.get(), manifest_, path_);
+    check_done_flags(done(), path_);
+    status();
+    check_history_lengths(
+        history_length(),
+        read_all<std::int64_t>(file_.get(), layout::offset_path("history"), path_), path_);
+  } catch (const Hdf5Error& e) {
+    throw_damaged(path_, e);
+  }
 }
 
 void ResultsReader::check_job(std::size_t index) const {
@@ -49,36 +73,53 @@ void ResultsReader::check_job(std::size_t index) const {
   }
 }
 
-std::vector<std::uint8_t> ResultsReader::done() const {
-  return read_all<std::uint8_t>(file_.get(), layout::kDone, path_);
+std::vector<std::uint8_t> ResultsReader::done() const try {
+  // Read again on each call: a running sweep keeps setting flags.
+  std::vector<std::uint8_t> flags = read_all<std::uint8_t>(file_.get(), layout::kDone, path_);
+  check_done_flags(flags, path_);
+  return flags;
+} catch (const Hdf5Error& e) {
+  throw_damaged(path_, e);
 }
 
-std::vector<double> ResultsReader::scalar(const std::string& name) const {
+std::vector<double> ResultsReader::scalar(const std::string& name) const try {
   const auto& fields = layout::scalar_fields();
   if (std::none_of(fields.begin(), fields.end(),
                    [&](const layout::ScalarField& f) { return name == f.name; })) {
     throw std::invalid_argument("unknown per-job scalar '" + name + "'");
   }
-  return read_all<double>(file_.get(), layout::result_path(name.c_str()), path_);
+  const std::string dataset = layout::result_path(name.c_str());
+  std::vector<double> values = read_all<double>(file_.get(), dataset, path_);
+  check_no_nan(values, dataset, path_);
+  return values;
+} catch (const Hdf5Error& e) {
+  throw_damaged(path_, e);
 }
 
-std::vector<algorithms::JobStatus> ResultsReader::status() const {
+std::vector<algorithms::JobStatus> ResultsReader::status() const try {
   const auto raw = read_all<std::int32_t>(file_.get(), layout::kStatus, path_);
+  check_statuses(raw, path_);
   std::vector<algorithms::JobStatus> status(raw.size());
   std::transform(raw.begin(), raw.end(), status.begin(),
                  [](std::int32_t s) { return static_cast<algorithms::JobStatus>(s); });
   return status;
+} catch (const Hdf5Error& e) {
+  throw_damaged(path_, e);
 }
 
-std::vector<std::int32_t> ResultsReader::history_length() const {
+std::vector<std::int32_t> ResultsReader::history_length() const try {
   return read_all<std::int32_t>(file_.get(), layout::kHistoryLength, path_);
+} catch (const Hdf5Error& e) {
+  throw_damaged(path_, e);
 }
 
-std::vector<double> ResultsReader::wall_time() const {
+std::vector<double> ResultsReader::wall_time() const try {
   return read_all<double>(file_.get(), layout::kWallTime, path_);
+} catch (const Hdf5Error& e) {
+  throw_damaged(path_, e);
 }
 
-JobArray ResultsReader::array(const std::string& name, std::size_t job) const {
+JobArray ResultsReader::array(const std::string& name, std::size_t job) const try {
   check_job(job);
   const layout::ArrayField& field = array_field(name);
   const hid_t id = file_.get();
@@ -93,14 +134,17 @@ JobArray ResultsReader::array(const std::string& name, std::size_t job) const {
   out.shape.resize(static_cast<std::size_t>(field.rank));
   read_rows(open_dataset(id, shape_path, path_), native_type<std::int64_t>(), job, 1,
             out.shape.data(), shape_path, path_);
-  if (bounds[1] < bounds[0]) {
-    throw ResultsFileError(
-        path_, "is damaged: " + offset_path + " decreases at job " + std::to_string(job));
+  if (bounds[1] < bounds[0])
+    throw_damaged(path_, offset_path + " decreases at job " + std::to_string(job));
+  if (!field.up_to_capacity && !shape_fits(out.shape, bounds[1] - bounds[0])) {
+    throw_damaged(path_,
+                  shape_path + " at job " + std::to_string(job) + " does not match " + offset_path);
   }
   out.values.resize(static_cast<std::size_t>(bounds[1] - bounds[0]));
   read_rows(open_dataset(id, data_path, path_), native_type<double>(),
             static_cast<hsize_t>(bounds[0]), out.values.size(), out.values.data(), data_path,
             path_);
+  check_no_nan(out.values, data_path, path_);
   if (field.up_to_capacity) {
     std::int32_t length = 0;
     read_rows(open_dataset(id, layout::kHistoryLength, path_), native_type<std::int32_t>(), job, 1,
@@ -111,12 +155,15 @@ JobArray ResultsReader::array(const std::string& name, std::size_t job) const {
     out.shape = {static_cast<std::int64_t>(valid)};
   }
   return out;
+} catch (const Hdf5Error& e) {
+  throw_damaged(path_, e);
 }
 
-FlatArray ResultsReader::array_all(const std::string& name) const {
+FlatArray ResultsReader::array_all(const std::string& name) const try {
   const layout::ArrayField& field = array_field(name);
   FlatArray out;
   out.values = read_all<double>(file_.get(), layout::result_path(field.name), path_);
+  check_no_nan(out.values, layout::result_path(field.name), path_);
   out.offsets = read_all<std::int64_t>(file_.get(), layout::offset_path(field.name), path_);
   if (out.offsets.size() != job_count() + 1 ||
       (!out.offsets.empty() &&
@@ -125,9 +172,11 @@ FlatArray ResultsReader::array_all(const std::string& name) const {
                                       " does not match " + layout::result_path(field.name));
   }
   return out;
+} catch (const Hdf5Error& e) {
+  throw_damaged(path_, e);
 }
 
-algorithms::JobResult ResultsReader::job(std::size_t index) const {
+algorithms::JobResult ResultsReader::job(std::size_t index) const try {
   check_job(index);
   const hid_t id = file_.get();
   algorithms::JobResult r;
@@ -135,11 +184,13 @@ algorithms::JobResult ResultsReader::job(std::size_t index) const {
     const std::string p = layout::result_path(f.name);
     double v = 0;
     read_rows(open_dataset(id, p, path_), native_type<double>(), index, 1, &v, p, path_);
+    check_no_nan({v}, p, path_);
     f.set(r, v);
   }
   std::int32_t status = 0;
   read_rows(open_dataset(id, layout::kStatus, path_), native_type<std::int32_t>(), index, 1,
             &status, layout::kStatus, path_);
+  check_statuses({status}, path_);
   r.status = static_cast<algorithms::JobStatus>(status);
   read_rows(open_dataset(id, layout::kWallTime, path_), native_type<double>(), index, 1,
             &r.wall_time_s, layout::kWallTime, path_);
@@ -147,6 +198,8 @@ algorithms::JobResult ResultsReader::job(std::size_t index) const {
     f.ref(r) = array(f.name, index).values;
   }
   return r;
+} catch (const Hdf5Error& e) {
+  throw_damaged(path_, e);
 }
 
 }  // namespace isac::io

@@ -28,7 +28,8 @@ struct FlatArray {
 
 class ResultsReader {
  public:
-  // Throws ResultsFileError if the file is missing, not HDF5, or not ours.
+  // Throws ResultsFileError if the file is missing, not HDF5, not ours, or
+  // damaged (results_validation.hpp: every dataset's shape is checked here).
   explicit ResultsReader(const std::string& path);
 
   const std::string& path() const { return path_; }
@@ -53,6 +54,7 @@ class ResultsReader {
 
  private:
   void check_job(std::size_t index) const;
+  void check_layout() const;
 
   std::string path_;
   FileHandle file_;

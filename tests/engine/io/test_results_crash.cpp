@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <csignal>
+#include <filesystem>
 #include <functional>
 #include <numeric>
 
@@ -18,6 +19,11 @@ using namespace isac::io;
 using namespace isac::io::test;
 
 namespace {
+
+bool fs_exists(const std::string& path) {
+  std::error_code ignored;
+  return std::filesystem::exists(path, ignored);
+}
 
 std::vector<std::size_t> range(std::size_t begin, std::size_t end) {
   std::vector<std::size_t> v(end - begin);
@@ -143,4 +149,37 @@ TEST_CASE("a writer that exits without closing leaves a resumable file", "[io]")
   REQUIRE(WIFEXITED(status));
   REQUIRE(WEXITSTATUS(status) == 0);
   REQUIRE(check_and_complete(path, whole, plan) == 14);
+}
+
+TEST_CASE("a writer killed at any moment from its start resumes to the uninterrupted file",
+          "[io]") {
+  // Kills land before the lock, while the temporary file is built, around the
+  // rename, and in the first batches; resume_or_create (what `isac run
+  // --resume` calls) then starts over or continues, and the end is the same.
+  TempDir dir;
+  const sweep::SweepPlan plan = make_plan(400);  // 2400 jobs
+  const std::string whole = uninterrupted(dir, plan);
+  const int delay_us = GENERATE(0, 200, 1000, 3000, 10000, 30000, 100000, 200000);
+  const std::string path = dir.file("early_" + std::to_string(delay_us) + ".h5");
+  const Child child = spawn([&](int) {
+    ResultsFile file = ResultsFile::create(path, plan, "test", false);
+    for (std::size_t begin = 0; begin < plan.job_count(); begin += 50) {
+      file.write(make_records(plan, range(begin, std::min(plan.job_count(), begin + 50))));
+    }
+  });
+  usleep(static_cast<useconds_t>(delay_us));
+  kill(child.pid, SIGKILL);
+  wait_for(child);
+  INFO("killed after " << delay_us << " us; file " << (fs_exists(path) ? "exists" : "missing"));
+  {
+    ResultsFile file = ResultsFile::resume_or_create(path, plan, "test");
+    std::vector<std::size_t> missing;
+    for (std::size_t i = 0; i < plan.job_count(); ++i) {
+      if (file.done()[i] == 0) missing.push_back(i);
+    }
+    file.write(make_records(plan, missing));
+    file.close();
+  }
+  require_same_datasets(whole, path);
+  REQUIRE_FALSE(fs_exists(ResultsFile::temporary_path(path)));
 }

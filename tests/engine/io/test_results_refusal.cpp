@@ -49,15 +49,15 @@ TEST_CASE("create refuses an existing file unless forced", "[io]") {
 
   ResultsFile::create(path, plan, "test", true).close();
   REQUIRE(ResultsReader(path).done()[0] == 0);  // replaced by a fresh file
-  REQUIRE_FALSE(std::filesystem::exists(path + ".tmp"));
+  REQUIRE_FALSE(std::filesystem::exists(ResultsFile::temporary_path(path)));
 }
 
 TEST_CASE("a leftover temporary file from a crashed creation is harmless", "[io]") {
   TempDir dir;
   const std::string path = dir.file("out.h5");
-  std::ofstream(path + ".tmp") << "half-written garbage";
+  std::ofstream(ResultsFile::temporary_path(path)) << "half-written garbage";
   ResultsFile::create(path, make_plan(), "test", false).close();
-  REQUIRE_FALSE(std::filesystem::exists(path + ".tmp"));
+  REQUIRE_FALSE(std::filesystem::exists(ResultsFile::temporary_path(path)));
   REQUIRE(ResultsReader(path).job_count() == make_plan().job_count());
 }
 

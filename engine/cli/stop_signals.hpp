@@ -1,0 +1,28 @@
+#pragma once
+// SIGINT, SIGTERM and SIGHUP from the first instruction of `isac run`: main
+// holds (blocks) them before parsing the command line; `run` installs its
+// handler and then releases them, so a signal sent at any moment after exec
+// stops the sweep between jobs, with a complete, resumable file, instead of
+// killing the process. Every other command releases them before it starts and
+// keeps the default action (Ctrl-C ends it).
+#include <atomic>
+
+namespace isac::cli {
+
+void hold_stop_signals();
+void release_stop_signals();
+
+// Installs the handler, then releases held signals (a pending one sets the
+// flag at once); restores the default action on destruction.
+class StopOnSignals {
+ public:
+  StopOnSignals();
+  ~StopOnSignals();
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+  // Set once a stop signal arrived; read by the scheduler between jobs.
+  const std::atomic<bool>* flag() const;
+};
+
+}  // namespace isac::cli
