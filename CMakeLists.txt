@@ -12,14 +12,23 @@ endif()
 option(ISAC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(ISAC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ISAC_BUILD_BENCH "Build the benchmark programs" ON)
+option(ISAC_FUZZ "Build the libFuzzer targets of fuzz/ (clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(ISAC_SANITIZE)
   # UBSan only prints by default, and ctest hides a passing test's output:
   # make undefined behaviour abort so that it fails the test.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(ISAC_FUZZ)
+  # Everything instrumented for coverage and the sanitizers; only the fuzz
+  # targets link libFuzzer's main (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/fuzz/ubsan_ignorelist.txt
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED CONFIG)
@@ -50,6 +59,9 @@ add_subdirectory(rl)
 add_subdirectory(engine)
 if(ISAC_BUILD_BENCH)
   add_subdirectory(experiments/bench)
+endif()
+if(ISAC_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(ISAC_BUILD_TESTS)
   enable_testing()

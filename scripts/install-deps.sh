@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs, from Debian's archive only, every package the build, the tests and
 # the plotting need. Idempotent: does nothing when all are present.
+#   scripts/install-deps.sh          the build, the tests, the plots
+#   scripts/install-deps.sh --fuzz   also clang, its sanitizer runtimes and OpenMP (fuzz preset)
 set -euo pipefail
 
 packages=(
@@ -10,6 +12,7 @@ packages=(
   coinor-csdp
   python3-matplotlib python3-h5py python3-numpy
 )
+[ "${1:-}" = "--fuzz" ] && packages+=(clang libclang-rt-dev libomp-dev)
 
 missing=()
 for p in "${packages[@]}"; do
