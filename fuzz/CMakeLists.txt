@@ -19,4 +19,4 @@ isac_fuzz_target(fuzz_eval_json LIBS isac_io)
 isac_fuzz_target(fuzz_sdpa LIBS isac_conic)
 isac_fuzz_target(fuzz_results_file
   SOURCES ${PROJECT_SOURCE_DIR}/tests/engine/io/results_damage.cpp
-  LIBS isac_io)
+  LIBS isac_io isac_sweep)

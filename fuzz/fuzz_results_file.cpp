@@ -42,7 +42,7 @@ struct Base {
   fs::path dir;
   std::string original;
   std::string copy;
-  sweep::SweepPlan plan;
+  params::SweepPlan plan;
   std::vector<std::string> datasets;
 };
 

@@ -39,6 +39,7 @@ isac_test(scenario engine/scenario isac_scenario)
 isac_test(trajectory engine/trajectory isac_trajectory)
 isac_test(beamforming engine/beamforming isac_beamforming isac_algorithms isac_sweep)
 isac_test(algorithms engine/algorithms isac_algorithms)
+isac_test(params engine/params isac_params tomlplusplus::tomlplusplus)
 isac_test(sweep engine/sweep isac_sweep)
 isac_test(io engine/io isac_io)
 isac_test(cli engine/cli isac_io)
@@ -47,7 +48,7 @@ target_sources(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/engine/io/results_da
 isac_test(conic solvers/conic isac_conic)
 isac_test(rl rl isac_rl)
 
-# `isac eval` against the independent Python reading of MODEL.md
+# `isac eval` against the independent Python reading of docs/model.md
 # (tests/reference/model_reference.py), with Debian's interpreter.
 find_program(ISAC_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(ISAC_SYSTEM_PYTHON)

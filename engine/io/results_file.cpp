@@ -77,14 +77,14 @@ bool has_nan(const std::vector<double>& values) {
 
 }  // namespace
 
-ResultsFile::ResultsFile(std::string path, FileHandle file, std::vector<sweep::JobShapes> shapes)
+ResultsFile::ResultsFile(std::string path, FileHandle file, std::vector<params::JobShapes> shapes)
     : path_(std::move(path)), file_(std::move(file)), shapes_(std::move(shapes)) {}
 
-std::vector<sweep::JobShapes> ResultsFile::plan_shapes(const sweep::SweepPlan& plan) {
-  std::vector<sweep::JobShapes> shapes(plan.job_count());
+std::vector<params::JobShapes> ResultsFile::plan_shapes(const params::SweepPlan& plan) {
+  std::vector<params::JobShapes> shapes(plan.job_count());
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     shapes[i] = plan.shapes(i);
-    const sweep::JobShapes& s = shapes[i];
+    const params::JobShapes& s = shapes[i];
     if (s.uavs < 0 || s.slots < 0 || s.targets < 0 || s.history_capacity < 0) {
       throw std::logic_error("SweepPlan::shapes(" + std::to_string(i) + ") is negative");
     }
@@ -105,20 +105,20 @@ std::string ResultsFile::temporary_path(const std::string& path) {
   return path + ".isac-tmp";
 }
 
-ResultsFile ResultsFile::create(const std::string& path, const sweep::SweepPlan& plan,
+ResultsFile ResultsFile::create(const std::string& path, const params::SweepPlan& plan,
                                 const std::string& engine_version, bool force) {
   check_path(path);
   OutputLock lock = OutputLock::acquire(path);
   return create_locked(std::move(lock), path, plan, engine_version, force);
 }
 
-ResultsFile ResultsFile::resume(const std::string& path, const sweep::SweepPlan& plan) {
+ResultsFile ResultsFile::resume(const std::string& path, const params::SweepPlan& plan) {
   check_path(path);
   OutputLock lock = OutputLock::acquire(path);
   return resume_locked(std::move(lock), path, plan);
 }
 
-ResultsFile ResultsFile::resume_or_create(const std::string& path, const sweep::SweepPlan& plan,
+ResultsFile ResultsFile::resume_or_create(const std::string& path, const params::SweepPlan& plan,
                                           const std::string& engine_version) {
   check_path(path);
   OutputLock lock = OutputLock::acquire(path);
@@ -128,13 +128,13 @@ ResultsFile ResultsFile::resume_or_create(const std::string& path, const sweep::
 }
 
 ResultsFile ResultsFile::create_locked(OutputLock lock, const std::string& path,
-                                       const sweep::SweepPlan& plan,
+                                       const params::SweepPlan& plan,
                                        const std::string& engine_version, bool force) {
   silence_hdf5_errors();
   check_creatable(path, force);
   require_free_space(path, results_file_bytes(plan));
   const ResultsManifest manifest = manifest_from_plan(plan, engine_version);
-  std::vector<sweep::JobShapes> shapes = plan_shapes(plan);
+  std::vector<params::JobShapes> shapes = plan_shapes(plan);
   // The lock is held, so a temporary file left here can only be from a
   // creation that died; it is rebuilt from scratch.
   const std::string temporary = temporary_path(path);
@@ -161,7 +161,7 @@ ResultsFile ResultsFile::create_locked(OutputLock lock, const std::string& path,
 }
 
 void ResultsFile::build_temporary(const std::string& temporary, const ResultsManifest& manifest,
-                                  const std::vector<sweep::JobShapes>& shapes) {
+                                  const std::vector<params::JobShapes>& shapes) {
   // Default (earliest) file format on purpose: with the 1.10 "latest"
   // superblock, a writer killed with the file open leaves a flag that makes
   // every later open fail until `h5clear -s`.
@@ -181,7 +181,7 @@ void ResultsFile::build_temporary(const std::string& temporary, const ResultsMan
 }
 
 ResultsFile ResultsFile::resume_locked(OutputLock lock, const std::string& path,
-                                       const sweep::SweepPlan& plan) {
+                                       const params::SweepPlan& plan) {
   silence_hdf5_errors();
   {
     // Judge the file read-only first (ResultsReader checks every dataset's
@@ -237,7 +237,7 @@ void ResultsFile::create_datasets() {
     const auto rank = static_cast<std::size_t>(field.rank);
     std::vector<std::int64_t> shape_rows;
     shape_rows.reserve(shapes_.size() * rank);
-    for (const sweep::JobShapes& s : shapes_) {
+    for (const params::JobShapes& s : shapes_) {
       const layout::ArrayShape shape = field.shape(s);
       shape_rows.insert(shape_rows.end(), shape.begin(), shape.begin() + field.rank);
     }

@@ -17,7 +17,7 @@
 #include "engine/io/hdf5_handle.hpp"
 #include "engine/io/output_lock.hpp"
 #include "engine/io/results_manifest.hpp"
-#include "engine/sweep/sweep_plan.hpp"
+#include "engine/params/sweep_plan.hpp"
 
 namespace isac::io {
 
@@ -34,19 +34,19 @@ class ResultsFile {
   // renamed, so `path` never holds a half-made file. Throws ResultsFileError
   // if `path` is empty, exists and !force, cannot be created, or would not
   // fit in the free space of its file system.
-  static ResultsFile create(const std::string& path, const sweep::SweepPlan& plan,
+  static ResultsFile create(const std::string& path, const params::SweepPlan& plan,
                             const std::string& engine_version, bool force);
 
   // Reopens a file made from the same job file (same hash, text and seed) to
   // write the jobs that are not done yet. Throws ResultsFileError if the file
   // is missing, not HDF5, not a results file, damaged, or made from another
   // job file; it is then left untouched.
-  static ResultsFile resume(const std::string& path, const sweep::SweepPlan& plan);
+  static ResultsFile resume(const std::string& path, const params::SweepPlan& plan);
 
   // resume() when `path` exists, create() otherwise (a run killed before its
   // file was complete left none): what `isac run --resume` does, so that a
   // retry loop can always resume.
-  static ResultsFile resume_or_create(const std::string& path, const sweep::SweepPlan& plan,
+  static ResultsFile resume_or_create(const std::string& path, const params::SweepPlan& plan,
                                       const std::string& engine_version);
 
   // The name a file is built under before it is renamed to `path`.
@@ -80,17 +80,17 @@ class ResultsFile {
     std::vector<std::int64_t> offsets;  // job_count + 1 entries
   };
 
-  ResultsFile(std::string path, FileHandle file, std::vector<sweep::JobShapes> shapes);
+  ResultsFile(std::string path, FileHandle file, std::vector<params::JobShapes> shapes);
   static ResultsFile create_locked(OutputLock lock, const std::string& path,
-                                   const sweep::SweepPlan& plan, const std::string& engine_version,
+                                   const params::SweepPlan& plan, const std::string& engine_version,
                                    bool force);
   static ResultsFile resume_locked(OutputLock lock, const std::string& path,
-                                   const sweep::SweepPlan& plan);
+                                   const params::SweepPlan& plan);
   static void build_temporary(const std::string& temporary, const ResultsManifest& manifest,
-                              const std::vector<sweep::JobShapes>& shapes);
+                              const std::vector<params::JobShapes>& shapes);
   void release_datasets();
   void abandon() noexcept;
-  static std::vector<sweep::JobShapes> plan_shapes(const sweep::SweepPlan& plan);
+  static std::vector<params::JobShapes> plan_shapes(const params::SweepPlan& plan);
   std::vector<std::int64_t> offsets_of(std::size_t field) const;
   void create_datasets();
   void open_datasets();
@@ -101,7 +101,7 @@ class ResultsFile {
 
   std::string path_;
   FileHandle file_;
-  std::vector<sweep::JobShapes> shapes_;
+  std::vector<params::JobShapes> shapes_;
   std::vector<DatasetHandle> scalars_;  // parallel to layout::scalar_fields()
   DatasetHandle status_;
   DatasetHandle history_length_;

@@ -27,10 +27,10 @@ std::uint64_t row_dataset_bytes(std::uint64_t rows, std::uint64_t row_bytes) {
 
 }  // namespace
 
-std::uint64_t results_file_bytes(const sweep::SweepPlan& plan) {
+std::uint64_t results_file_bytes(const params::SweepPlan& plan) {
   const std::uint64_t jobs = plan.job_count();
   std::uint64_t bytes = 64 * 1024 + plan.job_file_text.size();
-  for (const sweep::ParameterPoint& point : plan.points) bytes += point.json.size() + 16;
+  for (const params::ParameterPoint& point : plan.points) bytes += point.json.size() + 16;
   bytes += plan.swept_keys.size() * (plan.points.size() * 16 + kDatasetOverhead);
   // The job table: point (int64), realization and algorithm (int32).
   bytes += row_dataset_bytes(jobs, 8) + 2 * row_dataset_bytes(jobs, 4);
@@ -44,7 +44,7 @@ std::uint64_t results_file_bytes(const sweep::SweepPlan& plan) {
     // algorithm (sweep_plan.hpp): the first realization of each pair.
     for (std::size_t point = 0; point < plan.points.size(); ++point) {
       for (std::size_t a = 0; a < per_point; ++a) {
-        const sweep::JobShapes s = plan.shapes((point * plan.realizations) * per_point + a);
+        const params::JobShapes s = plan.shapes((point * plan.realizations) * per_point + a);
         elements += static_cast<std::uint64_t>(layout::element_count(f.shape(s))) *
                     static_cast<std::uint64_t>(plan.realizations);
       }

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "engine/sweep/sweep_plan.hpp"
+#include "engine/params/sweep_plan.hpp"
 
 namespace isac::io {
 
@@ -13,7 +13,7 @@ namespace isac::io {
 // dataset rounded up to whole chunks, the manifest, and HDF5's per-dataset
 // and per-chunk metadata. Cheap for any plan size: shapes depend on the point
 // and the algorithm only, not on the realization.
-std::uint64_t results_file_bytes(const sweep::SweepPlan& plan);
+std::uint64_t results_file_bytes(const params::SweepPlan& plan);
 
 // Throws ResultsFileError naming `path`, the bytes needed and the bytes free
 // when the file system holding `path` cannot take `bytes` and still keep 5%

@@ -24,7 +24,7 @@ namespace {
 
 // A finished file of make_plan(2): 18 jobs of three shapes.
 std::string finished_file(const TempDir& dir, const std::string& name) {
-  const sweep::SweepPlan plan = make_plan(2);
+  const params::SweepPlan plan = make_plan(2);
   const std::string path = dir.file(name);
   ResultsFile file = ResultsFile::create(path, plan, "test", false);
   std::vector<std::size_t> all(plan.job_count());

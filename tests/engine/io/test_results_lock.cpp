@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 
 TEST_CASE("a second writer on the same path is refused while the first writes", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan();
+  const params::SweepPlan plan = make_plan();
   const std::string path = dir.file("out.h5");
   ResultsFile first = ResultsFile::create(path, plan, "test", false);
   first.write(make_records(plan, {0, 1, 2}));
@@ -52,7 +52,7 @@ TEST_CASE("a second writer on the same path is refused while the first writes", 
 
 TEST_CASE("the lock is released when its holder closes or is destroyed", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan();
+  const params::SweepPlan plan = make_plan();
   const std::string path = dir.file("out.h5");
   { ResultsFile::create(path, plan, "test", false).close(); }
   REQUIRE_FALSE(fs::exists(OutputLock::lock_path(path)));
@@ -62,7 +62,7 @@ TEST_CASE("the lock is released when its holder closes or is destroyed", "[io]")
 
 TEST_CASE("a lock left by a writer killed with SIGKILL does not block", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan();
+  const params::SweepPlan plan = make_plan();
   const std::string path = dir.file("out.h5");
   int ready[2];
   REQUIRE(pipe(ready) == 0);
@@ -99,7 +99,7 @@ TEST_CASE("a lock left by a writer killed with SIGKILL does not block", "[io]") 
 
 TEST_CASE("resume_or_create starts a missing file and resumes an existing one", "[io]") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan();
+  const params::SweepPlan plan = make_plan();
   const std::string path = dir.file("out.h5");
   {
     ResultsFile file = ResultsFile::resume_or_create(path, plan, "test");
