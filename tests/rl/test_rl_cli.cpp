@@ -1,5 +1,6 @@
 // `isac rl pendulum`: the JSON contract and the bad-input exit code.
 #include <sys/wait.h>
+#include <unistd.h>
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -27,12 +28,14 @@ Run run(const std::string& args) {
 }  // namespace
 
 TEST_CASE("isac rl pendulum --json prints one object with eval_mean_return") {
-  const auto h5 = std::filesystem::temp_directory_path() / "isac_test_rl_curve.h5";
+  // Per process, so that suites run side by side do not share the file.
+  const auto h5 = std::filesystem::temp_directory_path() /
+                  ("isac_test_rl_curve_" + std::to_string(getpid()) + ".h5");
   std::filesystem::remove(h5);
   for (const char* algo : {"ddpg", "a2c"}) {
     INFO(algo);
     const Run r = run(std::string("rl pendulum --algo ") + algo +
-                      " --steps 400 --seed 2 --eval-episodes 2 --json -o " + h5.string());
+                      " --steps 400 --seed 2 --eval-episodes 2 --json --quiet -o " + h5.string());
     CHECK(r.code == 0);
     CHECK(r.out.front() == '{');
     CHECK(r.out.find("\"eval_mean_return\":-") != std::string::npos);

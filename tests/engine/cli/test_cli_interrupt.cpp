@@ -150,7 +150,8 @@ TEST_CASE("two runs started together on one new output: one writes it, one is re
   }
 }
 
-TEST_CASE("--force while another run writes the file is refused; the first run's results stay") {
+TEST_CASE(
+    "a --force run while another run writes the file is refused and the first run's results stay") {
   TempDir d;
   const std::string job = d.file("job.toml", kJob);
   const std::string full = full_run(d, job);
