@@ -6,6 +6,7 @@
 #include "engine/algorithms/bfwot.hpp"
 #include "engine/algorithms/fixed.hpp"
 #include "engine/algorithms/learned_bcd.hpp"
+#include "engine/algorithms/sca.hpp"
 #include "engine/algorithms/twobf.hpp"
 
 namespace isac::algorithms {
@@ -25,6 +26,10 @@ constexpr std::array kAlgorithms{
     Entry{"twobf", [](const model::ScenarioParams&) { return 1; }, run_twobf},
     Entry{"proposed", bcd_history_capacity, run_proposed},
     Entry{"a2c", bcd_history_capacity, run_a2c},
+    Entry{"sca", bcd_history_capacity,
+          [](const model::ScenarioParams& p, const scenario::Realization& r) {
+            return run_sca(p, r);
+          }},
 };
 
 const Entry& find(std::string_view name) {

@@ -1,0 +1,27 @@
+#include "engine/algorithms/sca.hpp"
+
+namespace isac::algorithms {
+
+JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r,
+                  ScaBcdTiming* timing) {
+  const trajectory::ScaSettings settings = trajectory::sca_settings(p);
+  ScaBcdTiming t;
+  const BeamStep beam_step = [&](const model::Trajectory& path,
+                                 const std::vector<model::SlotChannels>& channels) {
+    return beamforming::optimize_beams(p, r.nodes, path, channels);
+  };
+  const TrajectoryStep trajectory_step = [&](const model::Trajectory& current,
+                                             const std::vector<model::SlotBeams>& beams, int) {
+    trajectory::ScaStepResult step =
+        trajectory::sca_step(p, r.nodes, r.slots, current, beams, settings);
+    t.step.merit_s += step.timing.merit_s;
+    t.step.projection_s += step.timing.projection_s;
+    t.rounds.push_back({step.merit_start, step.merit_end, step.subproblems, step.kept});
+    return std::move(step.trajectory);
+  };
+  JobResult out = run_bcd(p, r, beam_step, trajectory_step, &t.bcd);
+  if (timing) *timing = t;
+  return out;
+}
+
+}  // namespace isac::algorithms

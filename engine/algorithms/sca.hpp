@@ -1,0 +1,26 @@
+#pragma once
+// `sca`: block coordinate descent alternating the FP beamforming
+// (beamforming::optimize_beams) with the successive-convex-approximation
+// trajectory step (trajectory/sca_step.hpp), under run_bcd's acceptance rule
+// (docs/model.md §6, "Trajectory optimization (sca)").
+#include "engine/algorithms/bcd.hpp"
+#include "engine/trajectory/sca_step.hpp"
+
+namespace isac::algorithms {
+
+// What the trajectory step did in one BCD round.
+struct ScaRound {
+  double merit_start = 0, merit_end = 0;  // bit/Hz, the step's merit (tracked beams)
+  int subproblems = 0, kept = 0;
+};
+
+struct ScaBcdTiming {
+  BcdTiming bcd;
+  trajectory::ScaTiming step;  // the trajectory step's own split
+  std::vector<ScaRound> rounds;
+};
+
+JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r,
+                  ScaBcdTiming* timing = nullptr);
+
+}  // namespace isac::algorithms

@@ -1,0 +1,107 @@
+// Cost and gain of `sca` (BCD: FP beamforming + the SCA trajectory step,
+// docs/model.md §6) at the defaults, one job at a time on one thread.
+//
+//   build/bench_sca [--jobs N] [--seed S] [--first R] [--crb G] [--closed-form] [--rounds]
+//
+// Per job: wall seconds in beamforming (optimize_beams), in the trajectory
+// step (merit, gradients and linearizations / conic subproblems) and in
+// scoring; BCD rounds; the objective gain over the BFWOT start (history[0]
+// of the BCD); status and energy. --rounds prints every round's merit.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "engine/algorithms/sca.hpp"
+
+using namespace isac;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Options {
+  int jobs = 4, first = 0;
+  unsigned long seed = 2026;
+  bool rounds = false;
+  model::ScenarioParams p;
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  o.p.crb_threshold = 5e-6;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto next = [&] {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "bench_sca: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return std::string(argv[++i]);
+    };
+    if (a == "--jobs")
+      o.jobs = std::stoi(next());
+    else if (a == "--first")
+      o.first = std::stoi(next());
+    else if (a == "--seed")
+      o.seed = std::stoul(next());
+    else if (a == "--crb")
+      o.p.crb_threshold = std::stod(next());
+    else if (a == "--closed-form")
+      o.p.algorithm.bf_comm_step = model::CommStep::closed_form;
+    else if (a == "--rounds")
+      o.rounds = true;
+    else {
+      std::fprintf(stderr, "bench_sca: unknown option %s\n", a.c_str());
+      std::exit(2);
+    }
+  }
+  if (o.jobs <= 0) {
+    std::fprintf(stderr, "bench_sca: --jobs must be positive\n");
+    std::exit(2);
+  }
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse(argc, argv);
+  std::printf("sca, seed %lu, realizations %d..%d, crb_threshold %g, %s comm step\n", o.seed,
+              o.first, o.first + o.jobs - 1, o.p.crb_threshold,
+              o.p.algorithm.bf_comm_step == model::CommStep::conic ? "conic" : "closed-form");
+  std::printf("%4s %8s %8s %8s %8s %8s %7s %9s %9s %8s %10s %s\n", "real", "total", "beams",
+              "merit", "subprob", "score", "rounds", "bfwot", "sca", "gain %", "energy kJ",
+              "status");
+  double total = 0, beams = 0, merit = 0, sub = 0, score = 0, gain = 0;
+  for (int r = o.first; r < o.first + o.jobs; ++r) {
+    const scenario::Realization real = scenario::make_realization(o.p, o.seed, r);
+    algorithms::ScaBcdTiming t;
+    const auto c0 = Clock::now();
+    const algorithms::JobResult res = algorithms::run_sca(o.p, real, &t);
+    const double wall = std::chrono::duration<double>(Clock::now() - c0).count();
+    double energy = 0;
+    for (double e : res.energy_per_uav) energy = std::max(energy, e);
+    const double g = (res.sum_rate - res.history.front()) / res.history.front();
+    std::printf("%4d %8.2f %8.2f %8.2f %8.2f %8.2f %7zu %9.2f %9.2f %8.2f %10.2f %s\n", r, wall,
+                t.bcd.beamforming_s, t.step.merit_s, t.step.projection_s, t.bcd.scoring_s,
+                res.history.size() - 1, res.history.front(), res.sum_rate, 100 * g, energy / 1e3,
+                algorithms::to_string(res.status));
+    if (o.rounds)
+      for (std::size_t k = 0; k < t.rounds.size(); ++k)
+        std::printf(
+            "     round %zu: merit %.2f -> %.2f (%d subproblems, %d kept), objective %.2f\n", k + 1,
+            t.rounds[k].merit_start, t.rounds[k].merit_end, t.rounds[k].subproblems,
+            t.rounds[k].kept, k + 1 < res.history.size() ? res.history[k + 1] : res.sum_rate);
+    total += wall;
+    beams += t.bcd.beamforming_s;
+    merit += t.step.merit_s;
+    sub += t.step.projection_s;
+    score += t.bcd.scoring_s;
+    gain += g;
+  }
+  const double n = o.jobs;
+  std::printf("mean %8.2f %8.2f %8.2f %8.2f %8.2f %7s %9s %9s %8.2f\n", total / n, beams / n,
+              merit / n, sub / n, score / n, "", "", "", 100 * gain / n);
+  return 0;
+}
