@@ -6,9 +6,13 @@ JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r
                   ScaBcdTiming* timing) {
   const trajectory::ScaSettings settings = trajectory::sca_settings(p);
   ScaBcdTiming t;
+  // The beam step of a round starts from the trajectory step's tracked beams
+  // (the BFWOT start, before any step, from the fixed beams).
+  std::vector<model::SlotBeams> start;
   const BeamStep beam_step = [&](const model::Trajectory& path,
                                  const std::vector<model::SlotChannels>& channels) {
-    return beamforming::optimize_beams(p, r.nodes, path, channels);
+    return beamforming::optimize_beams(p, r.nodes, path, channels,
+                                       start.empty() ? nullptr : &start);
   };
   const TrajectoryStep trajectory_step = [&](const model::Trajectory& current,
                                              const std::vector<model::SlotBeams>& beams, int) {
@@ -17,6 +21,7 @@ JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r
     t.step.merit_s += step.timing.merit_s;
     t.step.projection_s += step.timing.projection_s;
     t.rounds.push_back({step.merit_start, step.merit_end, step.subproblems, step.kept});
+    start = std::move(step.beams);
     return std::move(step.trajectory);
   };
   JobResult out = run_bcd(p, r, beam_step, trajectory_step, &t.bcd);

@@ -78,7 +78,8 @@ JobResult score_solution(const model::ScenarioParams& p, const scenario::Realiza
   v.energy = std::max(0.0, v.energy);
   const bool violated = v.power > kRelativeTolerance || v.energy > kRelativeTolerance ||
                         v.speed > kLengthTolerance || v.altitude > kLengthTolerance ||
-                        v.separation > kLengthTolerance || v.endpoints > kLengthTolerance;
+                        v.separation > kLengthTolerance || v.endpoints > kLengthTolerance ||
+                        tv.heading > kRelativeTolerance;
   if (violated)
     out.status = JobStatus::violated;
   else if (met < pairs)

@@ -198,6 +198,11 @@ auto operator*(const S& s, const Complex<T>& a) -> Complex<decltype(a.re * s)> {
   return {a.re * s, a.im * s};
 }
 template <typename T>
+Complex<T> operator/(const Complex<T>& a, const Complex<T>& b) {
+  const T q = b.re * b.re + b.im * b.im;
+  return {(a.re * b.re + a.im * b.im) / q, (a.im * b.re - a.re * b.im) / q};
+}
+template <typename T>
 Complex<T> conj(const Complex<T>& a) {
   return {a.re, -a.im};
 }

@@ -53,6 +53,9 @@ struct ScenarioParams {
   double speed_min = 10.0;
   double speed_max = 20.0;
   double heading_max = 5.0 * 3.14159265358979323846 / 12.0;
+  // Largest heading change between consecutive slots that both move
+  // horizontally; pi (the default) leaves it unbounded, as in the paper.
+  double heading_change_max = 3.14159265358979323846;
   double altitude_min = 150.0;
   double altitude_max = 200.0;
   double speed_max_3d = 20.0;

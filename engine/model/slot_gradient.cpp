@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 
 #include "engine/model/position_physics.hpp"
 
@@ -15,6 +16,10 @@ struct SlotValue {
   std::vector<T> sensing_power;
   bool feasible = true;
 };
+
+inline cdouble to_complex(const Complex<double>& z) {
+  return {z.re, z.im};
+}
 
 // Re(x^H C x) for a row-major M x M matrix C.
 template <typename T>
@@ -43,10 +48,31 @@ T tracking_phase(const T& elevation, const Vec3& reference, const Point2& node) 
   return -std::numbers::pi * (sin(elevation) - std::sin(theta_ref));
 }
 
+// Gaussian elimination of the Hermitian positive definite row-major M x M
+// matrix `a` (no pivoting needed); `use` receives a function that solves
+// a x = rhs in place for any number of right-hand sides.
+template <typename T, typename Use>
+void solve_hermitian(std::vector<Complex<T>> a, int m, Use&& use) {
+  for (int k = 0; k < m; ++k)
+    for (int i = k + 1; i < m; ++i) {
+      const Complex<T> f = a[i * m + k] / a[k * m + k];
+      a[i * m + k] = f;
+      for (int j = k + 1; j < m; ++j) a[i * m + j] = a[i * m + j] - f * a[k * m + j];
+    }
+  use([&](ComplexVectorT<T>& x) {
+    for (int i = 1; i < m; ++i)
+      for (int k = 0; k < i; ++k) x[i] = x[i] - a[i * m + k] * x[k];
+    for (int i = m - 1; i >= 0; --i) {
+      for (int j = i + 1; j < m; ++j) x[i] = x[i] - a[i * m + j] * x[j];
+      x[i] = x[i] / a[i * m + i];
+    }
+  });
+}
+
 template <typename T>
 SlotValue<T> slot_value(const std::vector<PositionT<T>>& o, const GroundNodes& nodes,
                         const SlotFading& fading, const SlotBeams& beams, const LinkConstants& k,
-                        double tau, const BeamTracking* tracking) {
+                        double tau, const BeamTracking* tracking, SlotBeams* tracked = nullptr) {
   const int uavs = static_cast<int>(o.size());
   const int users = static_cast<int>(nodes.users.size());
   const int targets = static_cast<int>(nodes.targets.size());
@@ -67,13 +93,39 @@ SlotValue<T> slot_value(const std::vector<PositionT<T>>& o, const GroundNodes& n
 
   std::vector<ComplexVectorT<T>> g(users, ComplexVectorT<T>(m));
   std::vector<double> user_power(uavs, 0.0);
+  const bool closed_form = tracking && !tracking->fp_weight.empty();
   for (int v = 0; v < users; ++v) {
     const int u = nodes.user_uav[v];
     user_power[u] += beams.user.col(v).squaredNorm();
     for (int a = 0; a < m; ++a) g[v][a] = lift<T>(beams.user(a, v));
-    if (!tracking) continue;
+    if (!tracking || closed_form) continue;
     const T phase = tracking_phase(own_elevation[v], tracking->reference[u], nodes.users[v]);
     for (int a = 0; a < m; ++a) g[v][a] = phasor<T>(static_cast<double>(a) * phase) * g[v][a];
+  }
+  // The closed-form user beams, scaled back to each UAV's user power.
+  std::vector<T> fp_power(uavs, T(0.0));
+  if (closed_form) {
+    for (int u = 0; u < uavs; ++u) {
+      std::vector<Complex<T>> b(m * m);
+      for (int i = 0; i < m; ++i)
+        b[i * m + i] = Complex<T>(T(tracking->fp_regularization[u]), T(0.0));
+      for (int w = 0; w < users; ++w) {
+        const ComplexVectorT<T>& hw = h[u * users + w];
+        for (int i = 0; i < m; ++i)
+          for (int j = 0; j < m; ++j)
+            b[i * m + j] += tracking->fp_weight[w] * (hw[i] * conj(hw[j]));
+      }
+      solve_hermitian(b, m, [&](auto&& solve) {
+        for (int v = 0; v < users; ++v) {
+          if (nodes.user_uav[v] != u) continue;
+          ComplexVectorT<T> x = h[u * users + v];
+          for (Complex<T>& e : x) e = tracking->fp_coefficient[v] * e;
+          solve(x);
+          g[v] = x;
+          for (const Complex<T>& e : x) fp_power[u] += norm(e);
+        }
+      });
+    }
   }
 
   // Sum of the (tracked, rescaled) sensing covariances of each UAV.
@@ -105,6 +157,13 @@ SlotValue<T> slot_value(const std::vector<PositionT<T>>& o, const GroundNodes& n
     }
     out.sensing_power[u] += trace * scale;
     for (int e = 0; e < m * m; ++e) sensing[u][e] += scale * cov[e];
+    if constexpr (std::is_same_v<T, double>) {
+      if (tracked) {
+        tracked->target[t].resize(m, m);
+        for (int i = 0; i < m; ++i)
+          for (int j = 0; j < m; ++j) tracked->target[t](i, j) = scale * to_complex(cov[i * m + j]);
+      }
+    }
   }
 
   // User beams of an adapted UAV share what sensing leaves of P_max.
@@ -117,7 +176,20 @@ SlotValue<T> slot_value(const std::vector<PositionT<T>>& o, const GroundNodes& n
         return out;
       }
       if (user_power[u] > 1e-12 * tracking->p_max)
-        user_scale[u] = (tracking->p_max - out.sensing_power[u]) / user_power[u];
+        user_scale[u] = (tracking->p_max - out.sensing_power[u]) /
+                        (closed_form ? fp_power[u] : T(user_power[u]));
+    }
+    if (closed_form)
+      for (int u = 0; u < uavs; ++u)
+        if (!tracking->adapt[u] && value(fp_power[u]) > 0)
+          user_scale[u] = user_power[u] / fp_power[u];
+  }
+  if constexpr (std::is_same_v<T, double>) {
+    if (tracked) {
+      tracked->user.resize(m, users);
+      for (int v = 0; v < users; ++v)
+        for (int a = 0; a < m; ++a)
+          tracked->user(a, v) = std::sqrt(user_scale[nodes.user_uav[v]]) * to_complex(g[v][a]);
     }
   }
 
@@ -183,6 +255,52 @@ SlotRateGradient slot_rate_gradient(const std::vector<Vec3>& positions, const Gr
     out.sensing_gradient[u] = gradient_of(d.sensing_power[u], 0);
   }
   return out;
+}
+
+SlotBeams tracked_beams(const std::vector<Vec3>& positions, const GroundNodes& nodes,
+                        const SlotFading& fading, const SlotBeams& beams, const LinkConstants& k,
+                        const BeamTracking& tracking) {
+  SlotBeams out;
+  out.target.resize(beams.target.size());
+  const SlotValue<double> v = slot_value(constant_positions<double>(positions), nodes, fading,
+                                         beams, k, 1.0, &tracking, &out);
+  return v.feasible ? out : beams;
+}
+
+void fit_fp_tracking(const std::vector<Vec3>& positions, const GroundNodes& nodes,
+                     const SlotFading& fading, const SlotBeams& beams, const LinkConstants& k,
+                     BeamTracking& tracking) {
+  const SlotChannels ch = slot_channels(positions, nodes, fading, k);
+  const int uavs = static_cast<int>(positions.size());
+  const int users = static_cast<int>(nodes.users.size());
+  const SlotMetrics metrics = evaluate_slot(ch, beams, nodes, uavs, k.noise_power, 1.0);
+  tracking.fp_weight.assign(users, 0.0);
+  tracking.fp_coefficient.assign(users, 0.0);
+  for (int v = 0; v < users; ++v) {
+    const double signal = std::norm(ch.user[nodes.user_uav[v]].col(v).dot(beams.user.col(v)));
+    const double chi = metrics.sinr[v];
+    const double theta = chi > 0 ? signal / chi : k.noise_power;  // interference + noise
+    const double psi = std::sqrt((1.0 + chi) * signal) / (signal + theta);
+    tracking.fp_weight[v] = psi * psi;
+    tracking.fp_coefficient[v] = psi * std::sqrt(1.0 + chi);
+  }
+  tracking.fp_regularization.assign(uavs, 0.0);
+  for (int u = 0; u < uavs; ++u) {
+    CMatrix b = CMatrix::Zero(ch.user[u].rows(), ch.user[u].rows());
+    for (int w = 0; w < users; ++w)
+      b += tracking.fp_weight[w] * ch.user[u].col(w) * ch.user[u].col(w).adjoint();
+    double num = 0, den = 0;
+    for (int v = 0; v < users; ++v) {
+      if (nodes.user_uav[v] != u) continue;
+      const CVector gv = beams.user.col(v);
+      const CVector r = tracking.fp_coefficient[v] * ch.user[u].col(v) - b * gv;
+      num += gv.dot(r).real();
+      den += gv.squaredNorm();
+    }
+    // mu >= 0 (the power price), floored so that B + mu I stays well conditioned.
+    const double floor = 1e-9 * b.trace().real() + 1e-300;
+    tracking.fp_regularization[u] = std::max(den > 0 ? num / den : 0.0, floor);
+  }
 }
 
 ScalarGradient crb_gradient(const Vec3& uav, const Point2& target, const CMatrix& echo_nlos,

@@ -25,7 +25,23 @@ struct BeamTracking {
   std::vector<bool> adapt;      // [U] re-solve the power split of UAV u
   double p_max = 1.0;
   double crb_threshold = 1e-6;
+  // Optional (empty: the user beams are re-phased instead). The user beams
+  // re-solved in the closed form of the FP communication step with its
+  // weights held: g_v = c_v (B_u + mu_u I)^{-1} h_{v,u}, B_u = sum_w
+  // psi_w^2 h_{w,u} h_{w,u}^H, then scaled by one factor per UAV to the power
+  // the UAV gives its users (P_max less sensing where adapted, else as
+  // before).
+  std::vector<double> fp_weight;          // [V] psi_w^2
+  std::vector<double> fp_coefficient;     // [V] c_v = psi_v sqrt(1 + chi_v)
+  std::vector<double> fp_regularization;  // [U] mu_u
 };
+
+// The FP weights of `beams` at `positions` (from their SINRs) and the mu_u
+// that fits the beams to the closed form best (least squares), stored in
+// `tracking`.
+void fit_fp_tracking(const std::vector<Vec3>& positions, const GroundNodes& nodes,
+                     const SlotFading& fading, const SlotBeams& beams, const LinkConstants& k,
+                     BeamTracking& tracking);
 
 struct SlotRateGradient {
   double sum_rate = 0;                 // sum_v tau log2(1 + SINR_v) (bit/Hz)
@@ -42,6 +58,12 @@ SlotRateGradient slot_rate_gradient(const std::vector<Vec3>& positions, const Gr
                                     const SlotFading& fading, const SlotBeams& beams,
                                     const LinkConstants& k, double tau,
                                     const BeamTracking* tracking, bool with_gradient);
+
+// The tracked beams themselves (the beams slot_rate_gradient scores) at
+// `positions`; `beams` unchanged where the tracking is infeasible.
+SlotBeams tracked_beams(const std::vector<Vec3>& positions, const GroundNodes& nodes,
+                        const SlotFading& fading, const SlotBeams& beams, const LinkConstants& k,
+                        const BeamTracking& tracking);
 
 struct ScalarGradient {
   double value = 0;

@@ -23,7 +23,13 @@ struct TrajectoryViolations {
   double altitude = 0;    // (8g) distance outside [altitude_min, altitude_max]
   double separation = 0;  // (8h) d_min minus the closest distance, slots 1..N-1
   double endpoints = 0;   // (8f) distance of o[0] from start and of o[N] from end
+  // Heading change beyond heading_change_max (rad), over consecutive slots
+  // whose horizontal steps are both longer than kMovingStep (a hover has no
+  // heading).
+  double heading = 0;
 };
+
+inline constexpr double kMovingStep = 1e-6;  // m
 
 TrajectoryViolations trajectory_violations(const Trajectory& t, const ScenarioParams& p);
 

@@ -39,6 +39,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kHalfPi = 1.57079632679489661923;
+constexpr double kPi = 3.14159265358979323846;
 
 // Shortest text that reads back to the same double, and reads back as a
 // float in TOML (500.0, not 500).
@@ -192,6 +193,10 @@ std::vector<ParamKey> build_keys() {
                        5.0 * 3.14159265358979323846 / 12.0, "rad",
                        "largest heading away from the direction start -> end (default 5 pi/12)",
                        [](const V& v, P& p) { p.heading_max = v.real; }));
+  k.push_back(real_key("heading_change_max", {0, kPi, true, false}, kPi, "rad",
+                       "largest change of heading between consecutive slots that both move "
+                       "horizontally (default pi: unbounded, as in the paper)",
+                       [](const V& v, P& p) { p.heading_change_max = v.real; }));
   k.push_back(real_key("altitude_min", above(0), 150.0, "m", "lowest altitude H_min",
                        [](const V& v, P& p) { p.altitude_min = v.real; }));
   k.push_back(real_key("altitude_max", above(0), 200.0, "m", "highest altitude H_max",
@@ -287,7 +292,7 @@ std::vector<ParamKey> build_keys() {
     k.push_back(std::move(comm));
   }
   k.push_back(count_key("bcd_max_iterations", closed(1, 1000), 8,
-                        "most beamforming/trajectory rounds of the BCD (proposed, a2c)",
+                        "most beamforming/trajectory rounds of the BCD (proposed, a2c, sca)",
                         [](const V& v, P& p) { p.algorithm.bcd_max_iterations = as_int(v); }));
   k.push_back(real_key("bcd_tolerance", above(0), 1e-3, "",
                        "the BCD stops when the relative objective gain falls below this",

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 #include "engine/model/energy.hpp"
@@ -61,6 +59,8 @@ class Merit {
           t.reference, nodes, fading[s], beams[s], k_, p.slot_duration(), &t, false);
       for (int u = 0; u < p.uavs; ++u) t.adapt[u] = at.sensing_power[u] <= p.p_max;
       t.p_max = p.p_max;
+      // The user beams follow in the FP's closed form (fitted to the beams here).
+      model::fit_fp_tracking(t.reference, nodes, fading[s], beams[s], k_, t);
     }
   }
 
@@ -87,6 +87,16 @@ class Merit {
         d[2] = g.gradient[u].z;
       }
     }
+    return out;
+  }
+
+  // The tracked beams of every slot at `trajectory`.
+  std::vector<model::SlotBeams> beams_at(const model::Trajectory& trajectory) const {
+    std::vector<model::SlotBeams> out;
+    out.reserve(p_.slots);
+    for (int s = 0; s < p_.slots; ++s)
+      out.push_back(model::tracked_beams(trajectory.at(s + 1), nodes_, fading_[s], beams_[s], k_,
+                                         tracking_[s]));
     return out;
   }
 
@@ -167,50 +177,69 @@ bool project_flight(model::Trajectory& t, const model::ScenarioParams& p, int sw
   return false;
 }
 
-// The step direction of one waypoint: its gradient scaled so that waypoints
-// whose gradient is at least `floor` of the largest move the full radius
-// (the trust region bounds every waypoint's move, not only the steepest).
-std::vector<double> scaled_direction(const std::vector<double>& g, double floor) {
-  double largest = 0;
-  for (std::size_t w = 0; w < g.size(); w += 3)
-    largest = std::max(largest, std::sqrt(g[w] * g[w] + g[w + 1] * g[w + 1] + g[w + 2] * g[w + 2]));
-  std::vector<double> d(g.size(), 0.0);
-  if (!(largest > 0)) return d;
-  for (std::size_t w = 0; w < g.size(); w += 3) {
-    const double norm = std::sqrt(g[w] * g[w] + g[w + 1] * g[w + 1] + g[w + 2] * g[w + 2]);
-    const double scale = 1.0 / std::max(norm, floor * largest);
-    for (int i = 0; i < 3; ++i) d[w + i] = g[w + i] * scale;
+// The gradient of each path in the metric |D|^2 + mu |first differences of
+// D|^2 (o[0], o[N] fixed): (I + mu T)^{-1} g per UAV and coordinate, T the
+// second-difference matrix, solved by the tridiagonal (Thomas) recursion.
+// Deformations that are smooth in time change the step lengths, and so the
+// flight energy, far less than waypoints moved one by one.
+void smooth(std::vector<double>& g, const Layout& layout, double mu) {
+  const int m = layout.slots - 1;
+  std::vector<double> c(m), d(m);
+  for (int u = 0; u < layout.uavs; ++u) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const auto at = [&](int i) -> double& { return g[layout.waypoint(u, i + 1) + axis]; };
+      const double diag = 1.0 + 2.0 * mu, off = -mu;
+      double denom = diag;
+      c[0] = off / denom;
+      d[0] = at(0) / denom;
+      for (int i = 1; i < m; ++i) {
+        denom = diag - off * c[i - 1];
+        c[i] = off / denom;
+        d[i] = (at(i) - off * d[i - 1]) / denom;
+      }
+      at(m - 1) = d[m - 1];
+      for (int i = m - 2; i >= 0; --i) at(i) = d[i] - c[i] * at(i + 1);
+    }
   }
-  return d;
 }
 
-// Limits UAV u's part of `direction` so that the step of `radius` raises its
-// flight energy, to first order, by no more than what is left below the
-// allowance less kEnergyMargin (and lowers it when above): the linearized
-// (8d) as a half-space, with the direction projected onto it.
+// The largest waypoint move of a direction (m per unit step).
+double largest_move(const std::vector<double>& d) {
+  double largest = 0;
+  for (std::size_t w = 0; w < d.size(); w += 3)
+    largest = std::max(largest, std::sqrt(d[w] * d[w] + d[w + 1] * d[w + 1] + d[w + 2] * d[w + 2]));
+  return largest;
+}
+
+// Limits UAV u's part of the unit direction so that a step of `radius`
+// raises its flight energy, to first order, by no more than what is left
+// below the allowance less kEnergyMargin (and lowers it when above): the
+// linearized (8d) as a half-space, the direction projected onto it in the
+// smoothing metric.
 void respect_energy(std::vector<double>& direction, const model::Trajectory& t,
-                    const model::ScenarioParams& p, const Layout& layout, double radius) {
+                    const model::ScenarioParams& p, const Layout& layout, double radius,
+                    double mu) {
   const double target = flight_allowance(p) - kEnergyMargin;
   for (int u = 0; u < p.uavs; ++u) {
     const model::PathEnergyGradient e =
         model::path_energy_gradient(t.uav[u], p.slot_duration(), p.energy);
-    double dot = 0, norm = 0;
+    std::vector<double> grad(layout.size(), 0.0);
     for (int n = 1; n < p.slots; ++n) {
-      const double* d = &direction[layout.waypoint(u, n)];
-      const model::Vec3& g = e.gradient[n];
-      dot += d[0] * g.x + d[1] * g.y + d[2] * g.z;
-      norm += g.x * g.x + g.y * g.y + g.z * g.z;
+      double* g = &grad[layout.waypoint(u, n)];
+      g[0] = e.gradient[n].x;
+      g[1] = e.gradient[n].y;
+      g[2] = e.gradient[n].z;
+    }
+    std::vector<double> smoothed = grad;
+    smooth(smoothed, layout, mu);
+    double dot = 0, curvature = 0;
+    for (int i = 0; i < layout.size(); ++i) {
+      dot += direction[i] * grad[i];
+      curvature += smoothed[i] * grad[i];
     }
     const double excess = dot - (target - e.value) / radius;
-    if (excess <= 0 || !(norm > 0)) continue;
-    const double remove = excess / norm;
-    for (int n = 1; n < p.slots; ++n) {
-      double* d = &direction[layout.waypoint(u, n)];
-      const model::Vec3& g = e.gradient[n];
-      d[0] -= remove * g.x;
-      d[1] -= remove * g.y;
-      d[2] -= remove * g.z;
-    }
+    if (excess <= 0 || !(curvature > 0)) continue;
+    for (int i = 0; i < layout.size(); ++i) direction[i] -= (excess / curvature) * smoothed[i];
   }
 }
 
@@ -231,7 +260,8 @@ model::Trajectory moved(const model::ScenarioParams& p, const model::Trajectory&
 
 bool meets_flight_constraints(const model::ScenarioParams& p, const model::Trajectory& t) {
   const model::TrajectoryViolations v = model::trajectory_violations(t, p);
-  if (v.speed > 0 || v.altitude > 0 || v.separation > 0 || v.endpoints > 0) return false;
+  if (v.speed > 0 || v.altitude > 0 || v.separation > 0 || v.endpoints > 0 || v.heading > 0)
+    return false;
   for (const model::Path& path : t.uav)
     if (model::path_flight_energy(path, p.slot_duration(), p.energy) > flight_allowance(p))
       return false;
@@ -264,8 +294,12 @@ ScaStepResult sca_step(const model::ScenarioParams& p, const model::GroundNodes&
   const double radius_max = 4.0 * p.speed_max_3d * p.slot_duration();
   for (int it = 0; it < settings.iterations && radius >= settings.min_radius; ++it) {
     start = Clock::now();
-    std::vector<double> direction = scaled_direction(lin.gradient, settings.direction_floor);
-    respect_energy(direction, out.trajectory, p, layout, radius);
+    std::vector<double> direction = lin.gradient;
+    smooth(direction, layout, settings.smoothing);
+    const double largest = largest_move(direction);
+    if (!(largest > 0)) break;
+    for (double& d : direction) d /= largest;
+    respect_energy(direction, out.trajectory, p, layout, radius, settings.smoothing);
     bool projected = false;
     const model::Trajectory candidate =
         moved(p, out.trajectory, direction, radius, layout, &projected);
@@ -287,9 +321,6 @@ ScaStepResult sca_step(const model::ScenarioParams& p, const model::GroundNodes&
       gain = value.merit - lin.merit;
       kept = value.feasible && gain > 0;
     }
-    if (std::getenv("SCA_DEBUG"))
-      std::fprintf(stderr, "r=%.3f proj=%d pred=%.4f flight=%d gain=%.4f\n", radius, projected,
-                   predicted, meets_flight_constraints(p, candidate), gain);
     if (!kept) {
       out.timing.merit_s += seconds_since(start);
       radius *= 0.5;
@@ -303,6 +334,7 @@ ScaStepResult sca_step(const model::ScenarioParams& p, const model::GroundNodes&
     out.merit_end = lin.merit;
     if (gain < settings.tolerance * std::abs(lin.merit)) break;
   }
+  out.beams = merit.beams_at(out.trajectory);
   return out;
 }
 

@@ -21,11 +21,11 @@
 namespace isac::trajectory {
 
 struct ScaSettings {
-  int iterations = 40;           // subproblems solved per step (kept or not)
-  double initial_radius = 20;    // trust radius of the first subproblem (m)
-  double min_radius = 0.05;      // the step ends when the radius falls below (m)
-  double tolerance = 1e-5;       // ... or when a kept step gains less than this (relative)
-  double direction_floor = 0.1;  // gradients below this share of the largest move less
+  int iterations = 40;         // subproblems solved per step (kept or not)
+  double initial_radius = 20;  // trust radius of the first subproblem (m)
+  double min_radius = 0.05;    // the step ends when the radius falls below (m)
+  double tolerance = 1e-5;     // ... or when a kept step gains less than this (relative)
+  double smoothing = 25;       // mu of the step's metric |D|^2 + mu |differences of D|^2
 };
 
 ScaSettings sca_settings(const model::ScenarioParams& p);
@@ -37,6 +37,9 @@ struct ScaTiming {
 
 struct ScaStepResult {
   model::Trajectory trajectory;
+  // The current beams tracked to `trajectory` (model::BeamTracking): (8b)
+  // and (8c) met in every slot whose UAVs met them before.
+  std::vector<model::SlotBeams> beams;
   double merit_start = 0;  // merit of the current trajectory with its beams (bit/Hz)
   double merit_end = 0;
   int subproblems = 0;

@@ -162,40 +162,44 @@ TEST_CASE("fixed-beam slot rate equals evaluate_slot and its gradient central di
 }
 
 TEST_CASE("tracked-beam slot rate and sensing power match central differences") {
-  for (unsigned seed : {1u, 4u, 9u}) {
-    const Case c = random_case(seed);
-    BeamTracking track;
-    track.reference = c.uavs;
-    for (Vec3& o : track.reference) o = {o.x + 30.0, o.y - 20.0, o.z - 10.0};
-    track.adapt = {true, false, true};
-    track.p_max = 1e12;  // the random beams' CRBs may need much power: only smoothness matters
-    track.crb_threshold = 1e-6;
-    const SlotRateGradient g =
-        slot_rate_gradient(c.uavs, c.nodes, c.fading, c.beams, c.k, 1.0, &track, true);
-    REQUIRE(g.feasible);
-    std::vector<double> fd;
-    std::vector<std::vector<double>> fd_sensing(3);
-    const double h = 1e-4;
-    for (int u = 0; u < 3; ++u) {
-      for (int axis = 0; axis < 3; ++axis) {
-        std::vector<Vec3> plus = c.uavs, minus = c.uavs;
-        plus[u] = moved(plus[u], axis, h);
-        minus[u] = moved(minus[u], axis, -h);
-        const SlotRateGradient a =
-            slot_rate_gradient(plus, c.nodes, c.fading, c.beams, c.k, 1.0, &track, false);
-        const SlotRateGradient b =
-            slot_rate_gradient(minus, c.nodes, c.fading, c.beams, c.k, 1.0, &track, false);
-        fd.push_back((a.sum_rate - b.sum_rate) / (2 * h));
-        fd_sensing[u].push_back((a.sensing_power[u] - b.sensing_power[u]) / (2 * h));
+  for (const bool closed_form : {false, true})
+    for (unsigned seed : {1u, 4u, 9u}) {
+      const Case c = random_case(seed);
+      BeamTracking track;
+      track.reference = c.uavs;
+      for (Vec3& o : track.reference) o = {o.x + 30.0, o.y - 20.0, o.z - 10.0};
+      track.adapt = {true, false, true};
+      track.p_max = 1e12;  // the random beams' CRBs may need much power: only smoothness matters
+      track.crb_threshold = 1e-6;
+      // The user beams re-phased, or re-solved in the FP's closed form.
+      if (closed_form) fit_fp_tracking(track.reference, c.nodes, c.fading, c.beams, c.k, track);
+      const SlotRateGradient g =
+          slot_rate_gradient(c.uavs, c.nodes, c.fading, c.beams, c.k, 1.0, &track, true);
+      REQUIRE(g.feasible);
+      std::vector<double> fd;
+      std::vector<std::vector<double>> fd_sensing(3);
+      const double h = 1e-4;
+      for (int u = 0; u < 3; ++u) {
+        for (int axis = 0; axis < 3; ++axis) {
+          std::vector<Vec3> plus = c.uavs, minus = c.uavs;
+          plus[u] = moved(plus[u], axis, h);
+          minus[u] = moved(minus[u], axis, -h);
+          const SlotRateGradient a =
+              slot_rate_gradient(plus, c.nodes, c.fading, c.beams, c.k, 1.0, &track, false);
+          const SlotRateGradient b =
+              slot_rate_gradient(minus, c.nodes, c.fading, c.beams, c.k, 1.0, &track, false);
+          fd.push_back((a.sum_rate - b.sum_rate) / (2 * h));
+          fd_sensing[u].push_back((a.sensing_power[u] - b.sensing_power[u]) / (2 * h));
+        }
       }
+      INFO("seed " << seed
+                   << (closed_form ? ", closed-form user beams" : ", re-phased user beams"));
+      check_gradient(g.gradient, fd);
+      for (int u = 0; u < 3; ++u) check_gradient({g.sensing_gradient[u]}, fd_sensing[u]);
+      // The adapted UAVs meet every CRB with equality and spend exactly P_max.
+      CHECK(g.sensing_power[1] ==
+            Approx(c.beams.target[1].trace().real() + c.beams.target[2].trace().real()));
     }
-    INFO("seed " << seed);
-    check_gradient(g.gradient, fd);
-    for (int u = 0; u < 3; ++u) check_gradient({g.sensing_gradient[u]}, fd_sensing[u]);
-    // The adapted UAVs meet every CRB with equality and spend exactly P_max.
-    CHECK(g.sensing_power[1] ==
-          Approx(c.beams.target[1].trace().real() + c.beams.target[2].trace().real()));
-  }
 }
 
 TEST_CASE("CRB and flight energy gradients match central differences") {

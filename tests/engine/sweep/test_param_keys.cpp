@@ -111,6 +111,7 @@ TEST_CASE(
                                              "speed_min",
                                              "speed_max",
                                              "heading_max",
+                                             "heading_change_max",
                                              "altitude_min",
                                              "altitude_max",
                                              "speed_max_3d",

@@ -1,0 +1,99 @@
+// The sca trajectory step and algorithm (docs/model.md §6.7): every kept
+// iterate meets (8d)-(8h) exactly, the step never lowers its merit, and the
+// descent's history never decreases.
+#include <catch2/catch.hpp>
+
+#include "engine/algorithms/registry.hpp"
+#include "engine/algorithms/sca.hpp"
+#include "engine/algorithms/solution_metrics.hpp"
+#include "engine/beamforming/beamforming.hpp"
+#include "engine/model/energy.hpp"
+#include "engine/trajectory/straight_line.hpp"
+
+using namespace isac;
+
+namespace {
+
+model::ScenarioParams small_params() {
+  model::ScenarioParams p;
+  p.slots = 12;
+  p.horizon = 12;
+  p.end = {120, 250, 150};
+  p.cluster_centres = {{40, 150}, {60, 350}, {90, 150}};
+  p.users_per_uav = {2, 2, 2};
+  p.targets_per_uav = {1, 1, 1};
+  p.energy_budget = 12 * 880.0;
+  p.crb_threshold = 5e-6;
+  p.algorithm.bf_comm_step = model::CommStep::closed_form;
+  p.algorithm.bcd_max_iterations = 3;
+  return p;
+}
+
+void check_flight(const model::ScenarioParams& p, const model::Trajectory& t) {
+  const model::TrajectoryViolations v = model::trajectory_violations(t, p);
+  CHECK(v.speed <= 0);
+  CHECK(v.altitude <= 0);
+  CHECK(v.separation <= 0);
+  CHECK(v.endpoints <= 0);
+  CHECK(v.heading <= 0);
+  for (const model::Path& path : t.uav)
+    CHECK(model::path_flight_energy(path, p.slot_duration(), p.energy) +
+              p.slots * p.slot_duration() * p.p_max <=
+          p.energy_budget);
+}
+
+}  // namespace
+
+TEST_CASE("the sca step keeps (8d)-(8h) exactly and raises its merit") {
+  for (double heading : {3.14159265358979323846, 0.3}) {
+    model::ScenarioParams p = small_params();
+    p.heading_change_max = heading;
+    for (int r = 0; r < 2; ++r) {
+      const scenario::Realization real = scenario::make_realization(p, 31, r);
+      const model::Trajectory line = trajectory::straight_line(p);
+      const auto channels = algorithms::trajectory_channels(p, real, line);
+      const beamforming::BeamformingResult bf =
+          beamforming::optimize_beams(p, real.nodes, line, channels);
+      const trajectory::ScaStepResult step = trajectory::sca_step(
+          p, real.nodes, real.slots, line, bf.beams, trajectory::sca_settings(p));
+      INFO("realization " << r << ", heading bound " << heading);
+      CHECK(step.kept > 0);
+      CHECK(step.merit_end > step.merit_start);
+      check_flight(p, step.trajectory);
+      REQUIRE(step.beams.size() == static_cast<std::size_t>(p.slots));
+    }
+  }
+}
+
+TEST_CASE("sca improves on its BFWOT start with a feasible solution") {
+  const model::ScenarioParams p = small_params();
+  const scenario::Realization real = scenario::make_realization(p, 32, 0);
+  const algorithms::JobResult res = algorithms::run_algorithm("sca", p, real);
+  REQUIRE(res.history.size() >= 2);
+  for (std::size_t k = 1; k < res.history.size(); ++k) CHECK(res.history[k] >= res.history[k - 1]);
+  CHECK(res.sum_rate > res.history.front());
+  CHECK(res.status == algorithms::JobStatus::ok);
+  CHECK(res.trajectory.size() == static_cast<std::size_t>(3 * (p.slots + 1) * 3));
+  // Deterministic: the same job twice gives the same numbers.
+  const algorithms::JobResult again = algorithms::run_algorithm("sca", p, real);
+  CHECK(again.sum_rate == res.sum_rate);
+  CHECK(again.history == res.history);
+}
+
+TEST_CASE("trajectory_violations measures the heading change between moving slots") {
+  model::ScenarioParams p;
+  p.slots = 3;
+  p.horizon = 3;
+  p.start = {0, 0, 150};
+  p.end = {20, 10, 150};
+  p.uavs = 1;
+  model::Trajectory t;
+  // East, then north (a 90 degree turn), then a hover (no heading), then east.
+  t.uav = {{{0, 0, 150}, {10, 0, 150}, {10, 10, 150}, {20, 10, 150}}};
+  p.heading_change_max = 3.14159265358979323846;
+  CHECK(model::trajectory_violations(t, p).heading == 0);
+  p.heading_change_max = 1.0;
+  CHECK(model::trajectory_violations(t, p).heading == Approx(3.14159265358979323846 / 2 - 1.0));
+  t.uav = {{{0, 0, 150}, {10, 0, 150}, {10, 0, 150}, {20, 10, 150}}};
+  CHECK(model::trajectory_violations(t, p).heading == 0);
+}
