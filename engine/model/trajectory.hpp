@@ -33,4 +33,10 @@ inline constexpr double kMovingStep = 1e-6;  // m
 
 TrajectoryViolations trajectory_violations(const Trajectory& t, const ScenarioParams& p);
 
+// The altitude UAV u (0-based) of the straight-line baseline holds between its
+// first and last slot: altitude_min + u * separation_min, so that the UAVs of
+// one plan stay d_min apart (docs/model.md §6.3). The baseline and the checks that refuse
+// settings where it cannot fly both use it.
+double cruise_altitude(const ScenarioParams& p, int u);
+
 }  // namespace isac::model
