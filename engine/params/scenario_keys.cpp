@@ -15,6 +15,7 @@ using A = model::AlgorithmSettings;
 // Decibel inputs are limited so that their linear value stays a normal double.
 constexpr NumberRange kDecibels = closed(-300, 300);
 constexpr double kHalfPi = 1.57079632679489661923;
+constexpr double kPi = 3.14159265358979323846;
 
 std::vector<ParamKey> table() {
   return {
@@ -68,6 +69,12 @@ std::vector<ParamKey> table() {
        .range = {0, kHalfPi, true, false},
        .unit = "rad",
        .meaning = "largest heading away from the direction start -> end (default 5 pi/12)"},
+      {.name = "heading_change_max",
+       .field = &member<&P::heading_change_max>,
+       .range = {0, kPi, true, false},
+       .unit = "rad",
+       .meaning = "largest change of heading between consecutive slots that both move "
+                  "horizontally (default pi: unbounded, as in the paper)"},
       {.name = "altitude_min",
        .field = &member<&P::altitude_min>,
        .range = above(0),
@@ -209,7 +216,7 @@ std::vector<ParamKey> table() {
       {.name = "bcd_max_iterations",
        .field = &nested<&P::algorithm, &A::bcd_max_iterations>,
        .range = closed(1, 1000),
-       .meaning = "most beamforming/trajectory rounds of the BCD (proposed, a2c)"},
+       .meaning = "most beamforming/trajectory rounds of the BCD (proposed, a2c, sca)"},
       {.name = "bcd_tolerance",
        .field = &nested<&P::algorithm, &A::bcd_tolerance>,
        .range = above(0),
