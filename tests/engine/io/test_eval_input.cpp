@@ -1,6 +1,6 @@
-// Hostile `isac eval` input: each reproduces a defect of the bad-input
-// campaign (an internal error, a misleading message) and pins the one-line
-// EvalInputError that replaced it.
+// Hostile `isac eval` input (ones that invite an internal error or a
+// misleading message): each pins the one-line EvalInputError the reader gives
+// for it.
 #include <unistd.h>
 
 #include <catch2/catch.hpp>

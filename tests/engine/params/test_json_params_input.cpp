@@ -1,6 +1,6 @@
-// Hostile `params` objects of `isac eval`: each reproduces a defect of the
-// bad-input campaign (a cut message, a whole value echoed, an unchecked
-// scenario) and pins the one-line message that replaced it.
+// Hostile `params` objects of `isac eval` (ones that invite a cut message, a
+// whole value echoed, an unchecked scenario): each pins the one-line message
+// the reader gives for it.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 #include <string>

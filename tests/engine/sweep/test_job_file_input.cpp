@@ -1,5 +1,5 @@
-// Hostile job files: each reproduces a defect of the bad-input campaign or of
-// fuzzing toml++ and pins the message that replaced it.
+// Hostile job files, hand-made and from fuzzing toml++: each pins the one
+// clear message the reader gives for it.
 #include <catch2/catch.hpp>
 #include <string>
 #include <vector>
