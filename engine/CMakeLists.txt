@@ -13,3 +13,22 @@ add_executable(isac ${cli_srcs})
 target_link_libraries(isac PRIVATE isac_io isac_sweep isac_conic isac_rl CLI11::CLI11)
 target_compile_definitions(isac PRIVATE ISAC_VERSION="${PROJECT_VERSION}")
 set_target_properties(isac PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The identity of this build (git describe and dirty flag at build time,
+# compiler, flags), recorded in every results file: regenerated at every
+# build, rewritten only when it changes.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" isac_build_type)
+get_directory_property(isac_compile_options COMPILE_OPTIONS)
+string(REPLACE ";" " " isac_compile_options "${isac_compile_options}")
+set(isac_build_flags
+    "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${isac_build_type}} ${isac_compile_options} ${OpenMP_CXX_FLAGS}")
+set(isac_build_identity_cpp ${PROJECT_BINARY_DIR}/generated/this_build.cpp)
+add_custom_target(isac_build_identity
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${isac_build_identity_cpp}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          "-DFLAGS=${isac_build_flags}" -P ${PROJECT_SOURCE_DIR}/cmake/build_identity.cmake
+  BYPRODUCTS ${isac_build_identity_cpp}
+  COMMENT "isac build identity"
+  VERBATIM)
+target_sources(isac_io PRIVATE ${isac_build_identity_cpp})
+add_dependencies(isac_io isac_build_identity)

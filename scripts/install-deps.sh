@@ -1,15 +1,21 @@
 #!/usr/bin/env bash
 # Installs, from Debian's archive only, every package the build, the tests and
 # the plotting need. Idempotent: does nothing when all are present.
+#   scripts/install-deps.sh          the build, tests and plots
+#   scripts/install-deps.sh slurm    the one-node Slurm of scripts/slurm/local-cluster.sh
 set -euo pipefail
 
-packages=(
+if [ "${1:-}" = slurm ]; then
+  packages=(slurm-wlm munge)
+else
+  packages=(
   build-essential cmake
   libeigen3-dev libsuitesparse-dev liblapack-dev libhdf5-dev
   libcli11-dev catch2 libtomlplusplus-dev nlohmann-json3-dev
   coinor-csdp
   python3-matplotlib python3-h5py python3-numpy
 )
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -58,4 +58,10 @@ if(ISAC_SYSTEM_PYTHON)
            COMMAND ${ISAC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_plots.py
                    $<TARGET_FILE:isac> proposed a2c bfwot twobf fixed)
   set_tests_properties("scripts: every figure script draws a small sweep" PROPERTIES LABELS scripts)
+  # A sharded sweep on a real (one-node, local) Slurm: its own label, run by
+  # its own stage of .ci/run, skipped (exit 77) only where Slurm cannot start.
+  add_test(NAME "slurm: a sharded sweep on a local Slurm cluster equals the one-machine run"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_slurm_sweep.sh $<TARGET_FILE:isac>)
+  set_tests_properties("slurm: a sharded sweep on a local Slurm cluster equals the one-machine run"
+                       PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
 endif()

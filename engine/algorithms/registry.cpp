@@ -16,16 +16,26 @@ struct Entry {
   std::string_view name;
   int (*history_capacity)(const model::ScenarioParams&);
   JobResult (*run)(const model::ScenarioParams&, const scenario::Realization&);
+  // Seconds per job at the defaults on one core (docs/performance.md: sweep
+  // throughput, beamforming, proposed sweep), scaled by scaled_size().
+  double seconds_at_defaults;
+  bool learned;  // scales with the training episodes too
 };
 
 constexpr std::array kAlgorithms{
-    Entry{"fixed", [](const model::ScenarioParams&) { return 1; }, run_fixed},
+    Entry{"fixed", [](const model::ScenarioParams&) { return 1; }, run_fixed, 1.1e-3, false},
     Entry{"bfwot", [](const model::ScenarioParams& p) { return p.algorithm.bf_max_iterations + 1; },
-          run_bfwot},
-    Entry{"twobf", [](const model::ScenarioParams&) { return 1; }, run_twobf},
-    Entry{"proposed", bcd_history_capacity, run_proposed},
-    Entry{"a2c", bcd_history_capacity, run_a2c},
+          run_bfwot, 0.75, false},
+    Entry{"twobf", [](const model::ScenarioParams&) { return 1; }, run_twobf, 1.3, true},
+    Entry{"proposed", bcd_history_capacity, run_proposed, 6.3, true},
+    Entry{"a2c", bcd_history_capacity, run_a2c, 4.0, true},
 };
+
+// Every algorithm's work grows with the slots and the users and targets
+// served in each; the defaults (N = 50, 12 users, 9 targets) are 1.
+double scaled_size(const model::ScenarioParams& p) {
+  return (p.slots / 50.0) * ((p.total_users() + p.total_targets()) / 21.0);
+}
 
 const Entry& find(std::string_view name) {
   for (const Entry& e : kAlgorithms)
@@ -43,6 +53,12 @@ std::vector<std::string> algorithm_names() {
 
 int history_capacity(std::string_view algorithm, const model::ScenarioParams& p) {
   return find(algorithm).history_capacity(p);
+}
+
+double expected_cost(std::string_view algorithm, const model::ScenarioParams& p) {
+  const Entry& e = find(algorithm);
+  const double episodes = e.learned ? p.algorithm.rl_episodes / 40.0 : 1.0;
+  return e.seconds_at_defaults * scaled_size(p) * episodes;
 }
 
 JobResult run_algorithm(std::string_view algorithm, const model::ScenarioParams& p,

@@ -10,6 +10,7 @@ void add_validate_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_summary_command(CLI::App& app);
 void add_export_command(CLI::App& app);
+void add_merge_command(CLI::App& app);
 void add_sdp_command(CLI::App& app);
 void add_rl_command(CLI::App& app);
 void add_bf_command(CLI::App& app);

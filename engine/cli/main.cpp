@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   isac::cli::add_run_command(app);
   isac::cli::add_summary_command(app);
   isac::cli::add_export_command(app);
+  isac::cli::add_merge_command(app);
   isac::cli::add_validate_command(app);
   try {
     app.parse(argc, argv);

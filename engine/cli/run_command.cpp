@@ -1,13 +1,16 @@
 // `isac run JOB.toml -o out.h5`: validate, expand, run every job across
 // threads, stream results into HDF5; `--resume` completes an interrupted file.
+#include <omp.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <optional>
 
 #include "engine/algorithms/registry.hpp"
 #include "engine/cli/commands.hpp"
+#include "engine/cli/run_shard.hpp"
 #include "engine/io/results_file.hpp"
 #include "engine/sweep/job_file.hpp"
 #include "engine/sweep/scheduler.hpp"
@@ -40,41 +43,57 @@ struct RunOptions {
   bool resume = false;
   bool force = false;
   bool quiet = false;
+  std::string shard;    // "I/N", empty for the whole job file
+  bool strict = false;  // --resume refuses a file of another build
 };
 
 int run(const RunOptions& o) {
   if (o.resume && o.force)
     throw std::invalid_argument("--resume and --force contradict each other: pick one");
+  const std::optional<sweep::ShardSpec> shard =
+      o.shard.empty() ? std::nullopt : std::optional(sweep::parse_shard_spec(o.shard, "--shard"));
   const sweep::SweepPlan plan = sweep::load_job_file(o.job_file, algorithms::algorithm_names());
-  io::ResultsFile file = o.resume ? io::ResultsFile::resume(o.output, plan)
-                                  : io::ResultsFile::create(o.output, plan, ISAC_VERSION, o.force);
-  std::vector<bool> done(file.done().begin(), file.done().end());
-  const std::size_t already = file.done_count();
+  io::FileOrigin origin;
+  if (shard && !o.resume) origin.shard = shard_range(plan, shard);
+  io::ResultsFile file =
+      o.resume ? io::ResultsFile::resume(o.output, plan)
+               : io::ResultsFile::create(o.output, plan, ISAC_VERSION, o.force, origin);
+  // After resume() has checked the job file: a file of another sweep is
+  // refused for that first, whichever build wrote it.
+  const io::ShardRange range =
+      o.resume ? check_resumable(file, plan, shard, o.strict, std::cerr) : shard_range(plan, shard);
+  const std::vector<bool> skip = jobs_to_skip(file.done(), range);
+  const std::size_t already = done_within(file.done(), range);
+  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  std::optional<io::RunLog> record = begin_run_record(file, threads, range);
 
   g_stop_requested = false;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
 
-  sweep::ProgressMeter progress("isac run", plan.job_count(), already,
-                                o.quiet ? nullptr : &std::cerr, isatty(STDERR_FILENO) != 0);
+  sweep::ProgressMeter progress("isac run", range.size(), already, o.quiet ? nullptr : &std::cerr,
+                                isatty(STDERR_FILENO) != 0);
   FileSink sink(file);
   sweep::SchedulerOptions options;
   options.threads = o.threads;
   options.stop = &g_stop_requested;
-  const sweep::SweepStats stats = sweep::run_sweep(plan, done, sink, options, &progress);
+  const sweep::SweepStats stats = sweep::run_sweep(plan, skip, sink, options, &progress);
+  if (record) record->end(stats.completed);
   file.close();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
+  const std::string what = range.describe(plan.job_count());
   if (stats.interrupted) {
     std::cerr << "isac run: interrupted after " << stats.completed << " new jobs; "
-              << already + stats.completed << "/" << plan.job_count() << " are in " << o.output
-              << "; continue with: isac run " << o.job_file << " -o " << o.output << " --resume\n";
+              << already + stats.completed << "/" << range.size() << " of " << what << " are in "
+              << o.output << "; continue with: isac run " << o.job_file << " -o " << o.output
+              << " --resume\n";
     return 130;
   }
   if (!o.quiet)
-    std::cerr << "isac run: " << plan.job_count() << " jobs in " << o.output << " ("
-              << stats.completed << " run now, " << stats.skipped << " already done)\n";
+    std::cerr << "isac run: " << what << " in " << o.output << " (" << stats.completed
+              << " run now, " << already << " already done)\n";
   return 0;
 }
 
@@ -90,6 +109,10 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--resume", o->resume, "Complete an interrupted results file");
   cmd->add_flag("--force", o->force, "Overwrite an existing results file");
+  cmd->add_option("--shard", o->shard,
+                  "Run only shard I of N (0-based; cost-balanced split, see isac validate "
+                  "--shards N) into a shard file for isac merge");
+  cmd->add_flag("--strict", o->strict, "With --resume: refuse a file written by another build");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   cmd->callback([o] {
     const int code = run(*o);

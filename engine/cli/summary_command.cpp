@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "engine/cli/commands.hpp"
+#include "engine/io/results_provenance.hpp"
 #include "engine/io/results_summary.hpp"
 
 namespace isac::cli {
@@ -21,6 +22,11 @@ void add_summary_command(CLI::App& app) {
     if (*json) {
       std::cout << io::summary_to_json(summary, *file).dump(2) << "\n";
     } else {
+      const io::ResultsManifest& m = reader.manifest();
+      std::cout << io::provenance_line(
+                       io::read_provenance(reader.hdf5_id(), reader.job_count(), *file),
+                       m.job_file_path, m.job_file_hash, m.job_count())
+                << "\n";
       std::cout << io::format_summary_table(summary, *file);
     }
   });

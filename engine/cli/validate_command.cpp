@@ -11,6 +11,7 @@
 #include "engine/cli/commands.hpp"
 #include "engine/sweep/job_file.hpp"
 #include "engine/sweep/param_keys.hpp"
+#include "engine/sweep/shard_split.hpp"
 
 namespace isac::cli {
 
@@ -26,9 +27,13 @@ void add_validate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("validate", "Check job files and count the jobs they expand to");
   auto files = std::make_shared<std::vector<std::string>>();
   auto keys = std::make_shared<bool>(false);
+  auto shards = std::make_shared<int>(0);
   cmd->add_option("files", *files, "Job files (TOML)");
+  cmd->add_option("--shards", *shards,
+                  "Also print the split into N shards for isac run --shard I/N")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--keys", *keys, "Print the table of every scenario key (Markdown) and exit");
-  cmd->callback([files, keys] {
+  cmd->callback([files, keys, shards] {
     if (*keys) {
       std::cout << sweep::key_table_markdown();
       return;
@@ -43,6 +48,7 @@ void add_validate_command(CLI::App& app) {
                   << counted(static_cast<std::size_t>(plan.realizations), "realization") << " x "
                   << counted(plan.algorithms.size(), "algorithm") << " = "
                   << counted(plan.job_count(), "job") << "\n";
+        if (*shards > 0) std::cout << sweep::describe_split(sweep::split_shards(plan, *shards));
       } catch (const sweep::JobFileError& e) {
         ++invalid;
         for (const std::string& line : e.problems()) std::cerr << line << "\n";

@@ -59,7 +59,8 @@ GroupHandle create_group(hid_t file_id, const std::string& path, const std::stri
 }
 
 DatasetHandle create_row_dataset(hid_t file_id, const std::string& path, hid_t type,
-                                 const std::vector<hsize_t>& dims, const std::string& file) {
+                                 const std::vector<hsize_t>& dims, const std::string& file,
+                                 Allocation allocation) {
   std::vector<hsize_t> max_dims = dims;
   max_dims[0] = H5S_UNLIMITED;
   const DataspaceHandle space(
@@ -75,8 +76,9 @@ DatasetHandle create_row_dataset(hid_t file_id, const std::string& path, hid_t t
   const PropertyListHandle dcpl(H5Pcreate(H5P_DATASET_CREATE), file, "H5Pcreate(dataset)");
   check_hdf5(H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()), file,
              "H5Pset_chunk(" + path + ")");
-  check_hdf5(H5Pset_alloc_time(dcpl.get(), H5D_ALLOC_TIME_EARLY), file,
-             "H5Pset_alloc_time(" + path + ")");
+  check_hdf5(H5Pset_alloc_time(dcpl.get(), allocation == Allocation::early ? H5D_ALLOC_TIME_EARLY
+                                                                           : H5D_ALLOC_TIME_INCR),
+             file, "H5Pset_alloc_time(" + path + ")");
   check_hdf5(H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_ALLOC), file,
              "H5Pset_fill_time(" + path + ")");
   const unsigned char zero[16] = {};
@@ -88,6 +90,20 @@ DatasetHandle create_row_dataset(hid_t file_id, const std::string& path, hid_t t
   return DatasetHandle(
       H5Dcreate2(file_id, path.c_str(), type, space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT),
       file, "creating dataset " + path);
+}
+
+void allocate_rows(const DatasetHandle& dataset, hid_t memory_type, hsize_t first, hsize_t count,
+                   const std::string& path, const std::string& file) {
+  const std::vector<hsize_t> dims = dataset_dims(dataset, path, file);
+  hsize_t row_bytes = H5Tget_size(memory_type);
+  for (std::size_t d = 1; d < dims.size(); ++d) row_bytes *= dims[d];
+  // Blocks of about 4 MiB bound the memory whatever the shard's size.
+  const hsize_t block = std::max<hsize_t>(1, (hsize_t{4} << 20) / std::max<hsize_t>(row_bytes, 1));
+  const std::vector<unsigned char> zeros(static_cast<std::size_t>(block * row_bytes), 0);
+  for (hsize_t at = first; at < first + count; at += block) {
+    write_rows(dataset, memory_type, at, std::min(block, first + count - at), zeros.data(), path,
+               file);
+  }
 }
 
 DatasetHandle open_dataset(hid_t file_id, const std::string& path, const std::string& file) {

@@ -15,18 +15,30 @@ namespace isac::io {
 
 GroupHandle create_group(hid_t file_id, const std::string& path, const std::string& file);
 
+// `early`: all space allocated and zero-filled at creation. `on_write`: a chunk
+// is allocated when first written (unwritten rows read as zeros); see
+// allocate_rows().
+enum class Allocation { early, on_write };
+
 // Creates a dataset of `dims` whose rows are chunked, whose first dimension is
 // unlimited (so a plan can grow later), and whose space is allocated and
 // zero-filled now: afterwards writing rows changes raw data only, never HDF5
 // metadata, which is what lets a killed writer leave a readable file.
 DatasetHandle create_row_dataset(hid_t file_id, const std::string& path, hid_t type,
-                                 const std::vector<hsize_t>& dims, const std::string& file);
+                                 const std::vector<hsize_t>& dims, const std::string& file,
+                                 Allocation allocation = Allocation::early);
 
 template <class T>
 DatasetHandle create_row_dataset(hid_t file_id, const std::string& path,
                                  const std::vector<hsize_t>& dims, const std::string& file) {
   return create_row_dataset(file_id, path, native_type<T>(), dims, file);
 }
+
+// Writes zeros to rows [first, first + count) of an `on_write` dataset, which
+// allocates their chunks now: later writes to these rows then change raw data
+// only, as with `early`, while the other rows never take space.
+void allocate_rows(const DatasetHandle& dataset, hid_t memory_type, hsize_t first, hsize_t count,
+                   const std::string& path, const std::string& file);
 
 // Opens with the chunk cache disabled: rows then go straight to the file on
 // H5Dwrite instead of waiting in a cache that a kill would lose.

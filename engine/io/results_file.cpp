@@ -94,7 +94,8 @@ std::vector<std::int64_t> ResultsFile::offsets_of(std::size_t field) const {
 }
 
 ResultsFile ResultsFile::create(const std::string& path, const sweep::SweepPlan& plan,
-                                const std::string& engine_version, bool force) {
+                                const std::string& engine_version, bool force,
+                                const FileOrigin& origin) {
   silence_hdf5_errors();
   check_creatable(path, force);
   const ResultsManifest manifest = manifest_from_plan(plan, engine_version);
@@ -110,7 +111,10 @@ ResultsFile ResultsFile::create(const std::string& path, const sweep::SweepPlan&
       }
       ResultsFile building(temporary, FileHandle(id, temporary, "H5Fcreate"), plan_shapes(plan));
       write_manifest(building.file_.get(), manifest, temporary);
-      building.create_datasets();
+      const ShardRange shard =
+          origin.shard.count > 0 ? origin.shard : ShardRange{0, 1, 0, plan.job_count()};
+      write_provenance(building.file_.get(), origin.build, shard, origin.runs, temporary);
+      building.create_datasets(shard.whole(plan.job_count()) ? nullptr : &shard);
       building.close();
     }
     fs::rename(temporary, path);
@@ -158,22 +162,33 @@ ResultsFile ResultsFile::resume(const std::string& path, const sweep::SweepPlan&
   return file;
 }
 
-void ResultsFile::create_datasets() {
+void ResultsFile::create_datasets(const ShardRange* sparse) {
   const hid_t id = file_.get();
   const hsize_t jobs = shapes_.size();
+  // A shard file allocates the rows of its own jobs now, so that writing them
+  // changes raw data only; the rows of other shards' jobs never take space.
+  const auto make = [&](const std::string& name, hid_t type, hsize_t rows, hsize_t first,
+                        hsize_t count) {
+    const DatasetHandle dataset = create_row_dataset(
+        id, name, type, {rows}, path_, sparse ? Allocation::on_write : Allocation::early);
+    if (sparse) allocate_rows(dataset, type, first, count, name, path_);
+  };
+  const hsize_t first = sparse ? sparse->begin : 0;
+  const hsize_t count = sparse ? sparse->size() : jobs;
   create_group(id, layout::kResultsGroup, path_);
   for (const layout::ScalarField& f : layout::scalar_fields()) {
-    create_row_dataset<double>(id, layout::result_path(f.name), {jobs}, path_);
+    make(layout::result_path(f.name), native_type<double>(), jobs, first, count);
   }
-  create_row_dataset<std::int32_t>(id, layout::kStatus, {jobs}, path_);
-  create_row_dataset<std::int32_t>(id, layout::kHistoryLength, {jobs}, path_);
-  create_row_dataset<std::uint8_t>(id, layout::kDone, {jobs}, path_);
-  create_row_dataset<double>(id, layout::kWallTime, {jobs}, path_);
+  make(layout::kStatus, native_type<std::int32_t>(), jobs, first, count);
+  make(layout::kHistoryLength, native_type<std::int32_t>(), jobs, first, count);
+  make(layout::kDone, native_type<std::uint8_t>(), jobs, first, count);
+  make(layout::kWallTime, native_type<double>(), jobs, first, count);
   for (std::size_t f = 0; f < layout::array_fields().size(); ++f) {
     const layout::ArrayField& field = layout::array_fields()[f];
     const std::vector<std::int64_t> offsets = offsets_of(f);
-    create_row_dataset<double>(id, layout::result_path(field.name),
-                               {static_cast<hsize_t>(offsets.back())}, path_);
+    const auto at = [&](hsize_t job) { return static_cast<hsize_t>(offsets[job]); };
+    make(layout::result_path(field.name), native_type<double>(), at(jobs), at(first),
+         at(first + count) - at(first));
     write_row_table(id, layout::offset_path(field.name), {jobs + 1}, offsets, path_);
     const auto rank = static_cast<std::size_t>(field.rank);
     std::vector<std::int64_t> shape_rows;

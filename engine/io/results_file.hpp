@@ -15,6 +15,7 @@
 
 #include "engine/algorithms/job_result.hpp"
 #include "engine/io/hdf5_handle.hpp"
+#include "engine/io/results_provenance.hpp"
 #include "engine/sweep/sweep_plan.hpp"
 
 namespace isac::io {
@@ -25,9 +26,11 @@ class ResultsFile {
  public:
   // Makes a new file for `plan` (written as path + ".tmp", then renamed, so
   // `path` never holds a half-made file). Throws ResultsFileError if `path`
-  // exists and !force, or cannot be created.
+  // exists and !force, or cannot be created. `origin` is recorded as the
+  // file's provenance; a shard origin allocates only the shard's rows.
   static ResultsFile create(const std::string& path, const sweep::SweepPlan& plan,
-                            const std::string& engine_version, bool force);
+                            const std::string& engine_version, bool force,
+                            const FileOrigin& origin = FileOrigin());
 
   // Reopens a file made from the same job file (same hash, text and seed) to
   // write the jobs that are not done yet. Throws ResultsFileError if the file
@@ -43,6 +46,8 @@ class ResultsFile {
   // done()[i] == 1 when job i's results are in the file.
   const std::vector<std::uint8_t>& done() const { return done_; }
   std::size_t done_count() const;
+  // For the provenance run log, which shares the open file.
+  hid_t hdf5_id() const { return file_.get(); }
 
   // Writes results of any jobs, in any order. The whole batch is checked first
   // and nothing is written if any record is wrong: an index out of range, a
@@ -64,7 +69,7 @@ class ResultsFile {
   ResultsFile(std::string path, FileHandle file, std::vector<sweep::JobShapes> shapes);
   static std::vector<sweep::JobShapes> plan_shapes(const sweep::SweepPlan& plan);
   std::vector<std::int64_t> offsets_of(std::size_t field) const;
-  void create_datasets();
+  void create_datasets(const ShardRange* sparse);
   void open_datasets();
   void check(const JobRecord& record) const;
   void write_run(const std::vector<const JobRecord*>& sorted, std::size_t begin, std::size_t end);

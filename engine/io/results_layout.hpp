@@ -24,6 +24,18 @@ inline constexpr const char* kJobFileHashAttr = "job_file_hash";
 inline constexpr const char* kSeedAttr = "seed";
 inline constexpr const char* kRealizationsAttr = "realizations";
 inline constexpr const char* kJobCountAttr = "job_count";
+// Provenance (results_provenance.hpp): the creating build and the shard.
+inline constexpr const char* kBuildVersionAttr = "build_version";
+inline constexpr const char* kBuildDirtyAttr = "build_dirty";
+inline constexpr const char* kBuildCompilerAttr = "build_compiler";
+inline constexpr const char* kBuildFlagsAttr = "build_flags";
+inline constexpr const char* kShardIndexAttr = "shard_index";
+inline constexpr const char* kShardCountAttr = "shard_count";
+inline constexpr const char* kShardBeginAttr = "shard_job_begin";
+inline constexpr const char* kShardEndAttr = "shard_job_end";
+// One JSON record per `isac run` into the file, NUL-padded fixed-width rows.
+// Differs between runs of the same job file, like /timing.
+inline constexpr const char* kRunLog = "/provenance/runs";
 
 // Manifest datasets.
 inline constexpr const char* kJobFileText = "/job_file_text";

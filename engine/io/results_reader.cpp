@@ -11,9 +11,7 @@
 
 namespace isac::io {
 
-namespace {
-
-FileHandle open_for_reading(const std::string& path) {
+FileHandle open_results_for_reading(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw ResultsFileError(path, "does not exist");
   if (std::filesystem::is_directory(path, ec)) throw ResultsFileError(path, "is a directory");
@@ -27,6 +25,8 @@ FileHandle open_for_reading(const std::string& path) {
   return FileHandle(id, path, "H5Fopen");
 }
 
+namespace {
+
 const layout::ArrayField& array_field(const std::string& name) {
   for (const layout::ArrayField& f : layout::array_fields()) {
     if (name == f.name) return f;
@@ -38,7 +38,7 @@ const layout::ArrayField& array_field(const std::string& name) {
 
 ResultsReader::ResultsReader(const std::string& path) : path_(path) {
   silence_hdf5_errors();
-  file_ = open_for_reading(path_);
+  file_ = open_results_for_reading(path_);
   manifest_ = read_manifest(file_.get(), path_);
 }
 

@@ -26,6 +26,10 @@ struct FlatArray {
   std::vector<std::int64_t> offsets;
 };
 
+// Opens a results file read-only without HDF5's file lock. Throws
+// ResultsFileError if it is missing, a directory or not HDF5.
+FileHandle open_results_for_reading(const std::string& path);
+
 class ResultsReader {
  public:
   // Throws ResultsFileError if the file is missing, not HDF5, or not ours.
@@ -34,6 +38,8 @@ class ResultsReader {
   const std::string& path() const { return path_; }
   const ResultsManifest& manifest() const { return manifest_; }
   std::size_t job_count() const { return manifest_.job_count(); }
+  // For the readers of other parts of the file (provenance).
+  hid_t hdf5_id() const { return file_.get(); }
 
   std::vector<std::uint8_t> done() const;
   // A per-job float64 column by name (layout::scalar_fields()); throws

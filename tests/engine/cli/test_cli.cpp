@@ -13,77 +13,14 @@
 #include <string>
 #include <thread>
 
-#include "engine/io/results_layout.hpp"
 #include "engine/io/results_reader.hpp"
+#include "tests/engine/cli/cli_fixtures.hpp"
 
 namespace fs = std::filesystem;
 
+using namespace isac::cli::test;
+
 namespace {
-
-struct Output {
-  int code = -1;
-  std::string err;
-  std::string out;
-};
-
-// Runs `isac ARGS` through the shell, capturing both streams.
-Output run_isac(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path();
-  const std::string out_file = (dir / ("isac_cli_out_" + std::to_string(getpid()))).string();
-  const std::string err_file = (dir / ("isac_cli_err_" + std::to_string(getpid()))).string();
-  const std::string cmd =
-      std::string(ISAC_BINARY) + " " + args + " >" + out_file + " 2>" + err_file + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  Output o;
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_file), s(out_file);
-  o.err.assign(std::istreambuf_iterator<char>(e), {});
-  o.out.assign(std::istreambuf_iterator<char>(s), {});
-  fs::remove(out_file);
-  fs::remove(err_file);
-  return o;
-}
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("isac_cli_" + std::to_string(getpid()) + "_" + std::to_string(std::rand()));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name, const std::string& text = "") const {
-    const fs::path p = path / name;
-    if (!text.empty()) std::ofstream(p) << text;
-    return p.string();
-  }
-};
-
-std::size_t lines(const std::string& s) {
-  return std::count(s.begin(), s.end(), '\n');
-}
-
-// Every result dataset of two files, bit for bit (timing excluded).
-void require_same_results(const std::string& a, const std::string& b) {
-  const isac::io::ResultsReader ra(a), rb(b);
-  REQUIRE(ra.job_count() == rb.job_count());
-  CHECK(ra.done() == rb.done());
-  for (const auto& f : isac::io::layout::scalar_fields()) {
-    const auto x = ra.scalar(f.name), y = rb.scalar(f.name);
-    REQUIRE(x.size() == y.size());
-    INFO(f.name);
-    CHECK(std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0);
-  }
-  CHECK(ra.status() == rb.status());
-  CHECK(ra.history_length() == rb.history_length());
-  for (const auto& f : isac::io::layout::array_fields()) {
-    const auto x = ra.array_all(f.name), y = rb.array_all(f.name);
-    INFO(f.name);
-    REQUIRE(x.values.size() == y.values.size());
-    CHECK(x.offsets == y.offsets);
-    CHECK(std::memcmp(x.values.data(), y.values.data(), x.values.size() * sizeof(double)) == 0);
-  }
-}
 
 const char* kSweep =
     "realizations = 40\nseed = 5\nslots = 20\nhorizon = 20\nend = [300, 250, 150]\n"
@@ -146,22 +83,10 @@ TEST_CASE("a run killed with SIGKILL resumes to the uninterrupted result") {
   const std::string cut = (d.path / "cut.h5").string();
   REQUIRE(run_isac("run " + job + " -o " + full + " --quiet").code == 0);
 
-  const pid_t child = fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    execl(ISAC_BINARY, ISAC_BINARY, "run", job.c_str(), "-o", cut.c_str(), "--quiet", "--threads",
-          "2", static_cast<char*>(nullptr));
-    _exit(127);
-  }
   // Kill once the file exists and some batches are in, well before the end.
-  for (int i = 0; i < 200 && !fs::exists(cut); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
-  kill(child, SIGKILL);
-  int status = 0;
-  waitpid(child, &status, 0);
   // A machine fast enough to finish first still checks resume on a done file.
-  const bool killed = WIFSIGNALED(status);
+  const bool killed =
+      run_isac_and_kill({"run", job, "-o", cut, "--quiet", "--threads", "2"}, cut, 400);
   REQUIRE(fs::exists(cut));
 
   std::size_t partial = 0;

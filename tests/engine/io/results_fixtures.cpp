@@ -1,5 +1,7 @@
 #include "tests/engine/io/results_fixtures.hpp"
 
+#include <numeric>
+
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <cstring>
@@ -100,6 +102,12 @@ algorithms::JobResult make_result(const sweep::SweepPlan& plan, std::size_t inde
   return r;
 }
 
+std::vector<std::size_t> range(std::size_t begin, std::size_t end) {
+  std::vector<std::size_t> v(end - begin);
+  std::iota(v.begin(), v.end(), begin);
+  return v;
+}
+
 std::vector<JobRecord> make_records(const sweep::SweepPlan& plan,
                                     const std::vector<std::size_t>& indices) {
   std::vector<JobRecord> records;
@@ -176,7 +184,7 @@ std::size_t require_same_datasets(const std::string& a, const std::string& b) {
   REQUIRE(names == dataset_names(fb.get()));
   std::size_t compared = 0;
   for (const std::string& name : names) {
-    if (name.rfind("timing/", 0) == 0) continue;
+    if (name.rfind("timing/", 0) == 0 || name.rfind("provenance/", 0) == 0) continue;
     INFO("dataset /" << name);
     REQUIRE(dataset_bytes(fa.get(), "/" + name, a) == dataset_bytes(fb.get(), "/" + name, b));
     ++compared;

@@ -38,12 +38,16 @@ sweep::SweepPlan make_plan(int realizations = 3, const std::string& job_text = "
 // function of the index (so a row landing in the wrong place is detected).
 algorithms::JobResult make_result(const sweep::SweepPlan& plan, std::size_t index);
 
+// The job indices begin, begin + 1, ..., end - 1.
+std::vector<std::size_t> range(std::size_t begin, std::size_t end);
+
 std::vector<JobRecord> make_records(const sweep::SweepPlan& plan,
                                     const std::vector<std::size_t>& indices);
 
 void require_same_result(const algorithms::JobResult& a, const algorithms::JobResult& b);
 
-// Every dataset of the two files, byte for byte, except those under /timing.
+// Every dataset of the two files, byte for byte, except those under /timing
+// and /provenance (which differ between runs of the same sweep).
 // Returns the number of datasets compared.
 std::size_t require_same_datasets(const std::string& a, const std::string& b);
 

@@ -1,0 +1,98 @@
+#include "tests/engine/cli/cli_fixtures.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <thread>
+
+#include "engine/io/results_layout.hpp"
+#include "engine/io/results_reader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace isac::cli::test {
+
+Output run_isac(const std::string& args) {
+  const fs::path dir = fs::temp_directory_path();
+  const std::string out_file = (dir / ("isac_cli_out_" + std::to_string(getpid()))).string();
+  const std::string err_file = (dir / ("isac_cli_err_" + std::to_string(getpid()))).string();
+  const std::string cmd =
+      std::string(ISAC_BINARY) + " " + args + " >" + out_file + " 2>" + err_file + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  Output o;
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err_file), s(out_file);
+  o.err.assign(std::istreambuf_iterator<char>(e), {});
+  o.out.assign(std::istreambuf_iterator<char>(s), {});
+  fs::remove(out_file);
+  fs::remove(err_file);
+  return o;
+}
+
+bool run_isac_and_kill(const std::vector<std::string>& args, const std::string& watched,
+                       int delay_ms) {
+  std::vector<char*> argv{const_cast<char*>(ISAC_BINARY)};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    execv(ISAC_BINARY, argv.data());
+    _exit(127);
+  }
+  for (int i = 0; i < 2000 && !fs::exists(watched); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFSIGNALED(status);
+}
+
+TempDir::TempDir() {
+  path = fs::temp_directory_path() /
+         ("isac_cli_" + std::to_string(getpid()) + "_" + std::to_string(std::rand()));
+  fs::create_directories(path);
+}
+
+TempDir::~TempDir() {
+  fs::remove_all(path);
+}
+
+std::string TempDir::file(const std::string& name, const std::string& text) const {
+  const fs::path p = path / name;
+  if (!text.empty()) std::ofstream(p) << text;
+  return p.string();
+}
+
+std::size_t lines(const std::string& s) {
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+void require_same_results(const std::string& a, const std::string& b) {
+  const isac::io::ResultsReader ra(a), rb(b);
+  REQUIRE(ra.job_count() == rb.job_count());
+  CHECK(ra.done() == rb.done());
+  for (const auto& f : isac::io::layout::scalar_fields()) {
+    const auto x = ra.scalar(f.name), y = rb.scalar(f.name);
+    REQUIRE(x.size() == y.size());
+    INFO(f.name);
+    CHECK(std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0);
+  }
+  CHECK(ra.status() == rb.status());
+  CHECK(ra.history_length() == rb.history_length());
+  for (const auto& f : isac::io::layout::array_fields()) {
+    const auto x = ra.array_all(f.name), y = rb.array_all(f.name);
+    INFO(f.name);
+    REQUIRE(x.values.size() == y.values.size());
+    CHECK(x.offsets == y.offsets);
+    CHECK(std::memcmp(x.values.data(), y.values.data(), x.values.size() * sizeof(double)) == 0);
+  }
+}
+
+}  // namespace isac::cli::test
