@@ -22,7 +22,7 @@ void merge(const MergeArgs& a) {
   const io::MergePlan checked = io::check_shards(a.shards, a.options);
   const io::ShardHeader& first = checked.shards.front();
   // The job file as the shards stored it, expanded again by this build.
-  const sweep::SweepPlan plan = sweep::parse_job_file(first.job_file_text, first.job_file_path,
+  const params::SweepPlan plan = sweep::parse_job_file(first.job_file_text, first.job_file_path,
                                                       algorithms::algorithm_names());
   io::write_merged(a.output, checked, plan, ISAC_VERSION, a.options);
   if (a.quiet) return;

@@ -52,7 +52,7 @@ int run(const RunOptions& o) {
     throw std::invalid_argument("--resume and --force contradict each other: pick one");
   const std::optional<sweep::ShardSpec> shard =
       o.shard.empty() ? std::nullopt : std::optional(sweep::parse_shard_spec(o.shard, "--shard"));
-  const sweep::SweepPlan plan = sweep::load_job_file(o.job_file, algorithms::algorithm_names());
+  const params::SweepPlan plan = sweep::load_job_file(o.job_file, algorithms::algorithm_names());
   io::FileOrigin origin;
   if (shard && !o.resume) origin.shard = shard_range(plan, shard);
   io::ResultsFile file =

@@ -7,7 +7,7 @@
 
 namespace isac::cli {
 
-io::ShardRange shard_range(const sweep::SweepPlan& plan,
+io::ShardRange shard_range(const params::SweepPlan& plan,
                            const std::optional<sweep::ShardSpec>& spec) {
   if (!spec) return {0, 1, 0, plan.job_count()};
   const sweep::ShardSplit split = sweep::split_shards(plan, spec->count);
@@ -15,7 +15,7 @@ io::ShardRange shard_range(const sweep::SweepPlan& plan,
   return {spec->index, spec->count, split.bounds[k], split.bounds[k + 1]};
 }
 
-io::ShardRange check_resumable(const io::ResultsFile& file, const sweep::SweepPlan& plan,
+io::ShardRange check_resumable(const io::ResultsFile& file, const params::SweepPlan& plan,
                                const std::optional<sweep::ShardSpec>& spec, bool strict,
                                std::ostream& warnings) {
   // Through the writer's own handle: HDF5 refuses a second, unlocked open of

@@ -12,18 +12,18 @@
 #include "engine/io/results_file.hpp"
 #include "engine/io/results_provenance.hpp"
 #include "engine/sweep/shard_split.hpp"
-#include "engine/sweep/sweep_plan.hpp"
+#include "engine/params/sweep_plan.hpp"
 
 namespace isac::cli {
 
 // The jobs a new file owns: all of them, or shard `spec` of the cost-balanced split.
-io::ShardRange shard_range(const sweep::SweepPlan& plan,
+io::ShardRange shard_range(const params::SweepPlan& plan,
                            const std::optional<sweep::ShardSpec>& spec);
 
 // The jobs a resumed file owns, as stored in it. Throws std::invalid_argument
 // when --shard names another shard; a file written by another build is
 // refused when `strict`, else a warning goes to `warnings`.
-io::ShardRange check_resumable(const io::ResultsFile& file, const sweep::SweepPlan& plan,
+io::ShardRange check_resumable(const io::ResultsFile& file, const params::SweepPlan& plan,
                                const std::optional<sweep::ShardSpec>& spec, bool strict,
                                std::ostream& warnings);
 

@@ -128,7 +128,7 @@ std::string describe_gaps(const std::vector<Gap>& gaps) {
 
 // The job table and array sizes this build expands the job file to must be
 // the ones stored in the shards, or the rows would land in the wrong places.
-void check_expansion(const sweep::SweepPlan& plan, const ShardHeader& first) {
+void check_expansion(const params::SweepPlan& plan, const ShardHeader& first) {
   const ResultsReader stored(first.path);
   const ResultsManifest& m = stored.manifest();
   const ResultsManifest planned = manifest_from_plan(plan, m.engine_version);
@@ -197,7 +197,7 @@ MergePlan check_shards(const std::vector<std::string>& paths, const MergeOptions
   return merge;
 }
 
-void write_merged(const std::string& out, const MergePlan& merge, const sweep::SweepPlan& plan,
+void write_merged(const std::string& out, const MergePlan& merge, const params::SweepPlan& plan,
                   const std::string& engine_version, const MergeOptions& options) {
   const ShardHeader& first = merge.shards.front();
   check_expansion(plan, first);

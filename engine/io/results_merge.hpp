@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "engine/io/results_provenance.hpp"
-#include "engine/sweep/sweep_plan.hpp"
+#include "engine/params/sweep_plan.hpp"
 
 namespace isac::io {
 
@@ -52,7 +52,7 @@ MergePlan check_shards(const std::vector<std::string>& paths, const MergeOptions
 
 // Writes OUT from checked shards; `plan` is their job file expanded by this
 // build (refused if it differs from the shards' job table).
-void write_merged(const std::string& out, const MergePlan& merge, const sweep::SweepPlan& plan,
+void write_merged(const std::string& out, const MergePlan& merge, const params::SweepPlan& plan,
                   const std::string& engine_version, const MergeOptions& options);
 
 }  // namespace isac::io

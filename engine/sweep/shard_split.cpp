@@ -44,7 +44,7 @@ ShardSpec parse_shard_spec(const std::string& text, const std::string& flag) {
   return s;
 }
 
-ShardSplit split_shards(const SweepPlan& plan, int count) {
+ShardSplit split_shards(const params::SweepPlan& plan, int count) {
   const std::size_t jobs = plan.job_count();
   if (count < 1 || static_cast<std::size_t>(count) > jobs) {
     throw std::invalid_argument(plan.job_file_path + ": cannot split " + std::to_string(jobs) +
@@ -60,7 +60,7 @@ ShardSplit split_shards(const SweepPlan& plan, int count) {
           algorithms::expected_cost(plan.algorithms[a], plan.points[p].params);
   std::vector<double> prefix(jobs + 1, 0.0);
   for (std::size_t i = 0; i < jobs; ++i) {
-    const JobSpec j = plan.job(i);
+    const params::JobSpec j = plan.job(i);
     prefix[i + 1] = prefix[i] + unit[j.point * algorithms + static_cast<std::size_t>(j.algorithm)];
   }
   ShardSplit split;

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/sweep/sweep_plan.hpp"
+#include "engine/params/sweep_plan.hpp"
 
 namespace isac::sweep {
 
@@ -29,7 +29,7 @@ struct ShardSplit {
 };
 
 // Throws std::invalid_argument when count < 1 or count exceeds the job count.
-ShardSplit split_shards(const SweepPlan& plan, int count);
+ShardSplit split_shards(const params::SweepPlan& plan, int count);
 
 // One line per shard: "shard 0/3: jobs 0-99 (100 jobs; expected 12.3 s on one core)".
 std::string describe_split(const ShardSplit& split);

@@ -20,7 +20,7 @@ using namespace isac::io::test;
 
 namespace {
 
-std::string whole_file(const TempDir& dir, const sweep::SweepPlan& plan) {
+std::string whole_file(const TempDir& dir, const params::SweepPlan& plan) {
   const std::string path = dir.file("whole.h5");
   ResultsFile file = ResultsFile::create(path, plan, "test", false);
   file.write(make_records(plan, range(0, plan.job_count())));
@@ -29,7 +29,7 @@ std::string whole_file(const TempDir& dir, const sweep::SweepPlan& plan) {
 }
 
 // Shard `k` of `split`, with the jobs [begin, begin + done) of it written.
-std::string shard_file(const TempDir& dir, const sweep::SweepPlan& plan,
+std::string shard_file(const TempDir& dir, const params::SweepPlan& plan,
                        const sweep::ShardSplit& split, std::size_t k, std::size_t done,
                        const std::string& name = "", const BuildIdentity& build = this_build()) {
   const std::string path = dir.file(name.empty() ? "shard_" + std::to_string(k) + ".h5" : name);
@@ -44,7 +44,7 @@ std::string shard_file(const TempDir& dir, const sweep::SweepPlan& plan,
   return path;
 }
 
-std::vector<std::string> all_shards(const TempDir& dir, const sweep::SweepPlan& plan,
+std::vector<std::string> all_shards(const TempDir& dir, const params::SweepPlan& plan,
                                     const sweep::ShardSplit& split) {
   std::vector<std::string> paths;
   for (std::size_t k = 0; k < split.costs.size(); ++k)
@@ -52,7 +52,7 @@ std::vector<std::string> all_shards(const TempDir& dir, const sweep::SweepPlan& 
   return paths;
 }
 
-std::string merge(const TempDir& dir, const sweep::SweepPlan& plan,
+std::string merge(const TempDir& dir, const params::SweepPlan& plan,
                   const std::vector<std::string>& shards, const MergeOptions& options = {}) {
   const std::string out = dir.file("merged.h5");
   write_merged(out, check_shards(shards, options), plan, "test", options);
@@ -76,11 +76,11 @@ std::string refusal(const std::vector<std::string>& shards, const MergeOptions& 
 }  // namespace
 
 TEST_CASE("shards are contiguous and cut where the expected cost crosses k/N") {
-  const sweep::SweepPlan plan = make_plan(40);
+  const params::SweepPlan plan = make_plan(40);
   // Job costs recomputed here from the registry alone.
   std::vector<double> cost(plan.job_count());
   for (std::size_t i = 0; i < cost.size(); ++i) {
-    const sweep::JobSpec j = plan.job(i);
+    const params::JobSpec j = plan.job(i);
     cost[i] = algorithms::expected_cost(plan.algorithms[static_cast<std::size_t>(j.algorithm)],
                                         plan.points[j.point].params);
   }
@@ -116,7 +116,7 @@ TEST_CASE("shards are contiguous and cut where the expected cost crosses k/N") {
 
 TEST_CASE("a shard file takes space for its own jobs only, and reads as a results file") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan(1000);  // 3000 x the algorithms jobs
+  const params::SweepPlan plan = make_plan(1000);  // 3000 x the algorithms jobs
   const std::string whole = whole_file(dir, plan);
   const sweep::ShardSplit split = sweep::split_shards(plan, 10);
   const std::string shard = shard_file(dir, plan, split, 4, plan.job_count());
@@ -144,7 +144,7 @@ TEST_CASE("a shard file takes space for its own jobs only, and reads as a result
 
 TEST_CASE("merged shards equal the one-file run byte for byte") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan(30);
+  const params::SweepPlan plan = make_plan(30);
   const std::string whole = whole_file(dir, plan);
   const int n = GENERATE(1, 3, 8);
   const sweep::ShardSplit split = sweep::split_shards(plan, n);
@@ -156,12 +156,12 @@ TEST_CASE("merged shards equal the one-file run byte for byte") {
 
 TEST_CASE("merge refusals name the shards and the jobs") {
   TempDir dir;
-  const sweep::SweepPlan plan = make_plan(30);
+  const params::SweepPlan plan = make_plan(30);
   const sweep::ShardSplit split = sweep::split_shards(plan, 3);
   const std::vector<std::string> shards = all_shards(dir, plan, split);
 
   SECTION("different job files") {
-    const sweep::SweepPlan other = make_plan(30, "seed = 8\n");
+    const params::SweepPlan other = make_plan(30, "seed = 8\n");
     const std::string foreign = shard_file(dir, other, split, 1, 1000, "foreign.h5");
     const std::string m = refusal({shards[0], foreign, shards[2]});
     CHECK(m.find("different job files") != std::string::npos);
