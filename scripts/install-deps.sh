@@ -3,16 +3,21 @@
 # the plotting need. Idempotent: does nothing when all are present.
 #   scripts/install-deps.sh          the build, the tests, the plots
 #   scripts/install-deps.sh --fuzz   also clang, its sanitizer runtimes and OpenMP (fuzz preset)
+#   scripts/install-deps.sh slurm    the one-node Slurm of scripts/slurm/local-cluster.sh
 set -euo pipefail
 
-packages=(
-  build-essential cmake
-  libeigen3-dev libsuitesparse-dev liblapack-dev libhdf5-dev
-  libcli11-dev catch2 libtomlplusplus-dev nlohmann-json3-dev
-  coinor-csdp
-  python3-matplotlib python3-h5py python3-numpy
-)
-[ "${1:-}" = "--fuzz" ] && packages+=(clang libclang-rt-dev libomp-dev)
+if [ "${1:-}" = slurm ]; then
+  packages=(slurm-wlm munge)
+else
+  packages=(
+    build-essential cmake
+    libeigen3-dev libsuitesparse-dev liblapack-dev libhdf5-dev
+    libcli11-dev catch2 libtomlplusplus-dev nlohmann-json3-dev
+    coinor-csdp
+    python3-matplotlib python3-h5py python3-numpy
+  )
+  if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-dev libomp-dev); fi
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -41,7 +41,7 @@ isac_test(beamforming engine/beamforming isac_beamforming isac_algorithms isac_s
 isac_test(algorithms engine/algorithms isac_algorithms)
 isac_test(params engine/params isac_params tomlplusplus::tomlplusplus)
 isac_test(sweep engine/sweep isac_sweep)
-isac_test(io engine/io isac_io)
+isac_test(io engine/io isac_io isac_sweep)
 isac_test(cli engine/cli isac_io)
 # The CLI tests damage results files with the io tests' editing helpers.
 target_sources(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/engine/io/results_damage.cpp)
@@ -61,4 +61,10 @@ if(ISAC_SYSTEM_PYTHON)
            COMMAND ${ISAC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_plots.py
                    $<TARGET_FILE:isac> proposed a2c bfwot twobf fixed)
   set_tests_properties("scripts: every figure script draws a small sweep" PROPERTIES LABELS scripts)
+  # A sharded sweep on a real (one-node, local) Slurm: its own label, run by
+  # its own stage of .ci/run, skipped (exit 77) only where Slurm cannot start.
+  add_test(NAME "slurm: a sharded sweep on a local Slurm cluster equals the one-machine run"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_slurm_sweep.sh $<TARGET_FILE:isac>)
+  set_tests_properties("slurm: a sharded sweep on a local Slurm cluster equals the one-machine run"
+                       PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
 endif()

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   isac::cli::add_run_command(app);
   isac::cli::add_summary_command(app);
   isac::cli::add_export_command(app);
+  isac::cli::add_merge_command(app);
   isac::cli::add_validate_command(app);
   for (CLI::App* command : app.get_subcommands({})) {
     if (command->get_name() != "run") {

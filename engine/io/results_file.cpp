@@ -106,10 +106,11 @@ std::string ResultsFile::temporary_path(const std::string& path) {
 }
 
 ResultsFile ResultsFile::create(const std::string& path, const params::SweepPlan& plan,
-                                const std::string& engine_version, bool force) {
+                                const std::string& engine_version, bool force,
+                                const FileOrigin& origin) {
   check_path(path);
   OutputLock lock = OutputLock::acquire(path);
-  return create_locked(std::move(lock), path, plan, engine_version, force);
+  return create_locked(std::move(lock), path, plan, engine_version, force, origin);
 }
 
 ResultsFile ResultsFile::resume(const std::string& path, const params::SweepPlan& plan) {
@@ -119,17 +120,19 @@ ResultsFile ResultsFile::resume(const std::string& path, const params::SweepPlan
 }
 
 ResultsFile ResultsFile::resume_or_create(const std::string& path, const params::SweepPlan& plan,
-                                          const std::string& engine_version) {
+                                          const std::string& engine_version,
+                                          const FileOrigin& origin) {
   check_path(path);
   OutputLock lock = OutputLock::acquire(path);
   std::error_code ec;
   if (fs::exists(path, ec)) return resume_locked(std::move(lock), path, plan);
-  return create_locked(std::move(lock), path, plan, engine_version, false);
+  return create_locked(std::move(lock), path, plan, engine_version, false, origin);
 }
 
 ResultsFile ResultsFile::create_locked(OutputLock lock, const std::string& path,
                                        const params::SweepPlan& plan,
-                                       const std::string& engine_version, bool force) {
+                                       const std::string& engine_version, bool force,
+                                       const FileOrigin& origin) {
   silence_hdf5_errors();
   check_creatable(path, force);
   require_free_space(path, results_file_bytes(plan));
@@ -139,7 +142,10 @@ ResultsFile ResultsFile::create_locked(OutputLock lock, const std::string& path,
   // creation that died; it is rebuilt from scratch.
   const std::string temporary = temporary_path(path);
   try {
-    build_temporary(temporary, manifest, shapes);
+    const ShardRange shard =
+        origin.shard.count > 0 ? origin.shard : ShardRange{0, 1, 0, plan.job_count()};
+    build_temporary(temporary, manifest, shapes, origin, shard,
+                    shard.whole(plan.job_count()) ? nullptr : &shard);
     fs::rename(temporary, path);
   } catch (const Hdf5Error& e) {
     std::error_code ignored;
@@ -161,7 +167,9 @@ ResultsFile ResultsFile::create_locked(OutputLock lock, const std::string& path,
 }
 
 void ResultsFile::build_temporary(const std::string& temporary, const ResultsManifest& manifest,
-                                  const std::vector<params::JobShapes>& shapes) {
+                                  const std::vector<params::JobShapes>& shapes,
+                                  const FileOrigin& origin, const ShardRange& shard,
+                                  const ShardRange* sparse) {
   // Default (earliest) file format on purpose: with the 1.10 "latest"
   // superblock, a writer killed with the file open leaves a flag that makes
   // every later open fail until `h5clear -s`.
@@ -170,7 +178,8 @@ void ResultsFile::build_temporary(const std::string& temporary, const ResultsMan
   ResultsFile building(temporary, FileHandle(id, temporary, "H5Fcreate"), shapes);
   try {
     write_manifest(building.file_.get(), manifest, temporary);
-    building.create_datasets();
+    write_provenance(building.file_.get(), origin.build, shard, origin.runs, temporary);
+    building.create_datasets(sparse);
     building.close();
   } catch (const Hdf5Error&) {
     // A file whose writes failed (a full disk) must still be closed with
@@ -217,22 +226,33 @@ ResultsFile ResultsFile::resume_locked(OutputLock lock, const std::string& path,
   return file;
 }
 
-void ResultsFile::create_datasets() {
+void ResultsFile::create_datasets(const ShardRange* sparse) {
   const hid_t id = file_.get();
   const hsize_t jobs = shapes_.size();
+  // A shard file allocates the rows of its own jobs now, so that writing them
+  // changes raw data only; the rows of other shards' jobs never take space.
+  const auto make = [&](const std::string& name, hid_t type, hsize_t rows, hsize_t first,
+                        hsize_t count) {
+    const DatasetHandle dataset = create_row_dataset(
+        id, name, type, {rows}, path_, sparse ? Allocation::on_write : Allocation::early);
+    if (sparse) allocate_rows(dataset, type, first, count, name, path_);
+  };
+  const hsize_t first = sparse ? sparse->begin : 0;
+  const hsize_t count = sparse ? sparse->size() : jobs;
   create_group(id, layout::kResultsGroup, path_);
   for (const layout::ScalarField& f : layout::scalar_fields()) {
-    create_row_dataset<double>(id, layout::result_path(f.name), {jobs}, path_);
+    make(layout::result_path(f.name), native_type<double>(), jobs, first, count);
   }
-  create_row_dataset<std::int32_t>(id, layout::kStatus, {jobs}, path_);
-  create_row_dataset<std::int32_t>(id, layout::kHistoryLength, {jobs}, path_);
-  create_row_dataset<std::uint8_t>(id, layout::kDone, {jobs}, path_);
-  create_row_dataset<double>(id, layout::kWallTime, {jobs}, path_);
+  make(layout::kStatus, native_type<std::int32_t>(), jobs, first, count);
+  make(layout::kHistoryLength, native_type<std::int32_t>(), jobs, first, count);
+  make(layout::kDone, native_type<std::uint8_t>(), jobs, first, count);
+  make(layout::kWallTime, native_type<double>(), jobs, first, count);
   for (std::size_t f = 0; f < layout::array_fields().size(); ++f) {
     const layout::ArrayField& field = layout::array_fields()[f];
     const std::vector<std::int64_t> offsets = offsets_of(f);
-    create_row_dataset<double>(id, layout::result_path(field.name),
-                               {static_cast<hsize_t>(offsets.back())}, path_);
+    const auto at = [&](hsize_t job) { return static_cast<hsize_t>(offsets[job]); };
+    make(layout::result_path(field.name), native_type<double>(), at(jobs), at(first),
+         at(first + count) - at(first));
     write_row_table(id, layout::offset_path(field.name), {jobs + 1}, offsets, path_);
     const auto rank = static_cast<std::size_t>(field.rank);
     std::vector<std::int64_t> shape_rows;

@@ -17,6 +17,7 @@
 #include "engine/io/hdf5_handle.hpp"
 #include "engine/io/output_lock.hpp"
 #include "engine/io/results_manifest.hpp"
+#include "engine/io/results_provenance.hpp"
 #include "engine/params/sweep_plan.hpp"
 
 namespace isac::io {
@@ -33,9 +34,11 @@ class ResultsFile {
   // Makes a new file for `plan`, written as temporary_path(path) and then
   // renamed, so `path` never holds a half-made file. Throws ResultsFileError
   // if `path` is empty, exists and !force, cannot be created, or would not
-  // fit in the free space of its file system.
+  // fit in the free space of its file system. `origin` is recorded as the
+  // file's provenance; a shard origin allocates only the shard's rows.
   static ResultsFile create(const std::string& path, const params::SweepPlan& plan,
-                            const std::string& engine_version, bool force);
+                            const std::string& engine_version, bool force,
+                            const FileOrigin& origin = FileOrigin());
 
   // Reopens a file made from the same job file (same hash, text and seed) to
   // write the jobs that are not done yet. Throws ResultsFileError if the file
@@ -47,7 +50,8 @@ class ResultsFile {
   // file was complete left none): what `isac run --resume` does, so that a
   // retry loop can always resume.
   static ResultsFile resume_or_create(const std::string& path, const params::SweepPlan& plan,
-                                      const std::string& engine_version);
+                                      const std::string& engine_version,
+                                      const FileOrigin& origin = FileOrigin());
 
   // The name a file is built under before it is renamed to `path`.
   static std::string temporary_path(const std::string& path);
@@ -61,6 +65,8 @@ class ResultsFile {
   // done()[i] == 1 when job i's results are in the file.
   const std::vector<std::uint8_t>& done() const { return done_; }
   std::size_t done_count() const;
+  // For the provenance run log, which shares the open file.
+  hid_t hdf5_id() const { return file_.get(); }
 
   // Writes results of any jobs, in any order. The whole batch is checked first
   // and nothing is written if any record is wrong: an index out of range, a
@@ -83,16 +89,18 @@ class ResultsFile {
   ResultsFile(std::string path, FileHandle file, std::vector<params::JobShapes> shapes);
   static ResultsFile create_locked(OutputLock lock, const std::string& path,
                                    const params::SweepPlan& plan, const std::string& engine_version,
-                                   bool force);
+                                   bool force, const FileOrigin& origin);
   static ResultsFile resume_locked(OutputLock lock, const std::string& path,
                                    const params::SweepPlan& plan);
   static void build_temporary(const std::string& temporary, const ResultsManifest& manifest,
-                              const std::vector<params::JobShapes>& shapes);
+                              const std::vector<params::JobShapes>& shapes,
+                              const FileOrigin& origin, const ShardRange& shard,
+                              const ShardRange* sparse);
   void release_datasets();
   void abandon() noexcept;
   static std::vector<params::JobShapes> plan_shapes(const params::SweepPlan& plan);
   std::vector<std::int64_t> offsets_of(std::size_t field) const;
-  void create_datasets();
+  void create_datasets(const ShardRange* sparse);
   void open_datasets();
   void check(const JobRecord& record) const;
   void write_run(const std::vector<const JobRecord*>& sorted, std::size_t begin, std::size_t end);

@@ -12,9 +12,7 @@
 
 namespace isac::io {
 
-namespace {
-
-FileHandle open_for_reading(const std::string& path) {
+FileHandle open_results_for_reading(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw ResultsFileError(path, "does not exist");
   if (std::filesystem::is_directory(path, ec)) throw ResultsFileError(path, "is a directory");
@@ -27,6 +25,8 @@ FileHandle open_for_reading(const std::string& path) {
   if (id < 0) throw ResultsFileError(path, "cannot be opened (" + hdf5_error_detail() + ")");
   return FileHandle(id, path, "H5Fopen");
 }
+
+namespace {
 
 const layout::ArrayField& array_field(const std::string& name) {
   for (const layout::ArrayField& f : layout::array_fields()) {
@@ -48,7 +48,7 @@ bool shape_fits(const std::vector<std::int64_t>& shape, std::int64_t size) {
 
 ResultsReader::ResultsReader(const std::string& path) : path_(path) {
   silence_hdf5_errors();
-  file_ = open_for_reading(path_);
+  file_ = open_results_for_reading(path_);
   manifest_ = read_manifest(file_.get(), path_);
   check_layout();
 }

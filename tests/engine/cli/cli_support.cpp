@@ -1,5 +1,6 @@
 #include "tests/engine/cli/cli_support.hpp"
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -7,6 +8,8 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
+#include <chrono>
 #include <fstream>
 
 #include "engine/io/results_layout.hpp"
@@ -31,6 +34,26 @@ Output run_isac(const std::string& args, const std::string& prefix) {
   fs::remove(out_file);
   fs::remove(err_file);
   return o;
+}
+
+bool run_isac_and_kill(const std::vector<std::string>& args, const std::string& watched,
+                       int delay_ms) {
+  std::vector<char*> argv{const_cast<char*>(ISAC_BINARY)};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    execv(ISAC_BINARY, argv.data());
+    _exit(127);
+  }
+  for (int i = 0; i < 2000 && !fs::exists(watched); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFSIGNALED(status);
 }
 
 TempDir::TempDir() {

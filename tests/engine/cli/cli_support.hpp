@@ -4,6 +4,7 @@
 // two results files.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace isac::cli::test {
 
@@ -16,6 +17,11 @@ struct Output {
 // Runs `PREFIX isac ARGS` (shell syntax) with stdin from /dev/null; the
 // prefix sets up the shell first (e.g. "ulimit -f 64;").
 Output run_isac(const std::string& args, const std::string& prefix = "");
+
+// Starts isac with `args`, waits until `watched` exists, then `delay_ms`
+// more, and kills it with SIGKILL; true if the kill ended it.
+bool run_isac_and_kill(const std::vector<std::string>& args, const std::string& watched,
+                       int delay_ms);
 
 struct TempDir {
   std::filesystem::path path;

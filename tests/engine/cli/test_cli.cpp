@@ -97,22 +97,10 @@ TEST_CASE("a run killed with SIGKILL resumes to the uninterrupted result") {
   const std::string cut = (d.path / "cut.h5").string();
   REQUIRE(run_isac("run " + job + " -o " + full + " --quiet").code == 0);
 
-  const pid_t child = fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    execl(ISAC_BINARY, ISAC_BINARY, "run", job.c_str(), "-o", cut.c_str(), "--quiet", "--threads",
-          "2", static_cast<char*>(nullptr));
-    _exit(127);
-  }
   // Kill once the file exists and some batches are in, well before the end.
-  for (int i = 0; i < 200 && !fs::exists(cut); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
-  kill(child, SIGKILL);
-  int status = 0;
-  waitpid(child, &status, 0);
   // A machine fast enough to finish first still checks resume on a done file.
-  const bool killed = WIFSIGNALED(status);
+  const bool killed =
+      run_isac_and_kill({"run", job, "-o", cut, "--quiet", "--threads", "2"}, cut, 400);
   REQUIRE(fs::exists(cut));
 
   std::size_t partial = 0;
