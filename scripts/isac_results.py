@@ -26,8 +26,12 @@ SCALARS = (
     "violation_endpoints",
     "rank_ratio",
     "infeasible_pairs",
+    "learned_sum_rate",
 )
-ARRAYS = ("energy_per_uav", "trajectory", "slot_rates", "slot_crbs", "users", "targets", "history")
+ARRAYS = ("energy_per_uav", "trajectory", "slot_rates", "slot_crbs", "users", "targets", "history",
+          "learned_trajectory")
+# Algorithms whose trajectory comes from a learner (learned_trajectory is its own flight).
+LEARNED = ("proposed", "a2c", "twobf")
 STATUS = {0: "ok", 1: "crb_unmet", 2: "violated", 3: "failed"}
 
 
@@ -49,9 +53,9 @@ def mean_ci(xs):
 
 
 # How the figures name and order the algorithms (the paper's legend).
-LABELS = {"proposed": "Proposed (BCD, DDPG)", "a2c": "BCD with A2C", "bfwot": "BFWOT",
-          "twobf": "TWOBF", "fixed": "fixed (straight line, fixed beams)"}
-ORDER = ["proposed", "a2c", "bfwot", "twobf", "fixed"]
+LABELS = {"proposed": "Proposed (BCD, DDPG)", "a2c": "BCD with A2C", "sca": "SCA (BCD, model-based)",
+          "bfwot": "BFWOT", "twobf": "TWOBF", "fixed": "fixed (straight line, fixed beams)"}
+ORDER = ["proposed", "a2c", "sca", "bfwot", "twobf", "fixed"]
 
 
 def label(algorithm):

@@ -3,8 +3,9 @@ per value of the swept key (P_max in the paper), mean and 95% confidence
 interval over realizations. A job that stopped early keeps its last value
 (its objective no longer changes), so every line spans the longest run.
 
-usage: /usr/bin/python3 scripts/plot_convergence.py RESULTS.h5 OUT_STEM [ALGORITHM]
-(ALGORITHM defaults to proposed) writes OUT_STEM.png and OUT_STEM.pdf"""
+usage: /usr/bin/python3 scripts/plot_convergence.py RESULTS.h5 OUT_STEM [ALGORITHM...]
+(by default every BCD algorithm in the file: proposed, a2c, sca) writes
+OUT_STEM.png and OUT_STEM.pdf"""
 import os
 import sys
 from collections import defaultdict
@@ -22,38 +23,43 @@ from isac_results import mean_ci  # noqa: E402
 
 
 def main():
-    if len(sys.argv) not in (3, 4):
+    if len(sys.argv) < 3:
         sys.exit(__doc__)
     path, stem = sys.argv[1], sys.argv[2]
-    algorithm = sys.argv[3] if len(sys.argv) == 4 else "proposed"
+    wanted = sys.argv[3:] or ["proposed", "a2c", "sca"]
     curves = defaultdict(list)
     with isac_results.Results(path) as r:
         swept = list(r.swept_keys)
         for row in r.jobs():
-            if row["algorithm"] != algorithm:
+            if row["algorithm"] not in wanted:
                 continue
             history = [float(x) for x in r.array("history", row["job"])]
             if history:
-                curves[tuple(row[k] for k in swept)].append(history)
+                key = (isac_results.order_key(row["algorithm"]), row["algorithm"])
+                curves[key + tuple(row[k] for k in swept)].append(history)
     if not curves:
-        sys.exit(f"{path}: no finished {algorithm} jobs to plot")
+        sys.exit(f"{path}: no finished {', '.join(wanted)} jobs to plot")
+    styles = ["-", "--", ":", "-."]
+    algorithms = sorted({k[:2] for k in curves})
 
     fig, ax = plt.subplots(figsize=(6, 4))
-    for values in sorted(curves):
-        runs = curves[values]
+    for key in sorted(curves):
+        algorithm, values = key[1], key[2:]
+        runs = curves[key]
         length = max(len(h) for h in runs)
         padded = [h + [h[-1]] * (length - len(h)) for h in runs]
         stats = [mean_ci([h[i] for h in padded]) for i in range(length)]
-        name = ", ".join(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
-                         for k, v in zip(swept, values)) or isac_results.label(algorithm)
+        name = ", ".join([isac_results.label(algorithm)] + [
+            f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in zip(swept, values)])
+        style = styles[algorithms.index(key[:2]) % len(styles)]
         ax.errorbar(range(length), [s[0] for s in stats], yerr=[s[1] for s in stats],
-                    marker="o", capsize=3, label=f"{name} (n={len(runs)})")
+                    marker="o", capsize=3, linestyle=style, label=f"{name} (n={len(runs)})")
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_xlabel("BCD iteration (0 = BFWOT start)")
     ax.set_ylabel("objective: sum rate over the horizon (bit/Hz)")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    ax.set_title(f"Convergence of {isac_results.label(algorithm)}")
+    ax.set_title("BCD convergence: " + ", ".join(isac_results.label(a) for _, a in algorithms))
     isac_results.save_figure(fig, stem)
     print(f"{stem}.png")
 

@@ -1,8 +1,12 @@
 """Fig. 1(a) of the paper: the UAVs' trajectories of one realization, every
-algorithm in the file (DDPG-based `proposed` and `a2c` in the paper's
-figure), seen from above (2D) and in 3D, with the users and targets. Also
-prints each algorithm's mean distance from a UAV to its own users, over
-slots and realizations (the paper's "closer to their users" claim).
+algorithm in the file (the straight line of `bfwot`, `sca`, and the learners'
+own flights of `proposed` and `a2c`), seen from above (2D) and as altitude
+against the slot, with the users and targets. A learner's flight is its best
+one (`learned_trajectory`); where the BCD rejected it (it differs from the
+job's `trajectory`) it is drawn thin and marked "rejected". Also prints each
+algorithm's mean distance from a UAV to its own users, over slots and
+realizations (the paper's "closer to their users" claim), for the job's
+trajectory and for the learner's own flight.
 
 usage: /usr/bin/python3 scripts/plot_trajectories.py RESULTS.h5 OUT_STEM [REALIZATION]
 writes OUT_STEM.png and OUT_STEM.pdf"""
@@ -51,23 +55,30 @@ def main():
     with isac_results.Results(path) as r:
         for row in r.jobs():
             job = row["job"]
+            algorithm = row["algorithm"]
             traj = r.array("trajectory", job)
             users = r.array("users", job)
             point = r.point_json[r.point[job]]
             user_uav = owners(point, "users_per_uav", len(users))
-            distances[row["algorithm"]].append(mean_user_distance(traj, users, user_uav))
-            if row["realization"] == realization and row["algorithm"] not in shown:
+            distances[algorithm].append(mean_user_distance(traj, users, user_uav))
+            learned = None
+            if algorithm in isac_results.LEARNED:
+                learned = r.array("learned_trajectory", job)
+                distances[algorithm + " (learner's flight)"].append(
+                    mean_user_distance(learned, users, user_uav))
+            if row["realization"] == realization and algorithm not in shown:
                 targets = r.array("targets", job)
-                shown[row["algorithm"]] = (traj, users, user_uav, targets,
-                                           owners(point, "targets_per_uav", len(targets)))
+                rejected = learned is not None and not np.array_equal(learned, traj)
+                shown[algorithm] = (learned if learned is not None else traj, users, user_uav,
+                                    targets, owners(point, "targets_per_uav", len(targets)),
+                                    rejected)
     if not shown:
         sys.exit(f"{path}: no finished job of realization {realization} to plot")
 
-    fig = plt.figure(figsize=(12, 5))
-    ax2d = fig.add_subplot(1, 2, 1)
-    ax3d = fig.add_subplot(1, 2, 2, projection="3d")
+    fig, (ax2d, axz) = plt.subplots(1, 2, figsize=(13, 5.5),
+                                    gridspec_kw={"width_ratios": [1.1, 1]})
     algorithms = sorted(shown, key=isac_results.order_key)
-    _, users, user_uav, targets, target_uav = shown[algorithms[0]]
+    _, users, user_uav, targets, target_uav, _ = shown[algorithms[0]]
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for u in range(int(max(user_uav.max(), target_uav.max())) + 1):
         c = colours[u % len(colours)]
@@ -76,23 +87,29 @@ def main():
             mine = nodes[mask]
             ax2d.scatter(mine[:, 0], mine[:, 1], marker=marker, color=c, edgecolors="k",
                          linewidths=0.5, s=24, label=name if u == 0 else None)
-            ax3d.scatter(mine[:, 0], mine[:, 1], 0, marker=marker, color=c, s=14)
     for a, algorithm in enumerate(algorithms):
-        traj = shown[algorithm][0]
+        traj, rejected = shown[algorithm][0], shown[algorithm][5]
         for u in range(traj.shape[0]):
             c = colours[u % len(colours)]
-            name = f"{isac_results.label(algorithm)}" if u == 0 else None
+            name = None
+            if u == 0:
+                name = isac_results.label(algorithm)
+                if algorithm in isac_results.LEARNED:
+                    name += ": learner's flight" + (" (rejected by the BCD)" if rejected else "")
             style = STYLES[a % len(STYLES)]
-            ax2d.plot(traj[u, :, 0], traj[u, :, 1], style, color=c, label=name)
-            ax3d.plot(traj[u, :, 0], traj[u, :, 1], traj[u, :, 2], style, color=c)
+            width = 0.8 if rejected else 1.6
+            ax2d.plot(traj[u, :, 0], traj[u, :, 1], style, color=c, lw=width, label=name)
+            axz.plot(range(traj.shape[1]), traj[u, :, 2], style, color=c, lw=width, label=name)
+            if rejected:
+                ax2d.plot(traj[u, -1, 0], traj[u, -1, 1], "x", color=c)
+    axz.set_xlabel("slot n")
+    axz.set_ylabel("altitude (m)")
+    axz.grid(True, alpha=0.3)
     ax2d.set_xlabel("x (m)")
     ax2d.set_ylabel("y (m)")
     ax2d.set_aspect("equal", adjustable="datalim")
     ax2d.grid(True, alpha=0.3)
-    ax2d.legend(fontsize=8, title="colour: UAV and its users/targets")
-    ax3d.set_xlabel("x (m)")
-    ax3d.set_ylabel("y (m)")
-    ax3d.set_zlabel("altitude (m)")
+    ax2d.legend(fontsize=7, title="colour: UAV and its users/targets", title_fontsize=7)
     fig.suptitle(f"UAV trajectories, realization {realization}")
     isac_results.save_figure(fig, stem)
     for algorithm in sorted(distances, key=isac_results.order_key):

@@ -49,7 +49,7 @@ done
 
 echo
 echo "Figures of the paper's Fig. 1 ($preset preset):"
-echo "  $out/fig_trajectories.png   (a) UAV trajectories, DDPG vs A2C (also .pdf)"
+echo "  $out/fig_trajectories.png   (a) UAV trajectories: straight line, DDPG and A2C flights (also .pdf)"
 echo "  $out/fig_rate_vs_crb.png    (b) sum rate vs CRB threshold (also .pdf)"
 echo "  $out/fig_convergence.png    (c) BCD objective vs iteration for three P_max (also .pdf)"
 echo "Tables: $out/<figure>_summary.txt (mean and 95% CI per point), $out/<figure>.csv (one row"

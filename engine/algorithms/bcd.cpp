@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "engine/algorithms/solution_metrics.hpp"
 #include "engine/trajectory/straight_line.hpp"
@@ -77,6 +78,9 @@ JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r
   BcdTiming t;
   Solution current = solve_beams(p, r, trajectory::straight_line(p), beam_step, t);
   std::vector<double> history{current.score.sum_rate};
+  // The trajectory steps' best candidate, accepted or not.
+  std::vector<double> best_candidate;
+  double best_candidate_rate = -std::numeric_limits<double>::infinity();
   for (int round = 1; round <= p.algorithm.bcd_max_iterations; ++round) {
     const auto start = Clock::now();
     model::Trajectory candidate_path = trajectory_step(current.trajectory, current.beams, round);
@@ -84,6 +88,10 @@ JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r
     Solution candidate = solve_beams(p, r, std::move(candidate_path), beam_step, t);
     const double before = current.score.sum_rate;
     const bool accepted = acceptable(candidate.score, current.score);
+    if (std::isfinite(candidate.score.sum_rate) && candidate.score.sum_rate > best_candidate_rate) {
+      best_candidate_rate = candidate.score.sum_rate;
+      best_candidate = candidate.score.trajectory;
+    }
     if (accepted) current = std::move(candidate);
     history.push_back(current.score.sum_rate);
     const double gain = (current.score.sum_rate - before) / std::max(std::abs(before), 1e-300);
@@ -96,6 +104,10 @@ JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r
   }
   JobResult out = std::move(current.score);
   out.history = std::move(history);
+  if (!best_candidate.empty()) {
+    out.learned_trajectory = std::move(best_candidate);
+    out.learned_sum_rate = best_candidate_rate;
+  }
   return out;
 }
 

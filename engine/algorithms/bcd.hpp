@@ -14,7 +14,9 @@
 // -- like an accepted round whose relative gain is below bcd_tolerance -- it
 // ends the descent. history[0] is the start's objective and history[k] the
 // objective kept after round k: never decreasing, at most
-// bcd_max_iterations + 1 entries.
+// bcd_max_iterations + 1 entries. learned_trajectory and learned_sum_rate
+// are the candidate with the highest objective over all rounds, whether the
+// descent kept it or not.
 #include <functional>
 #include <vector>
 

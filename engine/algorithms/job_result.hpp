@@ -37,15 +37,21 @@ struct JobResult {
   double rank_ratio = 0;     // largest lambda2/lambda1 over every extracted covariance
   int infeasible_pairs = 0;  // (slot, UAV) pairs whose CRBs cannot all be met within P_max
   JobStatus status = JobStatus::ok;
+  // The learned algorithms' best learner trajectory (highest objective after
+  // beamforming over every trajectory step, kept even where the BCD rejected
+  // it) and that objective; for the other algorithms, the job's own
+  // trajectory and sum_rate.
+  double learned_sum_rate = 0;
   double wall_time_s = 0;  // not a result: excluded from determinism checks
 
-  std::vector<double> energy_per_uav;  // [U] total energy (J), flight + comm/sensing
-  std::vector<double> trajectory;      // [U][N+1][3]
-  std::vector<double> slot_rates;      // [N] sum rate of each slot (bit/Hz)
-  std::vector<double> slot_crbs;       // [N][K_total] (rad^2)
-  std::vector<double> users;           // [V_total][2] ground positions (m)
-  std::vector<double> targets;         // [K_total][2] ground positions (m)
-  std::vector<double> history;         // objective per iteration, length <= history capacity
+  std::vector<double> energy_per_uav;      // [U] total energy (J), flight + comm/sensing
+  std::vector<double> trajectory;          // [U][N+1][3]
+  std::vector<double> slot_rates;          // [N] sum rate of each slot (bit/Hz)
+  std::vector<double> slot_crbs;           // [N][K_total] (rad^2)
+  std::vector<double> users;               // [V_total][2] ground positions (m)
+  std::vector<double> targets;             // [K_total][2] ground positions (m)
+  std::vector<double> history;             // objective per iteration, length <= history capacity
+  std::vector<double> learned_trajectory;  // [U][N+1][3], see learned_sum_rate
 };
 
 }  // namespace isac::algorithms

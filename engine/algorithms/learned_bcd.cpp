@@ -13,19 +13,24 @@ JobResult run_learned_bcd(const model::ScenarioParams& p, const scenario::Realiz
                                  const std::vector<model::SlotChannels>& channels) {
     return beamforming::optimize_beams(p, r.nodes, path, channels);
   };
-  const TrajectoryStep trajectory_step =
-      [&](const model::Trajectory& current, const std::vector<model::SlotBeams>& beams, int round) {
-        // Every round trains a fresh agent on the current beams: the task changed.
-        trajectory::UavEnvironment env(p, r.nodes, r.slots, beams);
-        const std::uint64_t seed = agent_seed(r, name, round);
-        if (learner == TrajectoryLearner::a2c)
-          return trajectory::learn_trajectory_a2c(env, seed, settings).trajectory;
-        // Exploration starts around the current trajectory (its demonstration).
-        const trajectory::TrajectoryTask task{&env, seed, &current};
-        return trajectory::learn_trajectories_ddpg({&task, 1}, settings, 1, &learner_time)
-            .front()
-            .trajectory;
-      };
+  const TrajectoryStep trajectory_step = [&](const model::Trajectory& current,
+                                             const std::vector<model::SlotBeams>&, int round) {
+    // The reward scores each slot with beams re-adapted to the positions
+    // flown (docs/model.md, "Trajectory step and BCD"): the current
+    // beams, held fixed, would be mis-aimed anywhere else.
+    trajectory::UavEnvSettings reward;
+    reward.fixed_beams_at_positions = true;
+    trajectory::UavEnvironment env(p, r.nodes, r.slots, {}, reward);
+    const std::uint64_t seed = agent_seed(r, name, round);
+    if (learner == TrajectoryLearner::a2c)
+      return trajectory::learn_trajectory_a2c(env, seed, settings).trajectory;
+    // Each round trains a fresh agent that starts around the current
+    // trajectory (its demonstration), so round k refines round k-1's flight.
+    const trajectory::TrajectoryTask task{&env, seed, &current};
+    return trajectory::learn_trajectories_ddpg({&task, 1}, settings, 1, &learner_time)
+        .front()
+        .trajectory;
+  };
   JobResult out = run_bcd(p, r, beam_step, trajectory_step, timing ? &timing->bcd : nullptr);
   if (timing) {
     timing->learner.update_s += learner_time.update_s;

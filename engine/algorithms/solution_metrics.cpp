@@ -72,6 +72,9 @@ JobResult score_solution(const model::ScenarioParams& p, const scenario::Realiza
   out.trajectory.reserve(static_cast<std::size_t>(uavs) * (slots + 1) * 3);
   for (const model::Path& path : trajectory.uav)
     for (const model::Vec3& o : path) out.trajectory.insert(out.trajectory.end(), {o.x, o.y, o.z});
+  // A learner's own best flight replaces these where there is one.
+  out.learned_trajectory = out.trajectory;
+  out.learned_sum_rate = out.sum_rate;
 
   ConstraintViolations& v = out.violations;
   v.power = std::max(0.0, v.power);

@@ -22,7 +22,8 @@ std::vector<model::SlotChannels> trajectory_channels(const model::ScenarioParams
                                                      const scenario::Realization& r,
                                                      const model::Trajectory& trajectory);
 
-// Fills every field of JobResult except history and wall_time_s. `channels`
+// Fills every field of JobResult except history and wall_time_s
+// (learned_trajectory and learned_sum_rate: the solution's own). `channels`
 // must be trajectory_channels(p, r, trajectory); algorithms that built them
 // anyway pass them in rather than paying for them twice.
 JobResult score_solution(const model::ScenarioParams& p, const scenario::Realization& r,

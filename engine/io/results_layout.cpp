@@ -17,8 +17,8 @@ std::string shape_path(const char* name) {
   return result_path(name) + "_shape";
 }
 
-const std::array<ScalarField, 12>& scalar_fields() {
-  static const std::array<ScalarField, 12> fields = {{
+const std::array<ScalarField, 13>& scalar_fields() {
+  static const std::array<ScalarField, 13> fields = {{
       {"sum_rate", [](const JobResult& r) { return r.sum_rate; },
        [](JobResult& r, double v) { r.sum_rate = v; }},
       {"mean_spectral_efficiency", [](const JobResult& r) { return r.mean_spectral_efficiency; },
@@ -43,12 +43,14 @@ const std::array<ScalarField, 12>& scalar_fields() {
        [](JobResult& r, double v) { r.rank_ratio = v; }},
       {"infeasible_pairs", [](const JobResult& r) { return double(r.infeasible_pairs); },
        [](JobResult& r, double v) { r.infeasible_pairs = static_cast<int>(v); }},
+      {"learned_sum_rate", [](const JobResult& r) { return r.learned_sum_rate; },
+       [](JobResult& r, double v) { r.learned_sum_rate = v; }},
   }};
   return fields;
 }
 
-const std::array<ArrayField, 7>& array_fields() {
-  static const std::array<ArrayField, 7> fields = {{
+const std::array<ArrayField, 8>& array_fields() {
+  static const std::array<ArrayField, 8> fields = {{
       {"energy_per_uav", 1,
        [](const sweep::JobShapes& s) {
          return ArrayShape{s.uavs, 1, 1};
@@ -91,6 +93,12 @@ const std::array<ArrayField, 7>& array_fields() {
        },
        [](const JobResult& r) -> const std::vector<double>& { return r.history; },
        [](JobResult& r) -> std::vector<double>& { return r.history; }, true},
+      {"learned_trajectory", 3,
+       [](const sweep::JobShapes& s) {
+         return ArrayShape{s.uavs, s.slots + 1, 3};
+       },
+       [](const JobResult& r) -> const std::vector<double>& { return r.learned_trajectory; },
+       [](JobResult& r) -> std::vector<double>& { return r.learned_trajectory; }, false},
   }};
   return fields;
 }

@@ -54,7 +54,7 @@ struct ScalarField {
   double (*get)(const algorithms::JobResult&);
   void (*set)(algorithms::JobResult&, double);
 };
-const std::array<ScalarField, 12>& scalar_fields();
+const std::array<ScalarField, 13>& scalar_fields();
 
 // Up to three dimensions; unused trailing entries are 1.
 using ArrayShape = std::array<std::int64_t, 3>;
@@ -71,7 +71,7 @@ struct ArrayField {
   // whose valid length is kHistoryLength) and the rest is zero.
   bool up_to_capacity;
 };
-const std::array<ArrayField, 7>& array_fields();
+const std::array<ArrayField, 8>& array_fields();
 
 std::int64_t element_count(const ArrayShape& shape);
 

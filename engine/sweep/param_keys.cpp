@@ -292,10 +292,10 @@ std::vector<ParamKey> build_keys() {
   k.push_back(real_key("bcd_tolerance", above(0), 1e-3, "",
                        "the BCD stops when the relative objective gain falls below this",
                        [](const V& v, P& p) { p.algorithm.bcd_tolerance = v.real; }));
-  k.push_back(count_key("rl_episodes", closed(1, 1000000), 40,
+  k.push_back(count_key("rl_episodes", closed(1, 1000000), 100,
                         "training episodes of one trajectory step (DDPG or A2C)",
                         [](const V& v, P& p) { p.algorithm.rl_episodes = as_int(v); }));
-  k.push_back(count_key("rl_hidden", closed(1, 4096), 256,
+  k.push_back(count_key("rl_hidden", closed(1, 4096), 64,
                         "width of each of the two hidden layers of the trajectory networks",
                         [](const V& v, P& p) { p.algorithm.rl_hidden = as_int(v); }));
   {

@@ -1,10 +1,11 @@
-#include <chrono>
+#include <algorithm>
 #include <stdexcept>
 
 #include "engine/trajectory/greedy_record.hpp"
 #include "engine/trajectory/trajectory_learner.hpp"
 #include "engine/trajectory/uav_env_projection.hpp"
 #include "rl/ddpg/ddpg_agents.hpp"
+#include "rl/ddpg/ddpg_loop.hpp"
 #include "rl/evaluate.hpp"
 
 namespace isac::trajectory {
@@ -20,18 +21,14 @@ LearnerSettings learner_settings(const model::ScenarioParams& p) {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
 rl::DdpgConfig ddpg_config(const LearnerSettings& s) {
   rl::DdpgConfig c;  // the UAV defaults of rl/ (lr, gamma, tau, Gaussian noise)
   c.actor_hidden = {s.hidden, s.hidden};
   c.critic_hidden = {s.hidden, s.hidden};
   c.replay_size = s.replay_size;
   c.batch_size = s.batch_size;
+  c.noise.sigma = s.noise_sigma;
+  c.gamma = s.gamma;
   return c;
 }
 
@@ -56,7 +53,7 @@ std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<const Trajector
                                                        LearnerTiming* timing) {
   const int agents = static_cast<int>(tasks.size());
   if (agents == 0) throw std::invalid_argument("trajectory step: no task");
-  std::vector<UavEnvironment*> envs;
+  std::vector<rl::Environment*> envs;
   std::vector<std::uint64_t> seeds;
   for (const TrajectoryTask& t : tasks) {
     if (!t.env) throw std::invalid_argument("trajectory step: a task without environment");
@@ -68,81 +65,50 @@ std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<const Trajector
   }
   if (s.episodes <= s.warmup_episodes || s.evaluations <= 0)
     throw std::invalid_argument("trajectory step: episodes must exceed the warm-up episodes");
-  const int obs_size = envs[0]->observation_size(), act_size = envs[0]->action_size();
-  const int length = envs[0]->episode_length();
-  for (const UavEnvironment* e : envs)
-    if (e->observation_size() != obs_size || e->action_size() != act_size ||
-        e->episode_length() != length)
+  const int obs_size = tasks[0].env->observation_size(), act_size = tasks[0].env->action_size();
+  const int length = tasks[0].env->episode_length();
+  for (const TrajectoryTask& t : tasks)
+    if (t.env->observation_size() != obs_size || t.env->action_size() != act_size ||
+        t.env->episode_length() != length)
       throw std::invalid_argument("trajectory step: batched environments differ in shape");
 
   rl::DdpgAgents learners(obs_size, act_size, ddpg_config(s), seeds);
-  learners.set_threads(threads);
   std::vector<GreedyRecord> records;
   records.reserve(agents);
-  for (UavEnvironment* e : envs) records.emplace_back(*e);
-  rl::MatrixX<float> obs(obs_size, agents), next(obs_size, agents), action(act_size, agents);
-  rl::Rng unused(0);  // the UAV environment's start is deterministic
-  const int every = std::max(1, s.episodes / s.evaluations);
-  LearnerTiming t;
+  for (const TrajectoryTask& t : tasks) records.emplace_back(*t.env);
+  std::vector<rl::Rng> unused(agents, rl::Rng(0));  // the UAV environment's start is deterministic
 
-  for (int episode = 0; episode < s.episodes; ++episode) {
-    const bool warmup = episode < s.warmup_episodes;
-    // The demonstration's own episode is a candidate too: the step never
-    // returns worse (in the environment's return) than what it started from.
-    const auto episode_env = [&](int b) -> rl::Environment& {
-      if (warmup && tasks[b].demonstration) return records[b];
-      return *envs[b];
-    };
-    for (int b = 0; b < agents; ++b) {
-      episode_env(b).reset(unused, obs.col(b));
-      learners.reset_noise(b);
-    }
-    for (int k = 0; k < length; ++k) {
-      const auto step_start = Clock::now();
-      // Agents and environments are independent, so their order and thread
-      // do not matter.
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-      for (int b = 0; b < agents; ++b) {
-        const model::Trajectory* demo = tasks[b].demonstration;
-        if (warmup && demo)
-          demonstration_action(*envs[b], *demo, envs[b]->params(), action.col(b));
-        else if (warmup)
-          learners.random_action(b, action.col(b));
-        else
-          learners.explore(b, obs.col(b), action.col(b));
-        const rl::StepResult r = episode_env(b).step(action.col(b), next.col(b));
-        learners.remember(b, obs.col(b), action.col(b), r.reward, next.col(b), r.terminal);
-      }
-      obs.swap(next);
-      t.env_s += seconds_since(step_start);
-      if (!warmup) {
-        const auto update_start = Clock::now();
-        learners.update();
-        t.update_s += seconds_since(update_start);
-      }
-    }
-    const bool warmup_done = episode + 1 == s.warmup_episodes;
-    if (warmup_done) {
-      const auto imitation_start = Clock::now();
-      // Serial: imitate() uses the agents' first workspace.
-      for (int b = 0; b < agents; ++b)
-        if (tasks[b].demonstration) learners.imitate(b, s.imitation_steps);
-      t.update_s += seconds_since(imitation_start);
-    }
-    // The first evaluation right after the warm-up sees the imitated policy.
-    if (!warmup_done && (warmup || ((episode + 1) % every != 0 && episode + 1 != s.episodes)))
-      continue;
-    const auto eval_start = Clock::now();
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-    for (int b = 0; b < agents; ++b) {
-      const rl::Policy greedy = [&](const rl::ConstVectorRef<float>& o, rl::VectorRef<float> a) {
-        learners.act(b, o, a);
-      };
-      rl::Rng rng(0);
-      rl::evaluate_policy(records[b], greedy, 1, rng);
-    }
-    t.env_s += seconds_since(eval_start);
-  }
+  rl::DdpgLoopSettings loop;
+  loop.steps = static_cast<long>(s.episodes) * length;
+  loop.warmup_steps = static_cast<long>(s.warmup_episodes) * length;
+  loop.eval_every = static_cast<long>(std::max(1, s.episodes / s.evaluations)) * length;
+  // The first evaluation right after the warm-up sees the imitated policy.
+  loop.eval_after_warmup = true;
+  loop.threads = threads;
+  loop.reward_scale = s.reward_scale;
+  rl::DdpgLoopHooks hooks;
+  // The demonstration's own episode is a candidate too: the step never
+  // returns worse (in the environment's return) than what it started from.
+  hooks.warmup_environment = [&](int b) -> rl::Environment& {
+    if (tasks[b].demonstration) return records[b];
+    return *tasks[b].env;
+  };
+  hooks.warmup_action = [&](int b, rl::VectorRef<float> action) {
+    if (!tasks[b].demonstration) return false;
+    demonstration_action(*tasks[b].env, *tasks[b].demonstration, tasks[b].env->params(), action);
+    return true;
+  };
+  hooks.after_warmup = [&](rl::DdpgAgents& a) {
+    // Serial: imitate() uses the agents' first workspace.
+    for (int b = 0; b < agents; ++b)
+      if (tasks[b].demonstration) a.imitate(b, s.imitation_steps);
+  };
+  hooks.evaluate = [&](int b, const rl::Policy& greedy, long) {
+    rl::Rng rng(0);
+    rl::evaluate_policy(records[b], greedy, 1, rng);
+  };
+  rl::DdpgLoopTiming t;
+  rl::run_ddpg_loop(learners, envs, unused, loop, hooks, &t);
   if (timing) {
     timing->update_s += t.update_s;
     timing->env_s += t.env_s;

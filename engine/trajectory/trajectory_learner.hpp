@@ -1,7 +1,7 @@
 #pragma once
 // The trajectory step of docs/model.md §6.6 (paper Algorithm 3): an agent learns
-// to fly one realization with the beams held fixed (the UavEnvironment), and
-// the greedy policy's trajectory is the result. DDPG is the proposed learner,
+// to fly one realization (the UavEnvironment), and the best greedy episode's
+// trajectory is the result. DDPG is the proposed learner,
 // A2C the baseline's. Every agent is seeded explicitly by its caller.
 #include <cstdint>
 #include <span>
@@ -11,14 +11,19 @@
 
 namespace isac::trajectory {
 
+// The values below the paper's are ours, measured on the UAV task
+// (docs/model.md, "Trajectory step and BCD"; docs/rl.md).
 struct LearnerSettings {
-  int episodes = 40;          // training episodes of N steps each
-  int hidden = 256;           // width of both hidden layers of every network
+  int episodes = 100;         // training episodes of N steps each
+  int hidden = 64;            // width of both hidden layers of every network
   int replay_size = 1600;     // DDPG replay buffer (paper)
   int batch_size = 32;        // DDPG minibatch (paper)
   int warmup_episodes = 1;    // DDPG: the demonstration or random actions, no updates
   int imitation_steps = 200;  // DDPG: behaviour cloning of a demonstration after warm-up
-  int evaluations = 8;        // greedy episodes spread over training; the best is kept
+  int evaluations = 20;       // greedy episodes spread over training; the best is kept
+  double noise_sigma = 0.3;   // DDPG: Gaussian exploration noise in the action box
+  double reward_scale = 0.1;  // DDPG: rewards are multiplied by this for learning
+  double gamma = 0.9;         // DDPG: discount
 };
 
 // rl_episodes, rl_hidden, replay_size and batch_size of p.

@@ -14,6 +14,10 @@
 namespace isac::trajectory {
 namespace {
 
+// Beams sized to meet a CRB exactly (the fixed beams' least power) land on
+// the threshold up to rounding; the scorer's relative tolerance applies.
+constexpr double kCrbTolerance = 1e-9;
+
 float centred(double value, double lo, double hi) {
   return static_cast<float>(2.0 * (value - lo) / (hi - lo) - 1.0);
 }
@@ -110,7 +114,7 @@ rl::StepResult UavEnvironment::step(const rl::ConstVectorRef<float>& action,
   evaluate(next, n - 1);
   for (double rate : metrics_.rate) r.sum_rate += rate;
   for (double c : metrics_.crb)
-    if (!(c <= p_.crb_threshold)) ++r.crb_violations;  // +inf counts
+    if (!(c <= p_.crb_threshold * (1 + kCrbTolerance))) ++r.crb_violations;  // +inf counts
   for (int u = 0; u < p_.uavs; ++u) {
     energy_used_[u] +=
         model::slot_flight_energy(trajectory_.uav[u].back(), next[u], tau, p_.energy) +

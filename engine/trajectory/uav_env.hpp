@@ -34,11 +34,12 @@ namespace isac::trajectory {
 struct UavEnvSettings {
   double penalty = 10.0;            // xi, per violated constraint
   double correction_penalty = 1.0;  // per a_max tau of projection correction
-  // TWOBF: instead of beams held fixed as vectors, every slot uses the fixed
-  // beams of docs/model.md §6.3 (model::fixed_beams: MRT and least-power steering)
-  // computed from the channels at the positions actually flown, the beams a
-  // TWOBF solution would transmit there. The constructor's beams must then be
-  // empty.
+  // Instead of beams held fixed as vectors, every slot uses the fixed beams
+  // of docs/model.md §6.3 (model::fixed_beams: MRT and least-power steering)
+  // computed from the channels at the positions actually flown: the beams a
+  // TWOBF solution would transmit there, and the cheap re-adaptation of the
+  // beams that the learned BCD's reward uses. The constructor's beams must
+  // then be empty.
   bool fixed_beams_at_positions = false;
 };
 

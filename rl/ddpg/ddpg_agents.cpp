@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "rl/nn/adam.hpp"
 #include "rl/nn/init.hpp"
 #include "rl/nn/kernels.hpp"
 
@@ -25,6 +26,13 @@ MlpLayout critic_layout(int obs, int act, const DdpgConfig& c) {
   std::vector<int> w = c.critic_hidden;
   w.push_back(1);
   return MlpLayout(obs + act, w, Activation::kRelu, Activation::kIdentity);
+}
+
+// Adam with AdamSettings' constants at learning rate lr.
+kernels::AdamCoefficients adam_with(double lr, long step) {
+  AdamSettings<double> a;
+  a.learning_rate = lr;
+  return adam_coefficients(a, step);
 }
 
 }  // namespace
@@ -159,7 +167,7 @@ void DdpgAgents::imitate(int b, int steps) {
     ws.daction = scale * (a - ws.sample.action);
     actor_net_.backward(actor_.agent(b), ws.daction, ws.actor, ws.grads_actor.agent(0), false);
     // tau = 1: the target follows the actor exactly.
-    kernels::adam_soft_step({config_.actor_lr, 0.9, 0.999, 1e-8, k}, 1.0, n, actor_.agent(b).data(),
+    kernels::adam_soft_step(adam_with(config_.actor_lr, k), 1.0, n, actor_.agent(b).data(),
                             ws.grads_actor.agent(0).data(), actor_m_.agent(b).data(),
                             actor_v_.agent(b).data(), actor_target_.agent(b).data());
   }
@@ -198,10 +206,10 @@ void DdpgAgents::update_agent(int b, Workspace& ws) {
   ws.dq = (2.0f / n) * (q - ws.target);
   critic_net_.backward(critic_.agent(b), ws.dq, ws.critic, ws.grads_critic.agent(0), false);
   const long step = ++updates_[b];
-  kernels::adam_soft_step({config_.critic_lr, 0.9, 0.999, 1e-8, step}, config_.tau,
-                          critic_.parameters(), critic_.agent(b).data(),
-                          ws.grads_critic.agent(0).data(), critic_m_.agent(b).data(),
-                          critic_v_.agent(b).data(), critic_target_.agent(b).data());
+  kernels::adam_soft_step(adam_with(config_.critic_lr, step), config_.tau, critic_.parameters(),
+                          critic_.agent(b).data(), ws.grads_critic.agent(0).data(),
+                          critic_m_.agent(b).data(), critic_v_.agent(b).data(),
+                          critic_target_.agent(b).data());
 
   // Actor: ascend Q(s, mu(s)) through the updated critic.
   const auto a = actor_net_.forward(actor_.agent(b), mb.obs, ws.actor);
@@ -211,10 +219,10 @@ void DdpgAgents::update_agent(int b, Workspace& ws) {
   critic_net_.backward_input(critic_.agent(b), ws.dq, ws.critic);
   actor_net_.backward(actor_.agent(b), ws.critic.input_grad.view().bottomRows(act_size_), ws.actor,
                       ws.grads_actor.agent(0), false);
-  kernels::adam_soft_step({config_.actor_lr, 0.9, 0.999, 1e-8, step}, config_.tau,
-                          actor_.parameters(), actor_.agent(b).data(),
-                          ws.grads_actor.agent(0).data(), actor_m_.agent(b).data(),
-                          actor_v_.agent(b).data(), actor_target_.agent(b).data());
+  kernels::adam_soft_step(adam_with(config_.actor_lr, step), config_.tau, actor_.parameters(),
+                          actor_.agent(b).data(), ws.grads_actor.agent(0).data(),
+                          actor_m_.agent(b).data(), actor_v_.agent(b).data(),
+                          actor_target_.agent(b).data());
 }
 
 double DdpgAgents::update_flops() const {

@@ -1,5 +1,6 @@
 #pragma once
-// Trains one DDPG agent on one environment: uniform random actions for the
+// Trains one DDPG agent on one environment with the DDPG loop (ddpg_loop.hpp,
+// the loop the UAV trajectory step runs too): uniform random actions for the
 // warm-up steps, then the noisy policy with one update per environment step,
 // greedy evaluations every eval_every steps and at the end.
 #include <cstdint>

@@ -7,10 +7,8 @@ namespace isac::rl {
 template <class S>
 void adam_step(const AdamSettings<S>& s, long step, VectorRef<S> params,
                const ConstVectorRef<S>& grads, VectorRef<S> m, VectorRef<S> v) {
-  const kernels::AdamCoefficients c{double(s.learning_rate), double(s.beta1), double(s.beta2),
-                                    double(s.epsilon), step};
-  kernels::adam_step(c, static_cast<std::size_t>(params.size()), params.data(), grads.data(),
-                     m.data(), v.data());
+  kernels::adam_step(adam_coefficients(s, step), static_cast<std::size_t>(params.size()),
+                     params.data(), grads.data(), m.data(), v.data());
 }
 
 template void adam_step<float>(const AdamSettings<float>&, long, VectorRef<float>,

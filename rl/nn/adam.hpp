@@ -1,6 +1,7 @@
 #pragma once
 // Adam (Kingma & Ba 2015) on one flat parameter vector. The moment vectors
 // are owned by the caller so that B agents keep theirs in one bank.
+#include "rl/nn/kernels.hpp"
 #include "rl/nn/tensor_types.hpp"
 
 namespace isac::rl {
@@ -12,6 +13,12 @@ struct AdamSettings {
   S beta2 = S(0.999);
   S epsilon = S(1e-8);
 };
+
+// The kernels' coefficients of step `step` with the constants of s.
+template <class S>
+kernels::AdamCoefficients adam_coefficients(const AdamSettings<S>& s, long step) {
+  return {double(s.learning_rate), double(s.beta1), double(s.beta2), double(s.epsilon), step};
+}
 
 // One Adam step; `step` is 1 for the first update (bias correction).
 template <class S>

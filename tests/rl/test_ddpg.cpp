@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "rl/ddpg/ddpg_agents.hpp"
+#include "rl/ddpg/ddpg_loop.hpp"
 #include "rl/ddpg/ddpg_trainer.hpp"
 #include "rl/envs/pendulum.hpp"
 #include "rl/evaluate.hpp"
@@ -154,4 +155,61 @@ TEST_CASE("DDPG makes clear progress over the random policy on Pendulum (smoke)"
   CHECK(baseline.mean_return < -900);  // published: about -1200 for uniform torques
   CHECK(curve.final_eval.mean_return > baseline.mean_return + 500);
   CHECK(curve.updates == 5000);
+}
+
+TEST_CASE("the DDPG loop calls its hooks where documented and trains as train_ddpg does") {
+  DdpgConfig c = isac::rl::pendulum_ddpg_config();
+  c.actor_hidden = {8};
+  c.critic_hidden = {8};
+  c.batch_size = 4;
+  isac::rl::TrainSettings s;
+  s.steps = 450;
+  s.warmup_steps = 200;
+  s.eval_every = 150;
+  s.eval_episodes = 1;
+  s.seed = 9;
+  isac::rl::Pendulum env, eval_env;
+  const auto curve = isac::rl::train_ddpg(env, eval_env, c, s);
+
+  // The same run through the loop directly, with hooks that count.
+  isac::rl::Pendulum env2, eval_env2, demo_env;
+  DdpgAgents agent(env2.observation_size(), env2.action_size(), c, 1, s.seed);
+  Rng rngs[] = {Rng(s.seed, 1000)};
+  Rng eval_rng(s.seed, 1001);
+  isac::rl::Environment* envs[] = {&env2};
+  isac::rl::DdpgLoopSettings loop;
+  loop.steps = s.steps;
+  loop.warmup_steps = s.warmup_steps;
+  loop.eval_every = s.eval_every;
+  loop.eval_after_warmup = true;
+  int warmup_calls = 0, after_warmup_calls = 0;
+  std::vector<long> eval_steps, episode_ends;
+  std::vector<double> evals;
+  isac::rl::DdpgLoopHooks hooks;
+  hooks.warmup_action = [&](int agent, isac::rl::VectorRef<float>) {
+    CHECK(agent == 0);
+    ++warmup_calls;
+    return false;  // uniform random, as train_ddpg
+  };
+  hooks.after_warmup = [&](DdpgAgents& a) {
+    ++after_warmup_calls;
+    CHECK(a.updates(0) == 0);
+  };
+  hooks.evaluate = [&](int, const isac::rl::Policy& greedy, long step) {
+    eval_steps.push_back(step);
+    evals.push_back(isac::rl::evaluate_policy(eval_env2, greedy, 1, eval_rng).mean_return);
+  };
+  hooks.episode_end = [&](int, long step, double) { episode_ends.push_back(step); };
+  isac::rl::run_ddpg_loop(agent, envs, rngs, loop, hooks);
+  CHECK(warmup_calls == 200);
+  CHECK(after_warmup_calls == 1);
+  CHECK(eval_steps == std::vector<long>{150, 200, 300, 450});
+  CHECK(episode_ends == std::vector<long>{200, 400});  // Pendulum truncates at 200 steps
+  CHECK(agent.updates(0) == 250);
+  CHECK(curve.updates == 250);
+  // train_ddpg evaluates at 150, 300 and 450 (no evaluation after the
+  // warm-up); the first, within the same warm-up streams, must agree.
+  REQUIRE(curve.eval_mean_return.size() == 3);
+  CHECK(curve.eval_mean_return[0] == evals[0]);
+  CHECK(curve.episode_end_step == std::vector<long>{200, 400});
 }

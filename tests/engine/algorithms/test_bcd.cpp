@@ -102,6 +102,15 @@ TEST_CASE("BCD: a candidate with a lower objective is rejected and the start is 
   CHECK(std::memcmp(&out.sum_rate, &fixed.sum_rate, sizeof(double)) == 0);
   CHECK(same_bits(out.trajectory, fixed.trajectory));
   CHECK(same_bits(out.slot_rates, fixed.slot_rates));
+  // The rejected candidate is still the step's best flight, with its own
+  // objective after beamforming.
+  const model::Trajectory up = raised(p);
+  const auto up_channels = algorithms::trajectory_channels(p, r, up);
+  const algorithms::JobResult up_score = algorithms::score_solution(
+      p, r, up, up_channels, fixed_beams_at(p, r, up_channels, 0.1).beams);
+  CHECK(same_bits(out.learned_trajectory, up_score.trajectory));
+  CHECK(out.learned_sum_rate == up_score.sum_rate);
+  CHECK(out.learned_sum_rate < out.sum_rate);
 }
 
 TEST_CASE("BCD: better candidates are accepted until the maximum count") {
@@ -114,6 +123,9 @@ TEST_CASE("BCD: better candidates are accepted until the maximum count") {
   };
   algorithms::BcdTiming timing;
   const algorithms::JobResult out = algorithms::run_bcd(p, r, beams, step, &timing);
+  // Every candidate was accepted, so the best one is the solution.
+  CHECK(same_bits(out.learned_trajectory, out.trajectory));
+  CHECK(out.learned_sum_rate == out.sum_rate);
   REQUIRE(static_cast<int>(out.history.size()) == algorithms::bcd_history_capacity(p));
   for (std::size_t k = 1; k < out.history.size(); ++k) CHECK(out.history[k] > out.history[k - 1]);
   CHECK(out.sum_rate == out.history.back());

@@ -97,6 +97,8 @@ algorithms::JobResult make_result(const sweep::SweepPlan& plan, std::size_t inde
   r.targets = fill(static_cast<std::size_t>(s.targets * 2), 70.0);
   const auto capacity = static_cast<std::size_t>(s.history_capacity);
   r.history = fill(index % (capacity + 1), -5.0);
+  r.learned_trajectory = fill(static_cast<std::size_t>(s.uavs * (s.slots + 1) * 3), 90.0);
+  r.learned_sum_rate = 0.9 * r.sum_rate;
   return r;
 }
 
@@ -129,6 +131,8 @@ void require_same_result(const algorithms::JobResult& a, const algorithms::JobRe
   REQUIRE(a.users == b.users);
   REQUIRE(a.targets == b.targets);
   REQUIRE(a.history == b.history);
+  REQUIRE(a.learned_sum_rate == b.learned_sum_rate);
+  REQUIRE(a.learned_trajectory == b.learned_trajectory);
 }
 
 namespace {

@@ -78,11 +78,11 @@ TEST_CASE("export writes a header and one row per done job", "[io]") {
           "job,algorithm,realization,uavs,targets_per_uav,sum_rate,mean_spectral_efficiency,"
           "crb_satisfaction,worst_crb_margin,status,violation_power,violation_energy,"
           "violation_speed,violation_altitude,violation_separation,violation_endpoints,rank_ratio,"
-          "infeasible_pairs");
+          "infeasible_pairs,learned_sum_rate");
   for (std::size_t job : jobs) {
     REQUIRE(std::getline(in, line));
     const std::vector<std::string> f = parse_csv_line(line);
-    REQUIRE(f.size() == 18);
+    REQUIRE(f.size() == 19);
     const sweep::JobSpec spec = plan.job(job);
     const algorithms::JobResult r = make_result(plan, job);
     REQUIRE(f[0] == std::to_string(job));
@@ -91,6 +91,7 @@ TEST_CASE("export writes a header and one row per done job", "[io]") {
     REQUIRE(std::strtod(f[3].c_str(), nullptr) == plan.points[spec.point].params.uavs);
     REQUIRE(f[4] == plan.points[spec.point].swept_values[1]);
     REQUIRE(std::strtod(f[5].c_str(), nullptr) == r.sum_rate);
+    REQUIRE(std::strtod(f[18].c_str(), nullptr) == r.learned_sum_rate);
     REQUIRE(std::strtod(f[8].c_str(), nullptr) == r.worst_crb_margin);
     REQUIRE(f[9] == algorithms::to_string(r.status));
     REQUIRE(std::strtod(f[12].c_str(), nullptr) == r.violations.speed);

@@ -70,7 +70,8 @@ void check_episodes(const Instance& in, int episodes, std::uint64_t seed, bool c
       double expected = 0;
       for (double r : m.rate) expected += r;
       int violations = 0;
-      for (double c : m.crb) violations += c > p.crb_threshold;
+      // The environment's CRB check has the scorer's relative tolerance.
+      for (double c : m.crb) violations += c > p.crb_threshold * (1 + 1e-9);
       double correction = 0;
       for (int u = 0; u < p.uavs; ++u) {
         const Vec3 want = desired_waypoint(before[u], action.data() + 3 * u, p);
