@@ -13,6 +13,7 @@
 #include "engine/algorithms/solution_metrics.hpp"
 #include "engine/beamforming/sdp_export.hpp"
 #include "engine/cli/commands.hpp"
+#include "engine/io/output_file.hpp"
 #include "engine/scenario/realization.hpp"
 #include "engine/sweep/job_file.hpp"
 #include "engine/trajectory/straight_line.hpp"
@@ -35,7 +36,7 @@ void export_sdp(const ExportOptions& o) {
   if (o.step != "comm" && o.step != "sensing")
     throw std::invalid_argument("--step must be comm or sensing, got '" + o.step + "'");
   if (o.iteration < 0) throw std::invalid_argument("--iteration must be >= 0");
-  const sweep::SweepPlan plan = sweep::load_job_file(o.job_file, algorithms::algorithm_names());
+  const params::SweepPlan plan = sweep::load_job_file(o.job_file, algorithms::algorithm_names());
   if (o.point < 0 || o.point >= static_cast<int>(plan.points.size()))
     throw std::invalid_argument("--point " + std::to_string(o.point) + " is not in 0.." +
                                 std::to_string(plan.points.size() - 1));
@@ -51,7 +52,8 @@ void export_sdp(const ExportOptions& o) {
       o.step == "comm" ? beamforming::StepKind::comm : beamforming::StepKind::sensing;
   const conic::ConicProblem program =
       beamforming::step_program(p, r.nodes, trajectory, channels, o.slot, o.iteration, step);
-  conic::write_sdpa(beamforming::step_sdpa(program), o.output);
+  const conic::SdpaProblem sdpa = beamforming::step_sdpa(program);
+  io::write_output_file(o.output, [&](std::ostream& out) { conic::write_sdpa(sdpa, out); });
 }
 
 }  // namespace

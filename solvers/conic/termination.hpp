@@ -1,12 +1,15 @@
 #pragma once
 // Residuals, objectives and certificates of an iterate of the embedding,
-// evaluated on the original (unscaled) data.
+// evaluated on the original (unscaled) data, and the status they end a solve
+// with.
 #include <algorithm>
+#include <optional>
 
 #include <Eigen/Core>
 
 #include "solvers/conic/problem.hpp"
 #include "solvers/conic/settings.hpp"
+#include "solvers/conic/summary.hpp"
 
 namespace isac::conic {
 
@@ -38,5 +41,17 @@ struct IterateQuality {
 IterateQuality assess(const ConicProblem& problem, const Settings& settings,
                       const Eigen::VectorXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& s,
                       double tau);
+
+// The status an assessed iterate ends the solve with: solved within the
+// tolerances, else infeasible or unbounded when its certificate is within
+// eps_infeas; none while the iterations should go on. Inline: it runs at
+// every check, where a call's cost shows on the smallest problems.
+inline std::optional<Status> termination_status(const IterateQuality& quality,
+                                                const Settings& settings) {
+  if (quality.optimal()) return Status::solved;
+  if (quality.infeasibility <= settings.eps_infeas) return Status::infeasible;
+  if (quality.unboundedness <= settings.eps_infeas) return Status::unbounded;
+  return std::nullopt;
+}
 
 }  // namespace isac::conic
