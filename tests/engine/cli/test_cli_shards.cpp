@@ -32,7 +32,10 @@ struct Sweep {
 
 std::string shards(const Sweep& s, std::initializer_list<int> which) {
   std::string list;
-  for (int i : which) list += " " + s.shard(i);
+  for (int i : which) {  // appended in two steps: GCC 12 misreports " " + string (-Wrestrict)
+    list += ' ';
+    list += s.shard(i);
+  }
   return list;
 }
 

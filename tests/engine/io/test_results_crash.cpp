@@ -25,12 +25,6 @@ bool fs_exists(const std::string& path) {
   return std::filesystem::exists(path, ignored);
 }
 
-std::vector<std::size_t> range(std::size_t begin, std::size_t end) {
-  std::vector<std::size_t> v(end - begin);
-  std::iota(v.begin(), v.end(), begin);
-  return v;
-}
-
 struct Child {
   pid_t pid = -1;
   int progress = -1;  // read end: one byte per batch the child finished
