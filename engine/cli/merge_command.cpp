@@ -23,7 +23,7 @@ void merge(const MergeArgs& a) {
   const io::ShardHeader& first = checked.shards.front();
   // The job file as the shards stored it, expanded again by this build.
   const params::SweepPlan plan = sweep::parse_job_file(first.job_file_text, first.job_file_path,
-                                                      algorithms::algorithm_names());
+                                                       algorithms::algorithm_names());
   io::write_merged(a.output, checked, plan, ISAC_VERSION, a.options);
   if (a.quiet) return;
   std::cerr << "isac merge: " << a.shards.size() << " shard files, " << checked.done << "/"

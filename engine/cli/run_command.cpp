@@ -54,8 +54,8 @@ int run(const RunOptions& o) {
                : io::ResultsFile::create(o.output, plan, ISAC_VERSION, o.force, origin);
   // After resume() has checked the job file: a file of another sweep is
   // refused for that first, whichever build wrote it.
-  const io::ShardRange range = existed ? check_resumable(file, plan, shard, o.strict, std::cerr)
-                                       : shard_range(plan, shard);
+  const io::ShardRange range =
+      existed ? check_resumable(file, plan, shard, o.strict, std::cerr) : shard_range(plan, shard);
   const std::vector<bool> skip = jobs_to_skip(file.done(), range);
   const std::size_t already = done_within(file.done(), range);
   const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();

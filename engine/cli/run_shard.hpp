@@ -11,8 +11,8 @@
 
 #include "engine/io/results_file.hpp"
 #include "engine/io/results_provenance.hpp"
-#include "engine/sweep/shard_split.hpp"
 #include "engine/params/sweep_plan.hpp"
+#include "engine/sweep/shard_split.hpp"
 
 namespace isac::cli {
 

@@ -6,11 +6,11 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
-#include <thread>
-#include <chrono>
 #include <fstream>
+#include <thread>
 
 #include "engine/io/results_layout.hpp"
 #include "engine/io/results_reader.hpp"
