@@ -1,5 +1,7 @@
 #include "engine/algorithms/sca.hpp"
 
+#include <algorithm>
+
 namespace isac::algorithms {
 
 JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r,
@@ -7,12 +9,19 @@ JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r
   const trajectory::ScaSettings settings = trajectory::sca_settings(p);
   ScaBcdTiming t;
   // The beam step of a round starts from the trajectory step's tracked beams
-  // (the BFWOT start, before any step, from the fixed beams).
+  // and runs at most kRoundFpIterations FP iterations; the BFWOT start,
+  // before any step, runs the job's full FP from the fixed beams.
+  model::ScenarioParams round_params = p;
+  round_params.algorithm.bf_max_iterations =
+      std::min(p.algorithm.bf_max_iterations, kRoundFpIterations);
   std::vector<model::SlotBeams> start;
   const BeamStep beam_step = [&](const model::Trajectory& path,
                                  const std::vector<model::SlotChannels>& channels) {
-    return beamforming::optimize_beams(p, r.nodes, path, channels,
-                                       start.empty() ? nullptr : &start);
+    beamforming::BeamformingResult bf =
+        start.empty() ? beamforming::optimize_beams(p, r.nodes, path, channels)
+                      : beamforming::optimize_beams(round_params, r.nodes, path, channels, &start);
+    t.fp_iterations.push_back(bf.fp_iterations);
+    return bf;
   };
   const TrajectoryStep trajectory_step = [&](const model::Trajectory& current,
                                              const std::vector<model::SlotBeams>& beams, int) {

@@ -8,6 +8,11 @@
 
 namespace isac::algorithms {
 
+// FP iterations of the beam step in each BCD round (docs/model.md §6.7): the
+// round continues from beams already aimed at the new positions, and the
+// descent's later rounds carry the FP on where a round stops it.
+inline constexpr int kRoundFpIterations = 15;
+
 // What the trajectory step did in one BCD round.
 struct ScaRound {
   double merit_start = 0, merit_end = 0;  // bit/Hz, the step's merit (tracked beams)
@@ -18,6 +23,8 @@ struct ScaBcdTiming {
   BcdTiming bcd;
   trajectory::ScaTiming step;  // the trajectory step's own split
   std::vector<ScaRound> rounds;
+  // FP iterations of every beam step: [0] the BFWOT start, [k] round k.
+  std::vector<int> fp_iterations;
 };
 
 JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r,

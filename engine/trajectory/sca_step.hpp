@@ -24,8 +24,8 @@ struct ScaSettings {
   int iterations = 40;         // subproblems solved per step (kept or not)
   double initial_radius = 20;  // trust radius of the first subproblem (m)
   double min_radius = 0.05;    // the step ends when the radius falls below (m)
-  double tolerance = 1e-5;     // ... or when a kept step gains less than this (relative)
-  double smoothing = 25;       // mu of the step's metric |D|^2 + mu |differences of D|^2
+  double tolerance = 1e-4;     // ... or when a kept step gains less than this (relative)
+  double smoothing = 5;        // mu of the step's metric |D|^2 + mu |differences of D|^2
 };
 
 ScaSettings sca_settings(const model::ScenarioParams& p);

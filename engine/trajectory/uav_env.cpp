@@ -106,8 +106,10 @@ rl::StepResult UavEnvironment::step(const rl::ConstVectorRef<float>& action,
   for (int u = 0; u < p_.uavs; ++u) {
     const model::Vec3& from = trajectory_.uav[u].back();
     const model::Vec3 desired = action_to_waypoint(from, action.data() + 3 * u, p_);
-    next[u] = project_waypoint(from, desired, p_.slots - n, p_);
-    if (n < p_.slots) next[u] = separate(from, next[u], next, u);
+    const model::Path& path = trajectory_.uav[u];
+    const model::Vec3* previous = path.size() >= 2 ? &path[path.size() - 2] : nullptr;
+    next[u] = project_waypoint(from, desired, p_.slots - n, p_, previous);
+    if (n < p_.slots) next[u] = separate(from, previous, next[u], next, u);
     if (model::distance(desired, from) > step_max) ++r.speed_violations;
     r.correction += model::distance(desired, next[u]) / step_max;
   }
@@ -140,7 +142,8 @@ rl::StepResult UavEnvironment::step(const rl::ConstVectorRef<float>& action,
   return out;
 }
 
-model::Vec3 UavEnvironment::separate(const model::Vec3& from, const model::Vec3& waypoint,
+model::Vec3 UavEnvironment::separate(const model::Vec3& from, const model::Vec3* previous,
+                                     const model::Vec3& waypoint,
                                      const std::vector<model::Vec3>& placed, int count) const {
   const auto clear = [&](const model::Vec3& x) {
     for (int w = 0; w < count; ++w)
@@ -161,8 +164,9 @@ model::Vec3 UavEnvironment::separate(const model::Vec3& from, const model::Vec3&
   for (double size : {1.5, 3.0, 6.0}) {
     for (const auto& d : directions) {
       const double s = size * p_.separation_min / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-      const model::Vec3 c = project_waypoint(
-          from, {waypoint.x + s * d.x, waypoint.y + s * d.y, waypoint.z + s * d.z}, left, p_);
+      const model::Vec3 c =
+          project_waypoint(from, {waypoint.x + s * d.x, waypoint.y + s * d.y, waypoint.z + s * d.z},
+                           left, p_, previous);
       const double move = model::distance(c, waypoint);
       if (move < best_move && clear(c)) {
         best = c;

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "engine/model/geometry.hpp"
+#include "engine/model/trajectory.hpp"
 
 namespace isac::trajectory {
 namespace {
@@ -34,13 +35,56 @@ Vec3 project_ball(const Vec3& x, const Vec3& centre, double radius) {
   return n <= radius ? x : add(centre, scale(d, radius / n));
 }
 
+// The horizontal directions a step from `from` may take: within `limit` of
+// the unit direction (hx, hy) of the previous step, or none (a hover, whose
+// horizontal step is at most model::kMovingStep, has no heading).
+struct HeadingWedge {
+  bool active = false;
+  double hx = 0, hy = 0, limit = 0;
+
+  bool contains(const Vec3& from, const Vec3& x) const {
+    if (!active) return true;
+    const double vx = x.x - from.x, vy = x.y - from.y;
+    if (std::hypot(vx, vy) <= model::kMovingStep) return true;
+    return std::abs(std::atan2(hx * vy - hy * vx, hx * vx + hy * vy)) <= limit;
+  }
+
+  // The nearest point of the wedge (z unchanged): the horizontal offset is
+  // projected onto the nearer edge ray, turned slightly inside so that
+  // rounding cannot carry the angle over the limit.
+  Vec3 project(const Vec3& from, const Vec3& x) const {
+    if (contains(from, x)) return x;
+    const double vx = x.x - from.x, vy = x.y - from.y;
+    const double side = hx * vy - hy * vx >= 0 ? 1.0 : -1.0;
+    const double angle = side * limit * (1 - 1e-9);
+    const double rx = hx * std::cos(angle) - hy * std::sin(angle);
+    const double ry = hx * std::sin(angle) + hy * std::cos(angle);
+    const double t = std::max(0.0, vx * rx + vy * ry);
+    return {from.x + t * rx, from.y + t * ry, x.z};
+  }
+};
+
+HeadingWedge heading_wedge(const Vec3* previous, const Vec3& from, const model::ScenarioParams& p) {
+  HeadingWedge w;
+  if (!previous || !(p.heading_change_max < std::numbers::pi)) return w;
+  const double dx = from.x - previous->x, dy = from.y - previous->y;
+  const double length = std::hypot(dx, dy);
+  if (length <= model::kMovingStep) return w;
+  w.active = true;
+  w.hx = dx / length;
+  w.hy = dy / length;
+  w.limit = p.heading_change_max;
+  return w;
+}
+
 struct FeasibleSet {
   Vec3 from, end;
   double step, reach, z_min, z_max;
+  HeadingWedge heading;
 
   bool contains(const Vec3& x) const {
     return x.z >= z_min && x.z <= z_max && model::distance(x, from) <= step &&
-           model::distance(x, end) <= reach;
+           model::distance(x, end) <= reach && heading.contains(from, x);
   }
 };
 
@@ -80,15 +124,23 @@ Vec3 action_to_waypoint(const Vec3& from, const float* action, const model::Scen
 }
 
 Vec3 project_waypoint(const Vec3& from, const Vec3& desired, int slots_left,
-                      const model::ScenarioParams& p) {
+                      const model::ScenarioParams& p, const Vec3* previous) {
   if (slots_left <= 0) return p.end;
   const double step = p.speed_max_3d * p.slot_duration() * (1 - kMargin);
-  const FeasibleSet set{from, p.end, step, slots_left * step, p.altitude_min, p.altitude_max};
+  const FeasibleSet set{from,
+                        p.end,
+                        step,
+                        slots_left * step,
+                        p.altitude_min,
+                        p.altitude_max,
+                        heading_wedge(previous, from, p)};
   if (set.contains(desired)) return desired;
 
-  // Dykstra's alternating projections onto the slab and the two balls
-  // converge to the Euclidean projection onto their intersection.
-  Vec3 x = desired, inc_slab{}, inc_step{}, inc_reach{};
+  // Dykstra's alternating projections onto the slab, the two balls and the
+  // heading wedge converge to the Euclidean projection onto their
+  // intersection (the wedge is convex for heading_change_max <= pi/2; wider
+  // wedges are checked below like any iterate).
+  Vec3 x = desired, inc_slab{}, inc_step{}, inc_reach{}, inc_heading{};
   for (int it = 0; it < 200; ++it) {
     const Vec3 before = x;
     Vec3 y = add(x, inc_slab);
@@ -104,27 +156,47 @@ Vec3 project_waypoint(const Vec3& from, const Vec3& desired, int slots_left,
     z = project_ball(y, set.end, set.reach);
     inc_reach = sub(y, z);
     x = z;
+    if (set.heading.active) {
+      y = add(x, inc_heading);
+      z = set.heading.project(from, y);
+      inc_heading = sub(y, z);
+      x = z;
+    }
     if (norm(sub(x, before)) < 1e-10) break;
   }
   if (set.contains(x)) return x;
 
-  // Dykstra's iterate may sit a rounding error outside one of the sets.
-  // Move it towards a point known to be inside (the point one step along the
-  // straight line to o_f, feasible because `from` could reach o_f) by the
-  // least fraction that makes it feasible.
+  // Dykstra's iterate may sit a rounding error (or, at a corner of the
+  // heading wedge, a slow convergence) outside one of the sets. Move it
+  // towards an anchor by the least fraction that makes it feasible: the
+  // point one step along the straight line to o_f (feasible up to rounding
+  // without a heading bound, because `from` could reach o_f), else, with a
+  // heading bound, `from` itself (a hover has no heading) where o_f is still
+  // reachable from there.
+  const auto towards = [&](const Vec3& anchor) {
+    double lo = 0.0, hi = 1.0;
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      if (set.contains(add(x, scale(sub(anchor, x), mid))))
+        hi = mid;
+      else
+        lo = mid;
+    }
+    return add(x, scale(sub(anchor, x), hi));
+  };
   const Vec3 to_end = sub(set.end, from);
   const double d = norm(to_end);
-  const Vec3 anchor = d <= set.step ? set.end : add(from, scale(to_end, set.step / d));
-  double lo = 0.0, hi = 1.0;
-  for (int it = 0; it < 60; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    if (set.contains(add(x, scale(sub(anchor, x), mid))))
-      hi = mid;
-    else
-      lo = mid;
+  const Vec3 straight = d <= set.step ? set.end : add(from, scale(to_end, set.step / d));
+  const Vec3 result = towards(straight);
+  if (set.contains(result)) return result;
+  if (!set.heading.active) return straight;
+  if (set.contains(from)) {
+    const Vec3 near_hover = towards(from);
+    return set.contains(near_hover) ? near_hover : from;
   }
-  const Vec3 result = add(x, scale(sub(anchor, x), hi));
-  return set.contains(result) ? result : anchor;
+  // No point meets the heading bound as well (o_f lies behind the allowed
+  // turn): (8e)-(8g) come first.
+  return project_waypoint(from, desired, slots_left, p, nullptr);
 }
 
 }  // namespace isac::trajectory

@@ -32,8 +32,13 @@ void waypoint_to_action(const model::Vec3& from, const model::Vec3& to,
 
 // The projected waypoint after `from`, with `slots_left` slots remaining after
 // this one (0: this step must end on o_f, which it returns exactly).
+// `previous` (optional) is the waypoint before `from`: where the step
+// previous -> from moves horizontally, the projection also keeps the heading
+// change within heading_change_max (the angle between the two horizontal
+// steps, docs/model.md §6.7) whenever a point of the set meets it; where
+// none does (o_f lies behind the allowed turn) the bound gives way to (8e)-(8g).
 model::Vec3 project_waypoint(const model::Vec3& from, const model::Vec3& desired, int slots_left,
-                             const model::ScenarioParams& p);
+                             const model::ScenarioParams& p, const model::Vec3* previous = nullptr);
 
 // True if o_f is reachable from o_0 in N slots at speed_max_3d: the condition
 // for the projection's set to be non-empty at every step.

@@ -2,7 +2,10 @@
 // docs/model.md §6) at the defaults, one job at a time on one thread.
 //
 //   build/bench_sca [--jobs N] [--seed S] [--first R] [--crb G] [--closed-form] [--rounds]
+//                   [--bcd K] [--bcdtol T] [--bftol T]
 //
+// --bcd, --bcdtol and --bftol set bcd_max_iterations, bcd_tolerance and
+// bf_tolerance (the job-file keys) for measuring their effect.
 // Per job: wall seconds in beamforming (optimize_beams), in the trajectory
 // step (merit, gradients and linearizations / conic subproblems) and in
 // scoring; BCD rounds; the objective gain over the BFWOT start (history[0]
@@ -49,6 +52,12 @@ Options parse(int argc, char** argv) {
       o.p.crb_threshold = std::stod(next());
     else if (a == "--closed-form")
       o.p.algorithm.bf_comm_step = model::CommStep::closed_form;
+    else if (a == "--bcd")
+      o.p.algorithm.bcd_max_iterations = std::stoi(next());
+    else if (a == "--bcdtol")
+      o.p.algorithm.bcd_tolerance = std::stod(next());
+    else if (a == "--bftol")
+      o.p.algorithm.bf_tolerance = std::stod(next());
     else if (a == "--rounds")
       o.rounds = true;
     else {
@@ -90,9 +99,11 @@ int main(int argc, char** argv) {
     if (o.rounds)
       for (std::size_t k = 0; k < t.rounds.size(); ++k)
         std::printf(
-            "     round %zu: merit %.2f -> %.2f (%d subproblems, %d kept), objective %.2f\n", k + 1,
-            t.rounds[k].merit_start, t.rounds[k].merit_end, t.rounds[k].subproblems,
-            t.rounds[k].kept, k + 1 < res.history.size() ? res.history[k + 1] : res.sum_rate);
+            "     round %zu: merit %.2f -> %.2f (%d subproblems, %d kept), %d FP iterations, "
+            "objective %.2f\n",
+            k + 1, t.rounds[k].merit_start, t.rounds[k].merit_end, t.rounds[k].subproblems,
+            t.rounds[k].kept, t.fp_iterations[k + 1],
+            k + 1 < res.history.size() ? res.history[k + 1] : res.sum_rate);
     total += wall;
     beams += t.bcd.beamforming_s;
     merit += t.step.merit_s;

@@ -80,6 +80,29 @@ TEST_CASE("sca improves on its BFWOT start with a feasible solution") {
   CHECK(again.history == res.history);
 }
 
+TEST_CASE("sca caps each round's FP, not the BFWOT start's") {
+  model::ScenarioParams p = small_params();
+  p.algorithm.bcd_tolerance = 0;  // every round that gains runs
+  const scenario::Realization real = scenario::make_realization(p, 32, 0);
+  algorithms::ScaBcdTiming timing;
+  const algorithms::JobResult res = algorithms::run_sca(p, real, &timing);
+  REQUIRE(timing.fp_iterations.size() == res.history.size());
+  // The start is the BFWOT job's own beamforming.
+  const model::Trajectory line = trajectory::straight_line(p);
+  const beamforming::BeamformingResult bfwot = beamforming::optimize_beams(
+      p, real.nodes, line, algorithms::trajectory_channels(p, real, line));
+  CHECK(timing.fp_iterations[0] == bfwot.fp_iterations);
+  CHECK(res.history.front() == Approx(bfwot.history.back()).epsilon(1e-12));
+  CHECK(bfwot.fp_iterations > algorithms::kRoundFpIterations);
+  for (std::size_t k = 1; k < timing.fp_iterations.size(); ++k)
+    CHECK(timing.fp_iterations[k] <= algorithms::kRoundFpIterations);
+  // A job's own smaller cap applies to the rounds too.
+  p.algorithm.bf_max_iterations = 4;
+  algorithms::ScaBcdTiming tight;
+  algorithms::run_sca(p, real, &tight);
+  for (int n : tight.fp_iterations) CHECK(n <= 4);
+}
+
 TEST_CASE("trajectory_violations measures the heading change between moving slots") {
   model::ScenarioParams p;
   p.slots = 3;

@@ -31,6 +31,16 @@ Vec3 desired_waypoint(const Vec3& from, const float* a, const isac::model::Scena
           p.altitude_min + unit(a[2]) * (p.altitude_max - p.altitude_min)};
 }
 
+// The angle between the horizontal steps a -> b and b -> c, written out
+// independently of trajectory_violations; 0 if either is a hover.
+double turn_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double x1 = b.x - a.x, y1 = b.y - a.y, x2 = c.x - b.x, y2 = c.y - b.y;
+  if (std::hypot(x1, y1) <= isac::model::kMovingStep ||
+      std::hypot(x2, y2) <= isac::model::kMovingStep)
+    return 0.0;
+  return std::abs(std::atan2(x1 * y2 - y1 * x2, x1 * x2 + y1 * y2));
+}
+
 void check_episodes(const Instance& in, int episodes, std::uint64_t seed, bool check_reward) {
   isac::trajectory::UavEnvSettings settings;
   settings.penalty = 7.0;
@@ -176,6 +186,90 @@ TEST_CASE("the projection leaves feasible waypoints alone and is the nearest fea
   // The last slot lands exactly on o_f.
   const Vec3 last = isac::trajectory::project_waypoint({490, 251, 151}, {0, 0, 0}, 0, p);
   CHECK((last.x == p.end.x && last.y == p.end.y && last.z == p.end.z));
+}
+
+TEST_CASE("the projection keeps the heading change within heading_change_max") {
+  isac::model::ScenarioParams p;
+  p.heading_change_max = 0.3;
+  isac::rl::Rng r(11);
+  const double step = p.speed_max_3d * p.slot_duration();
+  int turned = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int left = 10 + static_cast<int>(r.below(20));
+    const Vec3 from{p.end.x - r.uniform(100, 0.8 * left * step), p.end.y + r.uniform(-60, 60),
+                    r.uniform(p.altitude_min, p.altitude_max)};
+    // A previous step heading roughly towards o_f.
+    const double a = std::atan2(p.end.y - from.y, p.end.x - from.x) + r.uniform(-0.2, 0.2);
+    const Vec3 previous{from.x - 12 * std::cos(a), from.y - 12 * std::sin(a), from.z};
+    const Vec3 desired{from.x + r.uniform(-25, 25), from.y + r.uniform(-25, 25),
+                       r.uniform(100, 250)};
+    const Vec3 got = isac::trajectory::project_waypoint(from, desired, left, p, &previous);
+    auto feasible = [&](const Vec3& x) {
+      return x.z >= p.altitude_min && x.z <= p.altitude_max &&
+             isac::model::distance(x, from) <= step &&
+             isac::model::distance(x, p.end) <= left * step &&
+             turn_angle(previous, from, x) <= p.heading_change_max;
+    };
+    REQUIRE(feasible(got));
+    turned += turn_angle(previous, from, desired) > p.heading_change_max;
+    // The set is convex (a wedge of half-angle 0.3 rad cut by a slab and
+    // two balls): no sampled feasible point is nearer to the desired one.
+    const double d_got = isac::model::distance(got, desired);
+    for (int s = 0; s < 300; ++s) {
+      const Vec3 y{from.x + r.uniform(-step, step), from.y + r.uniform(-step, step),
+                   from.z + r.uniform(-step, step)};
+      if (feasible(y)) CHECK(isac::model::distance(y, desired) >= d_got - 1e-6);
+    }
+  }
+  CHECK(turned > 100);  // most desired points needed the bound
+}
+
+TEST_CASE("flights projected with a tight heading bound meet it") {
+  Instance in = make_instance(50, 1);
+  // The largest heading change of a flight over slots 2..N-1, and every
+  // constraint trajectory_violations checks. The turn into o_f (slot N) is
+  // left out: in slot N-1 the UAVs are d_min apart (8h) and then all land on
+  // the one o_f, which the projection cannot both reach and turn into within
+  // 0.25 rad from every side.
+  const auto worst_turn = [&](double bound) {
+    in.p.heading_change_max = bound;
+    UavEnvironment env(in.p, in.nodes, in.fading, in.beams);
+    isac::rl::Rng rng(3);
+    Eigen::VectorXf obs(env.observation_size()), action(env.action_size());
+    double worst = 0;
+    for (int e = 0; e < 20; ++e) {
+      env.reset(rng, obs);
+      // Flights on schedule towards o_f (a step of the distance left over
+      // the slots left) whose headings swing by up to +-0.3 rad about the
+      // direction to o_f from slot to slot, straight for the last 10 slots
+      // (the projection does not look ahead: a swing into the last slots
+      // would leave o_f behind the allowed turn).
+      for (int n = 1; n <= in.p.slots; ++n) {
+        for (int u = 0; u < in.p.uavs; ++u) {
+          const Vec3 from = env.trajectory().uav[u].back();
+          const double left = in.p.slots - n + 1;
+          const double length = std::hypot(in.p.end.x - from.x, in.p.end.y - from.y) / left;
+          const double a = std::atan2(in.p.end.y - from.y, in.p.end.x - from.x) +
+                           (n <= in.p.slots - 10 ? rng.uniform(-0.3, 0.3) : 0.0);
+          const Vec3 to{from.x + length * std::cos(a), from.y + length * std::sin(a),
+                        in.p.altitude_min + 2.0 * u};
+          isac::trajectory::waypoint_to_action(from, to, in.p, 1.0f, action.data() + 3 * u);
+        }
+        env.step(action, obs);
+      }
+      const isac::model::Trajectory& t = env.trajectory();
+      const auto v = isac::model::trajectory_violations(t, in.p);
+      CHECK(v.speed <= 0.0);
+      CHECK(v.altitude <= 0.0);
+      CHECK(v.endpoints == 0.0);
+      for (const auto& path : t.uav)
+        for (int n = 2; n < in.p.slots; ++n)
+          worst = std::max(worst, turn_angle(path[n - 2], path[n - 1], path[n]));
+    }
+    return worst;
+  };
+  CHECK(worst_turn(std::numbers::pi) > 0.4);  // unbounded, the swings turn by more than 0.25 rad
+  CHECK(worst_turn(0.25) <= 0.25);
 }
 
 TEST_CASE("UAV environment input errors are reported") {
