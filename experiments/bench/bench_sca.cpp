@@ -8,13 +8,18 @@
 // bf_tolerance (the job-file keys) for measuring their effect.
 // Per job: wall seconds in beamforming (optimize_beams), in the trajectory
 // step (merit, gradients and linearizations / conic subproblems) and in
-// scoring; BCD rounds; the objective gain over the BFWOT start (history[0]
-// of the BCD); status and energy. --rounds prints every round's merit.
+// scoring; the job's CPU seconds (what the job costs whatever else the
+// machine runs); the peer, a `bfwot` job of the same realization in the same
+// run (wall seconds) and the ratio of the two wall times; BCD rounds; the
+// objective gain over the BFWOT start (history[0] of the BCD, the `bfwot`
+// job's objective); status and energy. --rounds prints every round's merit.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
+#include "engine/algorithms/registry.hpp"
 #include "engine/algorithms/sca.hpp"
 
 using namespace isac;
@@ -79,23 +84,29 @@ int main(int argc, char** argv) {
   std::printf("sca, seed %lu, realizations %d..%d, crb_threshold %g, %s comm step\n", o.seed,
               o.first, o.first + o.jobs - 1, o.p.crb_threshold,
               o.p.algorithm.bf_comm_step == model::CommStep::conic ? "conic" : "closed-form");
-  std::printf("%4s %8s %8s %8s %8s %8s %7s %9s %9s %8s %10s %s\n", "real", "total", "beams",
-              "merit", "subprob", "score", "rounds", "bfwot", "sca", "gain %", "energy kJ",
-              "status");
-  double total = 0, beams = 0, merit = 0, sub = 0, score = 0, gain = 0;
+  std::printf("%4s %8s %8s %8s %8s %8s %8s %8s %6s %7s %9s %9s %8s %10s %s\n", "real", "total",
+              "beams", "merit", "subprob", "score", "cpu", "bfwot s", "ratio", "rounds", "bfwot",
+              "sca", "gain %", "energy kJ", "status");
+  double total = 0, beams = 0, merit = 0, sub = 0, score = 0, cpu = 0, peer = 0, gain = 0;
   for (int r = o.first; r < o.first + o.jobs; ++r) {
     const scenario::Realization real = scenario::make_realization(o.p, o.seed, r);
+    const auto p0 = Clock::now();
+    algorithms::run_algorithm("bfwot", o.p, real);
+    const double peer_wall = std::chrono::duration<double>(Clock::now() - p0).count();
     algorithms::ScaBcdTiming t;
+    const std::clock_t cpu0 = std::clock();
     const auto c0 = Clock::now();
     const algorithms::JobResult res = algorithms::run_sca(o.p, real, &t);
     const double wall = std::chrono::duration<double>(Clock::now() - c0).count();
+    const double job_cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
     double energy = 0;
     for (double e : res.energy_per_uav) energy = std::max(energy, e);
     const double g = (res.sum_rate - res.history.front()) / res.history.front();
-    std::printf("%4d %8.2f %8.2f %8.2f %8.2f %8.2f %7zu %9.2f %9.2f %8.2f %10.2f %s\n", r, wall,
-                t.bcd.beamforming_s, t.step.merit_s, t.step.projection_s, t.bcd.scoring_s,
-                res.history.size() - 1, res.history.front(), res.sum_rate, 100 * g, energy / 1e3,
-                algorithms::to_string(res.status));
+    std::printf(
+        "%4d %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %6.1f %7zu %9.2f %9.2f %8.2f %10.2f %s\n", r,
+        wall, t.bcd.beamforming_s, t.step.merit_s, t.step.projection_s, t.bcd.scoring_s, job_cpu,
+        peer_wall, wall / peer_wall, res.history.size() - 1, res.history.front(), res.sum_rate,
+        100 * g, energy / 1e3, algorithms::to_string(res.status));
     if (o.rounds)
       for (std::size_t k = 0; k < t.rounds.size(); ++k)
         std::printf(
@@ -109,10 +120,13 @@ int main(int argc, char** argv) {
     merit += t.step.merit_s;
     sub += t.step.projection_s;
     score += t.bcd.scoring_s;
+    cpu += job_cpu;
+    peer += peer_wall;
     gain += g;
   }
   const double n = o.jobs;
-  std::printf("mean %8.2f %8.2f %8.2f %8.2f %8.2f %7s %9s %9s %8.2f\n", total / n, beams / n,
-              merit / n, sub / n, score / n, "", "", "", 100 * gain / n);
+  std::printf("mean %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %6.1f %7s %9s %9s %8.2f\n", total / n,
+              beams / n, merit / n, sub / n, score / n, cpu / n, peer / n, total / peer, "", "", "",
+              100 * gain / n);
   return 0;
 }
