@@ -24,11 +24,9 @@ JobResult run_learned_bcd(const model::ScenarioParams& p, const scenario::Realiz
     const std::uint64_t seed = agent_seed(r, name, round);
     if (learner == TrajectoryLearner::a2c)
       return trajectory::learn_trajectory_a2c(env, seed, settings).trajectory;
-    // Each round trains a fresh agent that starts around the current
-    // trajectory (its demonstration), so round k refines round k-1's flight.
-    const trajectory::TrajectoryTask task{&env, seed, &current};
-    return trajectory::learn_trajectories_ddpg({&task, 1}, settings, 1, &learner_time)
-        .front()
+    // Each round trains fresh agents that start around the current
+    // trajectory (their demonstration), so round k refines round k-1's flight.
+    return trajectory::learn_trajectory_ddpg(env, seed, &current, settings, &learner_time)
         .trajectory;
   };
   JobResult out = run_bcd(p, r, beam_step, trajectory_step, timing ? &timing->bcd : nullptr);

@@ -14,10 +14,9 @@ JobResult run_twobf(const model::ScenarioParams& p, const scenario::Realization&
   trajectory::UavEnvironment env(p, r.nodes, r.slots, {}, env_settings);
   // Exploration starts around the BFWOT line, as in the first BCD round.
   const model::Trajectory line = trajectory::straight_line(p);
-  const trajectory::TrajectoryTask task{&env, agent_seed(r, "twobf", 0), &line};
   const model::Trajectory path =
-      trajectory::learn_trajectories_ddpg({&task, 1}, trajectory::learner_settings(p))
-          .front()
+      trajectory::learn_trajectory_ddpg(env, agent_seed(r, "twobf", 0), &line,
+                                        trajectory::learner_settings(p))
           .trajectory;
   const std::vector<model::SlotChannels> channels = trajectory_channels(p, r, path);
   JobResult out = score_solution(p, r, path, channels, fixed_slot_beams(p, r, channels));

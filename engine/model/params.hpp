@@ -38,6 +38,7 @@ struct AlgorithmSettings {
   double bcd_tolerance = 1e-3;              // stop when the relative objective gain is below
   int rl_episodes = 100;                    // training episodes of one trajectory step
   int rl_hidden = 64;                       // width of each of the two hidden layers
+  int rl_agents = 4;                        // independent learners per trajectory step
 };
 
 struct ScenarioParams {

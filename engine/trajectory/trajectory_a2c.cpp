@@ -36,20 +36,21 @@ rl::A2cConfig a2c_config(const LearnerSettings& s) {
 
 LearnedTrajectory learn_trajectory_a2c(const UavEnvironment& env, std::uint64_t seed,
                                        const LearnerSettings& s) {
-  if (s.episodes <= 0 || s.evaluations <= 0)
-    throw std::invalid_argument("trajectory step: episodes and evaluations must be positive");
+  if (s.episodes <= 0 || s.evaluations <= 0 || s.agents <= 0)
+    throw std::invalid_argument(
+        "trajectory step: episodes, evaluations and agents must be positive");
   std::vector<std::unique_ptr<rl::Environment>> envs;
   for (int e = 0; e < kEnvironments; ++e) envs.push_back(std::make_unique<UavEnvironment>(env));
   UavEnvironment eval_env(env);
   GreedyRecord record(eval_env);
   rl::A2cTrainSettings t;
-  t.steps = static_cast<long>(s.episodes) * env.episode_length();
+  t.steps = static_cast<long>(s.agents) * s.episodes * env.episode_length();
   const long rollout = static_cast<long>(kEnvironments) * kRolloutSteps;
   t.eval_every = std::max(rollout, t.steps / s.evaluations);
   t.eval_episodes = 1;
   t.seed = seed;
   rl::train_a2c(envs, record, a2c_config(s), t);
-  return {record.best_trajectory(), record.best_return()};
+  return {record.best_trajectory(), record.best_return(), record.best_violations()};
 }
 
 }  // namespace isac::trajectory

@@ -14,6 +14,7 @@ LearnerSettings learner_settings(const model::ScenarioParams& p) {
   LearnerSettings s;
   s.episodes = p.algorithm.rl_episodes;
   s.hidden = p.algorithm.rl_hidden;
+  s.agents = p.algorithm.rl_agents;
   s.replay_size = p.replay_size;
   s.batch_size = p.batch_size;
   return s;
@@ -21,13 +22,22 @@ LearnerSettings learner_settings(const model::ScenarioParams& p) {
 
 namespace {
 
-rl::DdpgConfig ddpg_config(const LearnerSettings& s) {
+rl::DdpgConfig ddpg_config(const LearnerSettings& s, int action_size) {
   rl::DdpgConfig c;  // the UAV defaults of rl/ (lr, gamma, tau, Gaussian noise)
   c.actor_hidden = {s.hidden, s.hidden};
   c.critic_hidden = {s.hidden, s.hidden};
   c.replay_size = s.replay_size;
   c.batch_size = s.batch_size;
-  c.noise.sigma = s.noise_sigma;
+  if (s.noise_theta > 0)
+    c.noise = rl::stationary_ou_noise(s.noise_sigma, s.noise_theta);
+  else
+    c.noise.sigma = s.noise_sigma;
+  if (s.altitude_noise != 1.0) {
+    // Exploring the altitude costs more than it finds: a jump of altitude
+    // spends 11.5 J/m and exceeds a_max tau at full speed (docs/model.md §6.6).
+    c.noise.component_scale.assign(action_size, 1.0);
+    for (int i = 2; i < action_size; i += 3) c.noise.component_scale[i] = s.altitude_noise;
+  }
   c.gamma = s.gamma;
   return c;
 }
@@ -72,7 +82,7 @@ std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<const Trajector
         t.env->episode_length() != length)
       throw std::invalid_argument("trajectory step: batched environments differ in shape");
 
-  rl::DdpgAgents learners(obs_size, act_size, ddpg_config(s), seeds);
+  rl::DdpgAgents learners(obs_size, act_size, ddpg_config(s, act_size), seeds);
   std::vector<GreedyRecord> records;
   records.reserve(agents);
   for (const TrajectoryTask& t : tasks) records.emplace_back(*t.env);
@@ -115,8 +125,28 @@ std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<const Trajector
   }
   std::vector<LearnedTrajectory> out(agents);
   for (int b = 0; b < agents; ++b)
-    out[b] = {records[b].best_trajectory(), records[b].best_return()};
+    out[b] = {records[b].best_trajectory(), records[b].best_return(), records[b].best_violations()};
   return out;
+}
+
+LearnedTrajectory learn_trajectory_ddpg(const UavEnvironment& env, std::uint64_t seed,
+                                        const model::Trajectory* demonstration,
+                                        const LearnerSettings& s, LearnerTiming* timing) {
+  if (s.agents <= 0) throw std::invalid_argument("trajectory step: agents must be positive");
+  std::vector<UavEnvironment> envs(s.agents, env);
+  std::vector<TrajectoryTask> tasks;
+  for (int b = 0; b < s.agents; ++b)
+    tasks.push_back({&envs[b],
+                     b == 0 ? seed : rl::Rng(seed, static_cast<std::uint64_t>(b)).next_u64(),
+                     demonstration});
+  std::vector<LearnedTrajectory> all = learn_trajectories_ddpg(tasks, s, 1, timing);
+  std::size_t best = 0;
+  for (std::size_t b = 1; b < all.size(); ++b)
+    if (all[b].violations < all[best].violations ||
+        (all[b].violations == all[best].violations &&
+         all[b].greedy_return > all[best].greedy_return))
+      best = b;
+  return std::move(all[best]);
 }
 
 }  // namespace isac::trajectory

@@ -14,19 +14,22 @@ namespace isac::trajectory {
 // The values below the paper's are ours, measured on the UAV task
 // (docs/model.md, "Trajectory step and BCD"; docs/rl.md).
 struct LearnerSettings {
-  int episodes = 100;         // training episodes of N steps each
-  int hidden = 64;            // width of both hidden layers of every network
-  int replay_size = 1600;     // DDPG replay buffer (paper)
-  int batch_size = 32;        // DDPG minibatch (paper)
-  int warmup_episodes = 1;    // DDPG: the demonstration or random actions, no updates
-  int imitation_steps = 200;  // DDPG: behaviour cloning of a demonstration after warm-up
-  int evaluations = 20;       // greedy episodes spread over training; the best is kept
-  double noise_sigma = 0.3;   // DDPG: Gaussian exploration noise in the action box
-  double reward_scale = 0.1;  // DDPG: rewards are multiplied by this for learning
-  double gamma = 0.9;         // DDPG: discount
+  int episodes = 100;           // training episodes of N steps each
+  int hidden = 64;              // width of both hidden layers of every network
+  int agents = 4;               // independent learners per step; the best greedy flight is kept
+  int replay_size = 1600;       // DDPG replay buffer (paper)
+  int batch_size = 32;          // DDPG minibatch (paper)
+  int warmup_episodes = 1;      // DDPG: the demonstration or random actions, no updates
+  int imitation_steps = 200;    // DDPG: behaviour cloning of a demonstration after warm-up
+  int evaluations = 20;         // greedy episodes spread over training; the best is kept
+  double noise_sigma = 0.5;     // DDPG: exploration noise (standard deviation) in the action box
+  double noise_theta = 0.02;    // DDPG: OU mean reversion per step; 0 for Gaussian noise
+  double altitude_noise = 0.2;  // DDPG: factor on the noise of the altitude components
+  double reward_scale = 0.1;    // DDPG: rewards are multiplied by this for learning
+  double gamma = 0.9;           // DDPG: discount
 };
 
-// rl_episodes, rl_hidden, replay_size and batch_size of p.
+// rl_episodes, rl_hidden, rl_agents, replay_size and batch_size of p.
 LearnerSettings learner_settings(const model::ScenarioParams& p);
 
 // Where the time of a trajectory step went (seconds).
@@ -38,6 +41,7 @@ struct LearnerTiming {
 struct LearnedTrajectory {
   model::Trajectory trajectory;  // the best greedy episode's
   double greedy_return = 0;      // its return (reward of the environment)
+  int violations = 0;            // its slots violating energy or separation
 };
 
 // One agent's task: its environment, its seed and optionally a trajectory
@@ -60,8 +64,20 @@ std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<const Trajector
                                                        const LearnerSettings& s, int threads = 1,
                                                        LearnerTiming* timing = nullptr);
 
-// A2C (Gaussian policy, value baseline) with the same budget of
-// episodes x N environment steps, spread over copies of env in lock-step.
+// The DDPG trajectory step of one realization: s.agents independent agents
+// on copies of env, in lock-step (learn_trajectories_ddpg), all from the same
+// demonstration; agent 0 is seeded with `seed`, agent b > 0 with the first
+// draw of rl::Rng(seed, b). The result is the best of their greedy flights: fewest slots
+// violating energy or separation, then the highest return, ties to the
+// lower index. Independent restarts make the step robust to a learner that
+// never leaves its demonstration (docs/model.md §6.6).
+LearnedTrajectory learn_trajectory_ddpg(const UavEnvironment& env, std::uint64_t seed,
+                                        const model::Trajectory* demonstration,
+                                        const LearnerSettings& s, LearnerTiming* timing = nullptr);
+
+// A2C (Gaussian policy, value baseline) with the budget of the DDPG step:
+// agents x episodes x N environment steps, spread over copies of env in
+// lock-step.
 LearnedTrajectory learn_trajectory_a2c(const UavEnvironment& env, std::uint64_t seed,
                                        const LearnerSettings& s);
 

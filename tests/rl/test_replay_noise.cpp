@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "rl/ddpg/exploration_noise.hpp"
 #include "rl/ddpg/replay_buffer.hpp"
@@ -59,6 +60,36 @@ TEST_CASE("Gaussian and Ornstein-Uhlenbeck noise have their stationary variances
                                 : s.sigma * s.sigma * s.dt / (1 - std::pow(1 - s.theta * s.dt, 2));
     CHECK(sq / n == Approx(expected).epsilon(0.05));
   }
+}
+
+TEST_CASE("stationary OU noise has the asked standard deviation and scales components") {
+  Rng rng(9);
+  isac::rl::NoiseSettings s = isac::rl::stationary_ou_noise(0.5, 0.05);
+  s.component_scale = {1.0, 0.2};
+  isac::rl::ExplorationNoise noise(s, 2);
+  const int n = 400000;
+  double sq0 = 0, sq1 = 0, lag = 0;
+  Eigen::VectorXf x(2);
+  float previous = 0;
+  for (int i = 0; i < n + 2000; ++i) {
+    x.setZero();
+    noise.perturb(rng, x);
+    if (i >= 2000) {
+      sq0 += double(x[0]) * x[0];
+      sq1 += double(x[1]) * x[1];
+      lag += double(x[0]) * previous;
+    }
+    previous = x[0];
+  }
+  CHECK(std::sqrt(sq0 / n) == Approx(0.5).epsilon(0.05));
+  CHECK(std::sqrt(sq1 / n) == Approx(0.1).epsilon(0.05));
+  // One step's autocorrelation of an AR(1) process is 1 - theta.
+  CHECK(lag / sq0 == Approx(0.95).epsilon(0.01));
+  CHECK_THROWS_AS(isac::rl::stationary_ou_noise(0.5, 0.0), std::invalid_argument);
+  CHECK_THROWS_AS(isac::rl::stationary_ou_noise(0.5, 1.5), std::invalid_argument);
+  isac::rl::NoiseSettings wrong = s;
+  wrong.component_scale = {1.0};
+  CHECK_THROWS_AS(isac::rl::ExplorationNoise(wrong, 2), std::invalid_argument);
 }
 
 TEST_CASE("Rng streams are reproducible, distinct and uniform") {

@@ -83,6 +83,7 @@ void check_same(const model::ScenarioParams& a, const model::ScenarioParams& b) 
   CHECK(a.algorithm.bcd_tolerance == b.algorithm.bcd_tolerance);
   CHECK(a.algorithm.rl_episodes == b.algorithm.rl_episodes);
   CHECK(a.algorithm.rl_hidden == b.algorithm.rl_hidden);
+  CHECK(a.algorithm.rl_agents == b.algorithm.rl_agents);
   REQUIRE(a.cluster_centres.size() == b.cluster_centres.size());
   for (std::size_t u = 0; u < a.cluster_centres.size(); ++u) {
     CHECK(a.cluster_centres[u].x == b.cluster_centres[u].x);
@@ -143,7 +144,7 @@ TEST_CASE(
   std::vector<std::string> expected = model_table;
   expected.push_back("energy_preset");
   for (const char* k : {"bf_max_iterations", "bf_tolerance", "bf_comm_step", "bcd_max_iterations",
-                        "bcd_tolerance", "rl_episodes", "rl_hidden"})
+                        "bcd_tolerance", "rl_episodes", "rl_hidden", "rl_agents"})
     expected.push_back(k);
   std::sort(registry.begin(), registry.end());
   std::sort(expected.begin(), expected.end());

@@ -4,6 +4,7 @@
 // rewards the fixed beams recomputed at the positions flown.
 #include <catch2/catch.hpp>
 #include <cstring>
+#include <vector>
 
 #include "engine/model/fixed_beams.hpp"
 #include "engine/model/trajectory.hpp"
@@ -75,6 +76,38 @@ TEST_CASE("a DDPG agent batched with other jobs' agents learns the trajectory it
   const trajectory::TrajectoryTask seed78[] = {{&env_a, 78, nullptr}};
   CHECK_FALSE(same_bits(trajectory::learn_trajectories_ddpg(seed77, s)[0].trajectory,
                         trajectory::learn_trajectories_ddpg(seed78, s)[0].trajectory));
+}
+
+TEST_CASE("the DDPG step keeps the best of its independent agents' flights") {
+  const Instance a = make_instance(10, 1, 100);
+  const UavEnvironment env(a.p, a.nodes, a.fading, a.beams);
+  auto s = small_settings();
+  s.agents = 3;
+  const model::Trajectory line = trajectory::straight_line(a.p);
+  const auto best = trajectory::learn_trajectory_ddpg(env, 41, &line, s);
+  check_feasible(best.trajectory, a.p);
+  // The same agents, trained as a batch of tasks: agent 0 carries the step's
+  // seed, and the step returns the most feasible, then highest-return one.
+  std::vector<UavEnvironment> envs(3, env);
+  std::vector<trajectory::TrajectoryTask> tasks;
+  for (int b = 0; b < 3; ++b)
+    tasks.push_back({&envs[b], b == 0 ? 41 : rl::Rng(41, b).next_u64(), &line});
+  const auto all = trajectory::learn_trajectories_ddpg(tasks, s);
+  REQUIRE(all.size() == 3);
+  int found = 0;
+  for (const auto& l : all) {
+    CHECK((l.violations > best.violations ||
+           (l.violations == best.violations && l.greedy_return <= best.greedy_return)));
+    found += same_bits(l.trajectory, best.trajectory);
+  }
+  CHECK(found >= 1);
+  // One agent is the single task of its seed.
+  s.agents = 1;
+  const trajectory::TrajectoryTask one[] = {{&envs[0], 41, &line}};
+  CHECK(same_bits(trajectory::learn_trajectory_ddpg(env, 41, &line, s).trajectory,
+                  trajectory::learn_trajectories_ddpg(one, s)[0].trajectory));
+  s.agents = 0;
+  CHECK_THROWS_AS(trajectory::learn_trajectory_ddpg(env, 41, &line, s), std::invalid_argument);
 }
 
 TEST_CASE("the greedy record keeps the most feasible, then highest-return episode") {
