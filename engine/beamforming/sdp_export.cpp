@@ -51,8 +51,10 @@ conic::ConicProblem embed_hermitian_blocks(const conic::ConicProblem& problem) {
     for (int n : cone.hpsd) rows += n * n;
     return rows;
   }();
-  int rows = kept;
-  for (int n : cone.hpsd) rows += conic::psd_rows(2 * n);
+  conic::ConeSpec embedded = cone;
+  embedded.hpsd.clear();
+  for (int n : cone.hpsd) embedded.psd.push_back(2 * n);
+  const int rows = embedded.dim();  // throws when the real blocks' rows exceed int
   // s_new = T s_old: the identity on the rows kept, the embedding map on each
   // Hermitian block.
   std::vector<Eigen::Triplet<double>> t;
@@ -61,7 +63,7 @@ conic::ConicProblem embed_hermitian_blocks(const conic::ConicProblem& problem) {
   for (int n : cone.hpsd) {
     const std::vector<Eigen::Triplet<double>> block = embedding_map(n, new_row, old_row);
     t.insert(t.end(), block.begin(), block.end());
-    new_row += conic::psd_rows(2 * n);
+    new_row += static_cast<int>(conic::psd_rows(2 * n));
     old_row += n * n;
   }
   conic::SparseMatrix map(rows, problem.constraints());
@@ -71,9 +73,7 @@ conic::ConicProblem embed_hermitian_blocks(const conic::ConicProblem& problem) {
   out.a.makeCompressed();
   out.b = map * problem.b;
   out.c = problem.c;
-  out.cone = cone;
-  out.cone.hpsd.clear();
-  for (int n : cone.hpsd) out.cone.psd.push_back(2 * n);
+  out.cone = embedded;
   return out;
 }
 

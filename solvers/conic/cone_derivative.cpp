@@ -32,11 +32,10 @@ Eigen::MatrixXd derivative_weights(const Eigen::VectorXd& lambda) {
 }
 
 // Eigen decompositions of a packed block and its projection
-// Pi(X) = V diag(max(lambda, 0)) V^H, packed into `projected`: fixed-size
-// solvers for the small orders (several times faster than the dynamic one
-// there), the dynamic one above. (Eigen's coefficient-wise lazyProduct is
-// five times slower than its blocked product even for fixed 8x8 complex
-// matrices.)
+// Pi(X) = V diag(max(lambda, 0)) V^H, packed into `projected`, for any
+// matrix type: fixed or dynamic size. (Eigen's
+// coefficient-wise lazyProduct is slower than its blocked product even for
+// small fixed-size complex matrices.)
 template <class Matrix>
 Eigen::VectorXd eigen_of(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
                          Eigen::Matrix<typename Matrix::Scalar, -1, -1>& vectors,
@@ -59,21 +58,14 @@ Eigen::VectorXd eigen_of(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
   return eig.eigenvalues();
 }
 
-// A real PSD block (svec rows).
+// A real PSD block (svec rows): the beamforming's order-2 blocks with a
+// fixed-size solver, every other order with the dynamic one (each further
+// matrix type is one more solver for the compiler to instantiate; the
+// derivative is evaluated once per Newton step, not per iteration).
 Eigen::VectorXd decompose(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
                           Eigen::MatrixXd& vectors, Eigen::Ref<Eigen::VectorXd> projected) {
-  // The orders the solver's own projections have fixed-size paths for
-  // (cones.cpp): every fixed size costs compile time and memory.
-  switch (n) {
-    case 2:
-      return eigen_of<Eigen::Matrix2d>(z, n, vectors, projected);
-    case 3:
-      return eigen_of<Eigen::Matrix3d>(z, n, vectors, projected);
-    case 4:
-      return eigen_of<Eigen::Matrix4d>(z, n, vectors, projected);
-    default:
-      return eigen_of<Eigen::MatrixXd>(z, n, vectors, projected);
-  }
+  if (n == 2) return eigen_of<Eigen::Matrix2d>(z, n, vectors, projected);
+  return eigen_of<Eigen::MatrixXd>(z, n, vectors, projected);
 }
 
 // A Hermitian block (psd_vector.hpp's rows): SmallHermitianEigen up to its

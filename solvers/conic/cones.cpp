@@ -15,11 +15,15 @@
 namespace isac::conic {
 
 int ConeSpec::dim() const {
-  int rows = zero + nonneg;
+  std::int64_t rows = std::int64_t{zero} + nonneg;
   for (int q : soc) rows += q;
   for (int n : psd) rows += psd_rows(n);
-  for (int n : hpsd) rows += n * n;
-  return rows;
+  for (int n : hpsd) rows += std::int64_t{n} * n;
+  if (rows > std::numeric_limits<int>::max())
+    throw std::invalid_argument("the cone has " + std::to_string(rows) +
+                                " rows, more than the solver's int row index allows (" +
+                                std::to_string(std::numeric_limits<int>::max()) + ")");
+  return static_cast<int>(rows);
 }
 
 void ConeSpec::validate() const {
@@ -38,6 +42,7 @@ void ConeSpec::validate() const {
     if (hpsd[i] < 1)
       throw std::invalid_argument("cone.hpsd[" + std::to_string(i) + "] must be >= 1, got " +
                                   std::to_string(hpsd[i]));
+  dim();  // throws when the rows exceed the int row index
 }
 
 namespace {
@@ -51,7 +56,7 @@ int largest_psd_block(const ConeSpec& cone) {
 // The eigen solver is built in place: assigning a sized but never-computed
 // SelfAdjointEigenSolver reads its uninitialized `info` (UBSan reports it).
 ConeWorkspace::ConeWorkspace(const ConeSpec& cone)
-    : eigen_(largest_psd_block(cone)),
+    : eigen_(largest_psd_block(cone) >= kLapackMinOrder ? largest_psd_block(cone) : 0),
       lapack_(largest_psd_block(cone) >= kLapackMinOrder ? largest_psd_block(cone) : 0) {
   const int largest = largest_psd_block(cone);
   // Start each block on the positive side: SDP solutions are often low rank.
@@ -125,14 +130,18 @@ void rebuild(const Values& lambda, const Vectors& v, const Mat& m, int n,
   matrix_to_svec(out, n, z);
 }
 
-// Fixed-size eigen solvers for the small orders the beamforming problems use
-// (real embeddings of 2..8 antennas); dynamic size above.
-template <int N>
-void project_fixed(Eigen::Ref<Eigen::VectorXd> z, ConeWorkspace& work) {
-  Eigen::Matrix<double, N, N> m;
-  svec_to_matrix(z, N, m);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(m);
-  rebuild(eig.eigenvalues(), eig.eigenvectors(), m, N, z, work);
+// Orders 3 to kLapackMinOrder - 1 (SDPLIB's and exported problems' small
+// blocks): an eigen solver of fixed size for the orders where that is
+// measurably faster (bench_psd, docs/performance.md), one on stack matrices
+// bounded at kLapackMinOrder - 1 for the others. Each fixed size is one more
+// solver for the compiler to instantiate, the larger ones the costliest,
+// above all under the sanitizers.
+template <class Matrix>
+void project_small(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work) {
+  Matrix m(n, n);
+  svec_to_matrix(z, n, m);
+  const Eigen::SelfAdjointEigenSolver<Matrix> eig(m);
+  rebuild(eig.eigenvalues(), eig.eigenvectors(), m, n, z, work);
 }
 
 }  // namespace
@@ -148,33 +157,19 @@ void project_psd_block(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work
       project_psd2(z);
       return;
     case 3:
-      project_fixed<3>(z, work);
+      project_small<Eigen::Matrix3d>(z, n, work);
       return;
     case 4:
-      project_fixed<4>(z, work);
-      return;
-    case 5:
-      project_fixed<5>(z, work);
-      return;
-    case 6:
-      project_fixed<6>(z, work);
-      return;
-    case 8:
-      project_fixed<8>(z, work);
-      return;
-    case 10:
-      project_fixed<10>(z, work);
-      return;
-    case 12:
-      project_fixed<12>(z, work);
-      return;
-    case 16:
-      project_fixed<16>(z, work);
+      project_small<Eigen::Matrix4d>(z, n, work);
       return;
     default:
       break;
   }
-  if (n >= kLapackMinOrder && work.lapack().project(z, n, work.positives_hint(block))) return;
+  if (n < kLapackMinOrder) {
+    project_small<SmallSymmetricMatrix>(z, n, work);
+    return;
+  }
+  if (work.lapack().project(z, n, work.positives_hint(block))) return;
   auto m = work.matrix().topLeftCorner(n, n);
   svec_to_matrix(z, n, m);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eig = work.eigen_solver();
@@ -245,7 +240,7 @@ void project_all(const ConeSpec& cone, Eigen::Ref<Eigen::VectorXd> z, ConeWorksp
     row += q;
   }
   for (std::size_t b = 0; b < cone.psd.size(); ++b) {
-    const int rows = psd_rows(cone.psd[b]);
+    const auto rows = static_cast<int>(psd_rows(cone.psd[b]));
     project_psd_block(z.segment(row, rows), cone.psd[b], work, static_cast<int>(b));
     row += rows;
   }

@@ -8,6 +8,7 @@
 // order n occupies n^2 rows: column by column, the real diagonal entry, then
 // sqrt(2) Re and sqrt(2) Im of each entry below it (inner product Re tr(XY)).
 #include <algorithm>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,14 +26,17 @@ struct ConeSpec {
   std::vector<int> psd;   // each entry n: an n x n symmetric PSD block
   std::vector<int> hpsd;  // each entry n: an n x n complex Hermitian PSD block
 
-  // Number of rows the cone occupies.
+  // Number of rows the cone occupies; throws std::invalid_argument when it
+  // exceeds the solver's int row index.
   int dim() const;
-  // Throws std::invalid_argument naming the bad field if a size is not positive.
+  // Throws std::invalid_argument naming the bad field if a size is not
+  // positive, or if the rows exceed the int row index.
   void validate() const;
 };
 
-// Rows of a PSD block of order n.
-constexpr int psd_rows(int n) {
+// Rows of a PSD block of order n, in 64 bits: n(n+1) overflows int from
+// n = 46341 on. A validated cone's blocks fit in int (ConeSpec::dim).
+constexpr std::int64_t psd_rows(std::int64_t n) {
   return n * (n + 1) / 2;
 }
 
@@ -72,8 +76,12 @@ void project_cone(const ConeSpec& cone, Eigen::Ref<Eigen::VectorXd> z, ConeWorks
 // Single-cone projections, exposed for testing against brute force.
 void project_soc(Eigen::Ref<Eigen::VectorXd> z);
 void project_psd(Eigen::Ref<Eigen::VectorXd> z, int n, ConeWorkspace& work);
-// Blocks of at least this order go to LAPACK's partial eigen solver.
+// Blocks of at least this order go to LAPACK's partial eigen solver (and
+// should it fail, to the workspace's dynamic-size Eigen solver); smaller ones
+// above order 2 to an Eigen solver on stack matrices of at most this size.
 inline constexpr int kLapackMinOrder = 20;
+using SmallSymmetricMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                           kLapackMinOrder - 1, kLapackMinOrder - 1>;
 void project_hpsd(Eigen::Ref<Eigen::VectorXd> z, int n);
 
 // Distance-free membership test with tolerance, used by certificate checks.

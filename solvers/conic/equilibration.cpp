@@ -22,7 +22,7 @@ std::vector<int> row_groups(const ConeSpec& cone) {
   }
   for (int n : cone.psd) {
     starts.push_back(row);
-    row += psd_rows(n);
+    row += static_cast<int>(psd_rows(n));  // a validated cone fits in int
   }
   for (int n : cone.hpsd) {
     starts.push_back(row);

@@ -42,7 +42,7 @@ ResidualMap::ResidualMap(const SparseMatrix& a, const Eigen::VectorXd& b, const 
     if (rows > max_block_rows) assembles_ = false;
   };
   for (int q : cone.soc) add_block(q);
-  for (int n : cone.psd) add_block(psd_rows(n));
+  for (int n : cone.psd) add_block(static_cast<int>(psd_rows(n)));
   for (int n : cone.hpsd) add_block(n * n);
   if (assembles_) build_pattern();
 }

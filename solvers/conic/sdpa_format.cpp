@@ -313,7 +313,7 @@ ConicProblem to_conic(const SdpaProblem& sdpa, bool detect_hermitian) {
   for (std::size_t k = 0; k < sdpa.blocks.size(); ++k)
     if (sdpa.blocks[k] > 0 && !hermitian[k]) {
       offset[k] = rows;
-      rows += psd_rows(sdpa.blocks[k]);
+      rows += static_cast<int>(psd_rows(sdpa.blocks[k]));  // bounded by check_problem_size
       prob.cone.psd.push_back(sdpa.blocks[k]);
     }
   for (std::size_t k = 0; k < sdpa.blocks.size(); ++k)

@@ -104,3 +104,13 @@ TEST_CASE("isac bf export-sdp writes the step that csdp and isac sdp agree on",
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("the real embedding refuses Hermitian blocks whose real rows exceed int", "[csdp]") {
+  // 40000^2 Hermitian rows fit in int; the embedding's order 80000 needs
+  // 3200040000 rows.
+  conic::ConicProblem p;
+  p.cone.hpsd = {40000};
+  p.a = conic::SparseMatrix(1600000000, 1);
+  p.a.makeCompressed();
+  CHECK_THROWS_WITH(embed_hermitian_blocks(p), Catch::Matchers::Contains("3200040000 rows"));
+}

@@ -2,7 +2,9 @@
 // Moreau's decomposition z = P(z) - P(-z) with both parts in K and
 // orthogonal characterises the projection onto a self-dual cone, and
 // membership is checked with Eigen's SVD-based eigenvalues.
+#include <limits>
 #include <random>
+#include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -13,6 +15,7 @@
 #include "test_support.hpp"
 
 using namespace isac::conic;
+using Catch::Matchers::Contains;
 
 namespace {
 
@@ -62,7 +65,9 @@ TEST_CASE("svec packing preserves the trace inner product", "[cones]") {
 
 TEST_CASE("PSD projection matches a brute-force eigen reconstruction", "[cones]") {
   std::mt19937 rng(11);
-  for (int n : {1, 2, 3, 6, 16}) {
+  // 3 and 4 have fixed-size paths, 5..19 share the stack-matrix one, 20 and
+  // up go to LAPACK.
+  for (int n : {1, 2, 3, 4, 6, 16, 19, 20}) {
     ConeSpec cone;
     cone.psd = {n};
     ConeWorkspace work(cone);
@@ -90,6 +95,28 @@ TEST_CASE("PSD projection matches a brute-force eigen reconstruction", "[cones]"
       CHECK(min_eigenvalue(got) >= -1e-10);
     }
   }
+}
+
+TEST_CASE("block rows are counted in 64 bits and a cone past int is refused", "[cones]") {
+  // n(n+1) first exceeds INT_MAX at n = 46341.
+  STATIC_REQUIRE(psd_rows(46341) == 1073767311);
+  STATIC_REQUIRE(psd_rows(70000) == 2450035000);
+  ConeSpec fits;
+  fits.psd = {46341};
+  CHECK(fits.dim() == 1073767311);
+  ConeSpec too_many;
+  too_many.psd = {46341, 46341};  // 2147534622 rows
+  CHECK_THROWS_WITH(too_many.dim(), Contains("2147534622 rows") && Contains("int row index"));
+  CHECK_THROWS_AS(too_many.validate(), std::invalid_argument);
+  ConeSpec large;
+  large.psd = {70000};
+  CHECK_THROWS_WITH(large.validate(), Contains("2450035000 rows"));
+  ConeSpec hermitian;
+  hermitian.hpsd = {46341};  // 46341^2 overflows int
+  CHECK_THROWS_WITH(hermitian.validate(), Contains("2147488281 rows"));
+  ConeSpec soc;
+  soc.soc = {std::numeric_limits<int>::max(), 1};
+  CHECK_THROWS_WITH(soc.dim(), Contains("2147483648 rows"));
 }
 
 TEST_CASE("2x2 closed form handles the definite, indefinite and negative cases", "[cones]") {
