@@ -26,6 +26,7 @@ if(ISAC_FUZZ)
   # Everything instrumented for coverage and the sanitizers; only the fuzz
   # targets link libFuzzer's main (fuzz/CMakeLists.txt).
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/fuzz/ubsan_ignorelist.txt
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()

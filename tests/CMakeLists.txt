@@ -2,6 +2,9 @@ find_package(Catch2 2 REQUIRED CONFIG)
 include(Catch)
 
 add_library(isac_catch_main OBJECT catch_main.cpp)
+# Catch2's runner is not under test and its single header is one of the
+# costliest translation units to optimize (most of all under the sanitizers).
+set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS -O0)
 target_link_libraries(isac_catch_main PUBLIC Catch2::Catch2)
 
 # One test program per source folder: tests/<dir>/*.cpp -> build/tests/test_<name>.
