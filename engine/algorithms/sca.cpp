@@ -24,12 +24,15 @@ JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r
     return bf;
   };
   const TrajectoryStep trajectory_step = [&](const model::Trajectory& current,
-                                             const std::vector<model::SlotBeams>& beams, int) {
-    trajectory::ScaStepResult step =
-        trajectory::sca_step(p, r.nodes, r.slots, current, beams, settings);
+                                             const std::vector<model::SlotBeams>& beams,
+                                             int round) {
+    trajectory::ScaSettings s = settings;
+    s.detour_start = round == 1;
+    trajectory::ScaStepResult step = trajectory::sca_step(p, r.nodes, r.slots, current, beams, s);
     t.step.merit_s += step.timing.merit_s;
     t.step.projection_s += step.timing.projection_s;
-    t.rounds.push_back({step.merit_start, step.merit_end, step.subproblems, step.kept});
+    t.rounds.push_back(
+        {step.merit_start, step.merit_end, step.subproblems, step.kept, step.detour_fraction});
     start = std::move(step.beams);
     return std::move(step.trajectory);
   };

@@ -17,6 +17,7 @@ inline constexpr int kRoundFpIterations = 15;
 struct ScaRound {
   double merit_start = 0, merit_end = 0;  // bit/Hz, the step's merit (tracked beams)
   int subproblems = 0, kept = 0;
+  double detour_fraction = 0;  // of the detour the step started from (0: none)
 };
 
 struct ScaBcdTiming {

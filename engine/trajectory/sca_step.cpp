@@ -8,6 +8,7 @@
 #include "engine/model/energy.hpp"
 #include "engine/model/geometry.hpp"
 #include "engine/model/slot_gradient.hpp"
+#include "engine/trajectory/detour.hpp"
 
 namespace isac::trajectory {
 namespace {
@@ -268,6 +269,43 @@ bool meets_flight_constraints(const model::ScenarioParams& p, const model::Traje
   return true;
 }
 
+// Replaces out.trajectory and lin by the detour start (trajectory/detour.hpp)
+// at the largest fraction, among 1 and a bisection below it, that meets
+// (8d)-(8h) and the heading bound after the projection and where the
+// tracked beams still meet the CRBs that fitted in P_max; keeps `current`
+// if none does.
+void start_from_detour(const model::ScenarioParams& p, const model::GroundNodes& nodes,
+                       const Merit& merit, const Layout& layout, const ScaSettings& settings,
+                       ScaStepResult& out, Linearization& lin) {
+  const auto start = Clock::now();
+  // The detour flies this much (m) below a_max tau per slot, room for the
+  // climb to the straight-line altitude and for the projection.
+  constexpr double kSlack = 2.0;
+  constexpr int kBisections = 7;
+  double lo = 0, hi = 1;
+  model::Trajectory found;
+  for (int it = 0; it < kBisections; ++it) {
+    const double f = it == 0 ? 1.0 : 0.5 * (lo + hi);
+    model::Trajectory candidate =
+        detour(p, nodes, settings.detour_stop_range * p.altitude_min, f, kSlack);
+    if (!project_flight(candidate, p, 500) || !meets_flight_constraints(p, candidate) ||
+        !merit.evaluate(candidate, false, layout).feasible) {
+      hi = f;
+      continue;
+    }
+    lo = f;
+    found = std::move(candidate);
+    if (it == 0) break;
+  }
+  if (!found.uav.empty()) {
+    out.detour_fraction = lo;
+    out.trajectory = std::move(found);
+    lin = merit.evaluate(out.trajectory, true, layout);
+    out.merit_detour = out.merit_end = lin.merit;
+  }
+  out.timing.merit_s += seconds_since(start);
+}
+
 }  // namespace
 
 ScaSettings sca_settings(const model::ScenarioParams& p) {
@@ -289,6 +327,7 @@ ScaStepResult sca_step(const model::ScenarioParams& p, const model::GroundNodes&
   out.timing.merit_s += seconds_since(start);
   out.merit_start = out.merit_end = lin.merit;
   if (!lin.feasible || layout.size() == 0) return out;
+  if (settings.detour_start) start_from_detour(p, nodes, merit, layout, settings, out, lin);
 
   double radius = settings.initial_radius;
   const double radius_max = 4.0 * p.speed_max_3d * p.slot_duration();

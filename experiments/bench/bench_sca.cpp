@@ -110,10 +110,10 @@ int main(int argc, char** argv) {
     if (o.rounds)
       for (std::size_t k = 0; k < t.rounds.size(); ++k)
         std::printf(
-            "     round %zu: merit %.2f -> %.2f (%d subproblems, %d kept), %d FP iterations, "
-            "objective %.2f\n",
-            k + 1, t.rounds[k].merit_start, t.rounds[k].merit_end, t.rounds[k].subproblems,
-            t.rounds[k].kept, t.fp_iterations[k + 1],
+            "     round %zu: merit %.2f -> %.2f (from %.2f of the detour; %d subproblems, %d "
+            "kept), %d FP iterations, objective %.2f\n",
+            k + 1, t.rounds[k].merit_start, t.rounds[k].merit_end, t.rounds[k].detour_fraction,
+            t.rounds[k].subproblems, t.rounds[k].kept, t.fp_iterations[k + 1],
             k + 1 < res.history.size() ? res.history[k + 1] : res.sum_rate);
     total += wall;
     beams += t.bcd.beamforming_s;

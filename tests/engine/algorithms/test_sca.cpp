@@ -2,6 +2,7 @@
 // iterate meets (8d)-(8h) exactly, the step never lowers its merit, and the
 // descent's history never decreases.
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "engine/algorithms/registry.hpp"
 #include "engine/algorithms/sca.hpp"
@@ -42,6 +43,14 @@ void check_flight(const model::ScenarioParams& p, const model::Trajectory& t) {
           p.energy_budget);
 }
 
+// The straight line and its FP beams, the start of the first round's step.
+std::vector<model::SlotBeams> line_beams(const model::ScenarioParams& p,
+                                         const scenario::Realization& real,
+                                         const model::Trajectory& line) {
+  const auto channels = algorithms::trajectory_channels(p, real, line);
+  return beamforming::optimize_beams(p, real.nodes, line, channels).beams;
+}
+
 }  // namespace
 
 TEST_CASE("the sca step keeps (8d)-(8h) exactly and raises its merit") {
@@ -51,11 +60,9 @@ TEST_CASE("the sca step keeps (8d)-(8h) exactly and raises its merit") {
     for (int r = 0; r < 2; ++r) {
       const scenario::Realization real = scenario::make_realization(p, 31, r);
       const model::Trajectory line = trajectory::straight_line(p);
-      const auto channels = algorithms::trajectory_channels(p, real, line);
-      const beamforming::BeamformingResult bf =
-          beamforming::optimize_beams(p, real.nodes, line, channels);
-      const trajectory::ScaStepResult step = trajectory::sca_step(
-          p, real.nodes, real.slots, line, bf.beams, trajectory::sca_settings(p));
+      const std::vector<model::SlotBeams> beams = line_beams(p, real, line);
+      const trajectory::ScaStepResult step =
+          trajectory::sca_step(p, real.nodes, real.slots, line, beams, trajectory::sca_settings(p));
       INFO("realization " << r << ", heading bound " << heading);
       CHECK(step.kept > 0);
       CHECK(step.merit_end > step.merit_start);
@@ -119,4 +126,49 @@ TEST_CASE("trajectory_violations measures the heading change between moving slot
   CHECK(model::trajectory_violations(t, p).heading == Approx(3.14159265358979323846 / 2 - 1.0));
   t.uav = {{{0, 0, 150}, {10, 0, 150}, {10, 0, 150}, {20, 10, 150}}};
   CHECK(model::trajectory_violations(t, p).heading == 0);
+}
+
+TEST_CASE("the sca step's detour start meets (8d)-(8h) and heads for the users") {
+  for (double heading : {3.14159265358979323846, 0.3}) {
+    model::ScenarioParams p = small_params();
+    p.heading_change_max = heading;
+    for (int r = 0; r < 2; ++r) {
+      const scenario::Realization real = scenario::make_realization(p, 33, r);
+      const model::Trajectory line = trajectory::straight_line(p);
+      const std::vector<model::SlotBeams> beams = line_beams(p, real, line);
+      trajectory::ScaSettings settings = trajectory::sca_settings(p);
+      settings.detour_start = true;
+      settings.iterations = 0;  // the start itself
+      const trajectory::ScaStepResult start =
+          trajectory::sca_step(p, real.nodes, real.slots, line, beams, settings);
+      INFO("realization " << r << ", heading bound " << heading);
+      check_flight(p, start.trajectory);
+      if (heading > 3) REQUIRE(start.detour_fraction > 0);
+      if (start.detour_fraction > 0) {
+        // Every UAV is closer to its users' centroid at mid-flight than on the line.
+        for (int u = 0; u < p.uavs; ++u) {
+          double cx = 0, cy = 0;
+          int count = 0;
+          for (std::size_t v = 0; v < real.nodes.users.size(); ++v)
+            if (real.nodes.user_uav[v] == u) {
+              cx += real.nodes.users[v].x;
+              cy += real.nodes.users[v].y;
+              ++count;
+            }
+          cx /= count;
+          cy /= count;
+          const model::Vec3& o = start.trajectory.uav[u][p.slots / 2];
+          const model::Vec3& l = line.uav[u][p.slots / 2];
+          CHECK(std::hypot(o.x - cx, o.y - cy) < std::hypot(l.x - cx, l.y - cy));
+        }
+        CHECK(start.merit_end == start.merit_detour);
+      }
+      settings.iterations = trajectory::sca_settings(p).iterations;
+      const trajectory::ScaStepResult step =
+          trajectory::sca_step(p, real.nodes, real.slots, line, beams, settings);
+      check_flight(p, step.trajectory);
+      CHECK(step.detour_fraction == start.detour_fraction);
+      CHECK(step.merit_end >= step.merit_detour);
+    }
+  }
 }
