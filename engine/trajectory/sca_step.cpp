@@ -297,6 +297,16 @@ void start_from_detour(const model::ScenarioParams& p, const model::GroundNodes&
     found = std::move(candidate);
     if (it == 0) break;
   }
+  if (!found.uav.empty() && settings.detour_backoff < 1.0) {
+    const double f = settings.detour_backoff * lo;
+    model::Trajectory candidate =
+        detour(p, nodes, settings.detour_stop_range * p.altitude_min, f, kSlack);
+    if (project_flight(candidate, p, 500) && meets_flight_constraints(p, candidate) &&
+        merit.evaluate(candidate, false, layout).feasible) {
+      lo = f;
+      found = std::move(candidate);
+    }
+  }
   if (!found.uav.empty()) {
     out.detour_fraction = lo;
     out.trajectory = std::move(found);

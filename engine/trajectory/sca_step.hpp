@@ -31,6 +31,10 @@ struct ScaSettings {
   // fraction of it is feasible (docs/model.md §6.7, "Detour start").
   bool detour_start = false;
   double detour_stop_range = 0.5;
+  // The start is this fraction of the largest feasible detour fraction
+  // (where that is feasible too), leaving the step room to move before the
+  // energy budget binds.
+  double detour_backoff = 0.8;
 };
 
 ScaSettings sca_settings(const model::ScenarioParams& p);
