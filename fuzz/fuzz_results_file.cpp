@@ -33,10 +33,12 @@ namespace {
 namespace fs = std::filesystem;
 using namespace isac;
 
-// Two points of different shapes, two algorithms, two realizations.
+// Two points of different shapes (4 and 5 slots), three realizations, the
+// one algorithm cheap enough to run at the fuzzer's start under the
+// sanitizers.
 const char* kJob =
-    "realizations = 2\nseed = 4\nslots = 4\nhorizon = 4\nend = [300, 250, 150]\n"
-    "uavs = [1, 2]\nalgorithms = [\"fixed\", \"fixed\"]\n";
+    "realizations = 3\nseed = 4\nslots = [4, 5]\nhorizon = 5\nend = [60, 250, 150]\n"
+    "algorithms = [\"fixed\"]\n";
 
 struct Base {
   fs::path dir;
