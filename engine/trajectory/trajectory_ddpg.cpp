@@ -23,7 +23,7 @@ LearnerSettings learner_settings(const model::ScenarioParams& p) {
 namespace {
 
 rl::DdpgConfig ddpg_config(const LearnerSettings& s, int action_size) {
-  rl::DdpgConfig c;  // the UAV defaults of rl/ (lr, gamma, tau, Gaussian noise)
+  rl::DdpgConfig c;  // rl/'s learning rates and tau; the rest from the step's settings
   c.actor_hidden = {s.hidden, s.hidden};
   c.critic_hidden = {s.hidden, s.hidden};
   c.replay_size = s.replay_size;
