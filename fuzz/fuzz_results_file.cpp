@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -82,8 +83,10 @@ const Base& base() {
 }
 
 // One edit: 12 bytes (operation, dataset, a 16-bit count, a 64-bit value).
-void apply(const Base& b, const std::uint8_t* edit) {
+// A dataset an earlier edit deleted is gone for the later ones, as in h5py.
+void apply(const Base& b, const std::uint8_t* edit, std::set<std::string>& deleted) {
   const std::string& name = b.datasets[edit[1] % b.datasets.size()];
+  if (deleted.count(name) != 0) return;
   std::uint16_t count = 0;
   double value = 0;
   std::memcpy(&count, edit + 2, sizeof count);
@@ -100,6 +103,7 @@ void apply(const Base& b, const std::uint8_t* edit) {
       break;
     default:
       io::test::delete_dataset(b.copy, name);
+      deleted.insert(name);
       break;
   }
 }
@@ -121,7 +125,8 @@ void read_everything(const Base& b) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const Base& b = base();
   fs::copy_file(b.original, b.copy, fs::copy_options::overwrite_existing);
-  for (std::size_t at = 0; at + 12 <= size && at < 12 * 16; at += 12) apply(b, data + at);
+  std::set<std::string> deleted;
+  for (std::size_t at = 0; at + 12 <= size && at < 12 * 16; at += 12) apply(b, data + at, deleted);
   isac::fuzz::expect_bad_input_only([&] { read_everything(b); });
   return 0;
 }
