@@ -50,7 +50,7 @@ LearnedTrajectory learn_trajectory_a2c(const UavEnvironment& env, std::uint64_t 
   t.eval_episodes = 1;
   t.seed = seed;
   rl::train_a2c(envs, record, a2c_config(s), t);
-  return {record.best_trajectory(), record.best_return(), record.best_violations()};
+  return {record.best_trajectory(), record.best_score(), record.best_violations()};
 }
 
 }  // namespace isac::trajectory

@@ -125,7 +125,7 @@ std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<const Trajector
   }
   std::vector<LearnedTrajectory> out(agents);
   for (int b = 0; b < agents; ++b)
-    out[b] = {records[b].best_trajectory(), records[b].best_return(), records[b].best_violations()};
+    out[b] = {records[b].best_trajectory(), records[b].best_score(), records[b].best_violations()};
   return out;
 }
 
@@ -143,8 +143,7 @@ LearnedTrajectory learn_trajectory_ddpg(const UavEnvironment& env, std::uint64_t
   std::size_t best = 0;
   for (std::size_t b = 1; b < all.size(); ++b)
     if (all[b].violations < all[best].violations ||
-        (all[b].violations == all[best].violations &&
-         all[b].greedy_return > all[best].greedy_return))
+        (all[b].violations == all[best].violations && all[b].flight_score > all[best].flight_score))
       best = b;
   return std::move(all[best]);
 }

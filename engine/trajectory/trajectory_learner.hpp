@@ -40,7 +40,7 @@ struct LearnerTiming {
 
 struct LearnedTrajectory {
   model::Trajectory trajectory;  // the best greedy episode's
-  double greedy_return = 0;      // its return (reward of the environment)
+  double flight_score = 0;       // its score (GreedyRecord: the return without corrections)
   int violations = 0;            // its slots violating energy or separation
 };
 
@@ -68,7 +68,7 @@ std::vector<LearnedTrajectory> learn_trajectories_ddpg(std::span<const Trajector
 // on copies of env, in lock-step (learn_trajectories_ddpg), all from the same
 // demonstration; agent 0 is seeded with `seed`, agent b > 0 with the first
 // draw of rl::Rng(seed, b). The result is the best of their greedy flights: fewest slots
-// violating energy or separation, then the highest return, ties to the
+// violating energy or separation, then the highest score, ties to the
 // lower index. Independent restarts make the step robust to a learner that
 // never leaves its demonstration (docs/model.md §6.6).
 LearnedTrajectory learn_trajectory_ddpg(const UavEnvironment& env, std::uint64_t seed,

@@ -31,7 +31,8 @@ UavEnvironment::UavEnvironment(const model::ScenarioParams& p, model::GroundNode
       nodes_(std::move(nodes)),
       fading_(std::move(fading)),
       settings_(settings),
-      link_(model::link_constants(p)) {
+      link_(model::link_constants(p)),
+      reach_margin_(reach_margins(p)) {
   if (p_.uavs <= 0 || p_.slots <= 0)
     throw std::invalid_argument("uav env: uavs and slots must be positive");
   if (static_cast<int>(fading_.size()) != p_.slots)
@@ -108,7 +109,7 @@ rl::StepResult UavEnvironment::step(const rl::ConstVectorRef<float>& action,
     const model::Vec3 desired = action_to_waypoint(from, action.data() + 3 * u, p_);
     const model::Path& path = trajectory_.uav[u];
     const model::Vec3* previous = path.size() >= 2 ? &path[path.size() - 2] : nullptr;
-    next[u] = project_waypoint(from, desired, p_.slots - n, p_, previous);
+    next[u] = project_waypoint(from, desired, p_.slots - n, p_, previous, reach_margin_[u]);
     if (n < p_.slots) next[u] = separate(from, previous, next[u], next, u);
     if (model::distance(desired, from) > step_max) ++r.speed_violations;
     r.correction += model::distance(desired, next[u]) / step_max;
@@ -130,8 +131,8 @@ rl::StepResult UavEnvironment::step(const rl::ConstVectorRef<float>& action,
   }
   const int violations =
       r.crb_violations + r.energy_violations + r.speed_violations + r.separation_violations;
-  r.reward =
-      r.sum_rate - settings_.penalty * violations - settings_.correction_penalty * r.correction;
+  r.score = r.sum_rate - settings_.penalty * violations;
+  r.reward = r.score - settings_.correction_penalty * r.correction;
   for (int u = 0; u < p_.uavs; ++u) trajectory_.uav[u].push_back(next[u]);
   slot_ = n;
   report_ = r;
@@ -166,7 +167,7 @@ model::Vec3 UavEnvironment::separate(const model::Vec3& from, const model::Vec3*
       const double s = size * p_.separation_min / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
       const model::Vec3 c =
           project_waypoint(from, {waypoint.x + s * d.x, waypoint.y + s * d.y, waypoint.z + s * d.z},
-                           left, p_, previous);
+                           left, p_, previous, reach_margin_[count]);
       const double move = model::distance(c, waypoint);
       if (move < best_move && clear(c)) {
         best = c;

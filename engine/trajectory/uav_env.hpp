@@ -5,7 +5,8 @@
 //
 // Step n (n = 1..N) takes one action per UAV, (a_h, heading, H) from the tanh
 // box (uav_env_projection.hpp), projects the desired waypoints so that (8e)-
-// (8g) hold and slot N lands exactly on o_f, moves a waypoint that comes
+// (8g) hold and slot N lands exactly on o_f (UAV u keeping its reach margin,
+// reach_margins, so that UAVs racing back to o_f stay apart), moves a waypoint that comes
 // within d_min of a UAV placed before it (in index order) to the nearest
 // clear candidate among small shifts, projected again (8h where possible),
 // and returns
@@ -51,6 +52,9 @@ struct UavStepReport {
   int speed_violations = 0;
   int separation_violations = 0;
   double correction = 0.0;  // sum_u |desired - projected| / (a_max tau)
+  // What the flown slot earns: the reward without the correction term, which
+  // scores the action rather than the flight (GreedyRecord ranks by it).
+  double score = 0.0;
   double reward = 0.0;
 };
 
@@ -95,6 +99,7 @@ class UavEnvironment final : public rl::Environment {
   std::vector<model::SlotBeams> beams_;
   UavEnvSettings settings_;
   model::LinkConstants link_;
+  std::vector<double> reach_margin_;  // [U], project_waypoint's, from reach_margins
   model::Trajectory trajectory_;
   std::vector<double> energy_used_;  // [U], J
   model::SlotMetrics metrics_;       // of the last evaluated slot

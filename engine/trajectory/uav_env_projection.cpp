@@ -123,14 +123,28 @@ Vec3 action_to_waypoint(const Vec3& from, const float* action, const model::Scen
           altitude};
 }
 
+std::vector<double> reach_margins(const model::ScenarioParams& p) {
+  std::vector<double> margins(std::max(p.uavs, 0), 0.0);
+  if (p.uavs < 2) return margins;
+  const double step = p.speed_max_3d * p.slot_duration();
+  const double slack = p.slots * step * (1 - kMargin) - model::distance(p.start, p.end);
+  const double spacing =
+      std::max(0.0, std::min(1.2 * p.separation_min, std::min(step, slack) / (p.uavs - 1)));
+  for (int u = 0; u < p.uavs; ++u) margins[u] = u * spacing;
+  return margins;
+}
+
 Vec3 project_waypoint(const Vec3& from, const Vec3& desired, int slots_left,
-                      const model::ScenarioParams& p, const Vec3* previous) {
+                      const model::ScenarioParams& p, const Vec3* previous, double reach_margin) {
   if (slots_left <= 0) return p.end;
   const double step = p.speed_max_3d * p.slot_duration() * (1 - kMargin);
+  // The margin applies from two slots out; in the last free slot the
+  // UAVs have room to separate (the set is a lens, not a point).
+  const double margin = slots_left >= 2 ? std::clamp(reach_margin, 0.0, step) : 0.0;
   const FeasibleSet set{from,
                         p.end,
                         step,
-                        slots_left * step,
+                        slots_left * step - margin,
                         p.altitude_min,
                         p.altitude_max,
                         heading_wedge(previous, from, p)};
@@ -196,7 +210,7 @@ Vec3 project_waypoint(const Vec3& from, const Vec3& desired, int slots_left,
   }
   // No point meets the heading bound as well (o_f lies behind the allowed
   // turn): (8e)-(8g) come first.
-  return project_waypoint(from, desired, slots_left, p, nullptr);
+  return project_waypoint(from, desired, slots_left, p, nullptr, reach_margin);
 }
 
 }  // namespace isac::trajectory

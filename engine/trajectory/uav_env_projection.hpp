@@ -13,6 +13,8 @@
 // of o_f, so that the last slot lands exactly on o_f (8f). Every point of the
 // set keeps the next step's set non-empty, so any action sequence yields a
 // feasible trajectory.
+#include <vector>
+
 #include "engine/model/params.hpp"
 
 namespace isac::trajectory {
@@ -32,13 +34,26 @@ void waypoint_to_action(const model::Vec3& from, const model::Vec3& to,
 
 // The projected waypoint after `from`, with `slots_left` slots remaining after
 // this one (0: this step must end on o_f, which it returns exactly).
+// `reach_margin` (metres, at most the step a_max tau) shrinks the reach ball
+// while two or more slots remain: the point must lie within
+// slots_left * a_max tau - reach_margin of o_f. UAVs given margins d_min
+// apart are then d_min apart whenever they all ride their reach boundaries
+// (their distances to o_f differ by the margins), which is where the
+// separation shifts of the environment cannot help; `from` must meet the
+// margin of its own slot (the start does if reach_margins below allows it).
 // `previous` (optional) is the waypoint before `from`: where the step
 // previous -> from moves horizontally, the projection also keeps the heading
 // change within heading_change_max (the angle between the two horizontal
 // steps, docs/model.md §6.7) whenever a point of the set meets it; where
 // none does (o_f lies behind the allowed turn) the bound gives way to (8e)-(8g).
 model::Vec3 project_waypoint(const model::Vec3& from, const model::Vec3& desired, int slots_left,
-                             const model::ScenarioParams& p, const model::Vec3* previous = nullptr);
+                             const model::ScenarioParams& p, const model::Vec3* previous = nullptr,
+                             double reach_margin = 0.0);
+
+// The reach margins of the U UAVs: u * spacing, with spacing 1.2 d_min
+// where that fits: the largest margin is at most one step a_max tau and at
+// most the slack N a_max tau - |o_f - o_0| (o_f stays reachable from o_0).
+std::vector<double> reach_margins(const model::ScenarioParams& p);
 
 // True if o_f is reachable from o_0 in N slots at speed_max_3d: the condition
 // for the projection's set to be non-empty at every step.

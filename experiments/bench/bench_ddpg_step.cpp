@@ -4,7 +4,9 @@
 //
 //   build/bench_ddpg_step [--jobs N] [--first R] [--seed S] [--crb G]
 //                         [--episodes E] [--sigma S] [--gamma G] [--ou THETA]
-//                         [--hidden H] [--agents B] [--alt-noise F] [--bcd] [--sca-return]
+//                         [--hidden H] [--agents B] [--alt-noise F] [--evaluations K]
+//                         [--correction C]
+//                         [--bcd] [--sca-return]
 //                         [--closed-form]
 //
 // Per realization: CPU seconds of the step, its greedy return, the objective
@@ -42,6 +44,7 @@ struct Options {
   int jobs = 4, first = 0;
   bool bcd = false, sca_return = false;
   unsigned long seed = 2026;
+  double correction = trajectory::UavEnvSettings{}.correction_penalty;
   model::ScenarioParams p;
   trajectory::LearnerSettings s;
 };
@@ -81,6 +84,10 @@ Options parse(int argc, char** argv) {
       o.s.agents = std::stoi(next());
     else if (a == "--hidden")
       o.s.hidden = std::stoi(next());
+    else if (a == "--correction")
+      o.correction = std::stod(next());
+    else if (a == "--evaluations")
+      o.s.evaluations = std::stoi(next());
     else if (a == "--sca-return")
       o.sca_return = true;
     else if (a == "--bcd")
@@ -139,6 +146,7 @@ int main(int argc, char** argv) {
     const double base = objective(o.p, r, line);
     trajectory::UavEnvSettings reward;
     reward.fixed_beams_at_positions = true;
+    reward.correction_penalty = o.correction;
     const trajectory::UavEnvironment env(o.p, r.nodes, r.slots, {}, reward);
     trajectory::LearnerTiming learner_time;
     const double c0 = cpu_seconds();
@@ -207,6 +215,9 @@ int main(int argc, char** argv) {
           lateral_offset(o.p, res.trajectory), algorithms::to_string(res.status),
           *std::max_element(res.energy_per_uav.begin(), res.energy_per_uav.end()) / 1000,
           bcd_time.beamforming_s, learner_time.update_s, learner_time.env_s);
+      std::printf("      rounds:");
+      for (double h : res.history) std::printf(" %.1f", h);
+      std::printf("\n");
       std::fflush(stdout);
       continue;
     }
@@ -219,7 +230,7 @@ int main(int argc, char** argv) {
     gain_sq += gain * gain;
     time_sum += seconds;
     std::printf("%5d %8.2f %10.2f %10.2f %10.2f %8.2f %10.1f\n", o.first + k, seconds,
-                learned.greedy_return, base, rate, gain, lateral_offset(o.p, learned.trajectory));
+                learned.flight_score, base, rate, gain, lateral_offset(o.p, learned.trajectory));
     std::fflush(stdout);
   }
   const double n = o.jobs, mean = gain_sum / n;

@@ -118,7 +118,7 @@ int learn(int argc, char** argv) {
     std::printf(
         "r%d: return %.1f FP %.1f vs %.1f (%+.1f%%) status %d maxdev %.0f m  %.1fs (upd %.1f env "
         "%.1f)\n",
-        ri, out[0].greedy_return, s.sum_rate, base, 100 * (s.sum_rate / base - 1), int(s.status),
+        ri, out[0].flight_score, s.sum_rate, base, 100 * (s.sum_rate / base - 1), int(s.status),
         dev, secs, t.update_s, t.env_s);
     mean += std::max(0.0, s.sum_rate / base - 1) / reals;
     std::fflush(stdout);

@@ -65,7 +65,7 @@ TEST_CASE("a DDPG agent batched with other jobs' agents learns the trajectory it
   const auto both = trajectory::learn_trajectories_ddpg(batch, s, 2);
   REQUIRE(both.size() == 2);
   CHECK(same_bits(solo[0].trajectory, both[1].trajectory));
-  CHECK(std::memcmp(&solo[0].greedy_return, &both[1].greedy_return, sizeof(double)) == 0);
+  CHECK(std::memcmp(&solo[0].flight_score, &both[1].flight_score, sizeof(double)) == 0);
   CHECK(timing.update_s > 0);
   CHECK(timing.env_s > 0);
   check_feasible(solo[0].trajectory, a.p);
@@ -97,7 +97,7 @@ TEST_CASE("the DDPG step keeps the best of its independent agents' flights") {
   int found = 0;
   for (const auto& l : all) {
     CHECK((l.violations > best.violations ||
-           (l.violations == best.violations && l.greedy_return <= best.greedy_return)));
+           (l.violations == best.violations && l.flight_score <= best.flight_score)));
     found += same_bits(l.trajectory, best.trajectory);
   }
   CHECK(found >= 1);
@@ -110,7 +110,7 @@ TEST_CASE("the DDPG step keeps the best of its independent agents' flights") {
   CHECK_THROWS_AS(trajectory::learn_trajectory_ddpg(env, 41, &line, s), std::invalid_argument);
 }
 
-TEST_CASE("the greedy record keeps the most feasible, then highest-return episode") {
+TEST_CASE("the greedy record keeps the most feasible, then highest-scoring episode") {
   const Instance a = make_instance(10, 3, 100);
   UavEnvironment env(a.p, a.nodes, a.fading, a.beams), replay(env);
   trajectory::GreedyRecord record(env);
@@ -131,8 +131,12 @@ TEST_CASE("the greedy record keeps the most feasible, then highest-return episod
     double ret = 0;
     int violations = 0;
     for (int n = 0; n < a.p.slots; ++n) {
-      ret += replay.step(act, obs).reward;
+      replay.step(act, obs);
       const auto& r = replay.last_step();
+      // The score: the slot's rate minus the violation penalties (default
+      // xi = 10), without the correction term of the reward.
+      ret += r.sum_rate - 10.0 * (r.crb_violations + r.energy_violations + r.speed_violations +
+                                  r.separation_violations);
       violations += r.energy_violations + r.separation_violations > 0;
     }
     if (violations < best_violations || (violations == best_violations && ret > best)) {
@@ -142,7 +146,7 @@ TEST_CASE("the greedy record keeps the most feasible, then highest-return episod
     }
   }
   REQUIRE(record.episodes() == 5);
-  CHECK(record.best_return() == best);
+  CHECK(record.best_score() == best);
   CHECK(record.best_violations() == best_violations);
   CHECK(same_bits(record.best_trajectory(), best_path));
 }

@@ -103,11 +103,13 @@ void check_episodes(const Instance& in, int episodes, std::uint64_t seed, bool c
     // (8h) where possible: in every slot where no UAV is pressed against the
     // reachability limit (so each has a set of some size to move in), the
     // UAVs must be at least d_min apart.
+    // Each UAV's own reach ball is shrunk by its margin (docs/model.md §6.6).
+    const std::vector<double> margin = isac::trajectory::reach_margins(p);
     for (int n = 1; n < p.slots; ++n) {
       bool slack = true;
-      for (const auto& path : t.uav)
-        slack =
-            slack && isac::model::distance(path[n - 1], p.end) <= (p.slots - n + 1) * step_max - 10;
+      for (int u = 0; u < p.uavs; ++u)
+        slack = slack && isac::model::distance(t.uav[u][n - 1], p.end) <=
+                             (p.slots - n + 1) * step_max - margin[u] - 10;
       if (!slack) continue;
       ++slack_slots;
       for (int a = 0; a < p.uavs; ++a)
@@ -133,12 +135,14 @@ void check_episodes(const Instance& in, int episodes, std::uint64_t seed, bool c
   CHECK(speed_seen > 0);
   CHECK(correction_seen > 0);
   // All UAVs start together at o_0, yet they are separated wherever there is
-  // room; what cannot be fixed (UAVs that must fly straight to o_f at full
-  // speed share one feasible point) is counted and penalised.
+  // room, and the reach margins keep UAVs that race back to o_f apart.
   CHECK(slack_slots >= episodes);  // at least slot 1, where all start together
   CHECK(unseparated_with_slack == 0);
-  INFO("episodes fully separated: " << separated_episodes << " of " << episodes);
-  CHECK(separation_seen > 0);
+  INFO("episodes fully separated: " << separated_episodes << " of " << episodes
+                                    << ", separation penalties " << separation_seen);
+  // Not a guarantee: UAVs pressed against the limit on different rays may
+  // still meet, rarely.
+  CHECK(separation_seen <= episodes / 100);
 }
 
 }  // namespace
@@ -153,29 +157,34 @@ TEST_CASE("the UAV reward is the engine's slot sum rate minus the stated penalti
   check_episodes(in, 30, 4, true);
 }
 
-TEST_CASE("the projection leaves feasible waypoints alone and is the nearest feasible point") {
+namespace {
+
+// project_waypoint against sampled points of its set: feasible, unchanged
+// when already feasible, and no sampled feasible point nearer. Each trial
+// draws a reach margin in [0, max_margin] (docs/model.md §6.6).
+void check_projection_is_nearest(double max_margin, std::uint64_t seed) {
   isac::model::ScenarioParams p;
-  isac::rl::Rng r(8);
+  isac::rl::Rng r(seed);
   const double step = p.speed_max_3d * p.slot_duration();
   for (int trial = 0; trial < 200; ++trial) {
     const int left = 1 + static_cast<int>(r.below(30));
-    // A start from which o_f is reachable in left + 1 slots.
+    const double margin = max_margin > 0 ? r.uniform(0, max_margin) : 0.0;
+    const double radius = left >= 2 ? left * step - margin : left * step;
+    // A start inside the set of the slot before, margin included.
     Vec3 from;
     do {
       from = {p.end.x - r.uniform(0, (left + 1) * step), p.end.y + r.uniform(-200, 200),
               r.uniform(p.altitude_min, p.altitude_max)};
-    } while (isac::model::distance(from, p.end) > (left + 1) * step * 0.999);
+    } while (isac::model::distance(from, p.end) > ((left + 1) * step - margin) * 0.999);
     const Vec3 desired{from.x + r.uniform(-40, 40), from.y + r.uniform(-40, 40),
                        r.uniform(100, 250)};
-    const Vec3 got = isac::trajectory::project_waypoint(from, desired, left, p);
+    const Vec3 got = isac::trajectory::project_waypoint(from, desired, left, p, nullptr, margin);
     auto feasible = [&](const Vec3& x) {
       return x.z >= p.altitude_min && x.z <= p.altitude_max &&
-             isac::model::distance(x, from) <= step &&
-             isac::model::distance(x, p.end) <= left * step;
+             isac::model::distance(x, from) <= step && isac::model::distance(x, p.end) <= radius;
     };
     REQUIRE(feasible(got));
     if (feasible(desired)) CHECK(isac::model::distance(got, desired) == 0.0);
-    // No sampled feasible point is nearer to the desired one.
     const double d_got = isac::model::distance(got, desired);
     for (int s = 0; s < 300; ++s) {
       const Vec3 y{from.x + r.uniform(-step, step), from.y + r.uniform(-step, step),
@@ -183,9 +192,66 @@ TEST_CASE("the projection leaves feasible waypoints alone and is the nearest fea
       if (feasible(y)) CHECK(isac::model::distance(y, desired) >= d_got - 1e-6);
     }
   }
+}
+
+}  // namespace
+
+TEST_CASE("the projection leaves feasible waypoints alone and is the nearest feasible point") {
+  check_projection_is_nearest(0.0, 8);
   // The last slot lands exactly on o_f.
+  const isac::model::ScenarioParams p;
   const Vec3 last = isac::trajectory::project_waypoint({490, 251, 151}, {0, 0, 0}, 0, p);
   CHECK((last.x == p.end.x && last.y == p.end.y && last.z == p.end.z));
+}
+
+TEST_CASE("with a reach margin the projection is the nearest point of the shrunk set") {
+  check_projection_is_nearest(20.0, 18);
+}
+
+TEST_CASE("reach margins: 1.2 d_min apart where they fit, capped by a step and the slack") {
+  isac::model::ScenarioParams p;  // 3 UAVs, d_min 5 m, a_max tau 20 m, slack 500 m
+  auto m = isac::trajectory::reach_margins(p);
+  REQUIRE(m.size() == 3u);
+  CHECK(m[0] == 0.0);
+  CHECK(m[1] == Approx(6.0));
+  CHECK(m[2] == Approx(12.0));
+  p.uavs = 1;
+  CHECK(isac::trajectory::reach_margins(p) == std::vector<double>{0.0});
+  p.uavs = 6;  // 5 * 6 m would exceed one step of 20 m
+  m = isac::trajectory::reach_margins(p);
+  CHECK(m.back() == Approx(20.0));
+  CHECK(m[1] == Approx(4.0));
+  p.uavs = 3;
+  p.end.x = p.start.x + 995;  // 5 m of slack over 50 slots of 20 m
+  m = isac::trajectory::reach_margins(p);
+  CHECK(m.back() <= 5.0);
+  CHECK(m.back() == Approx(5.0).margin(1e-6));
+}
+
+TEST_CASE("UAVs that stay away and race back to o_f keep d_min apart") {
+  // Every UAV flies the same action: full speed at the widest heading, away
+  // from o_f's side, so the projection pulls all of them back along nearly
+  // the same path at full speed in the last slots.
+  const Instance in = make_instance(50, 6);
+  isac::trajectory::UavEnvSettings settings;
+  UavEnvironment env(in.p, in.nodes, in.fading, in.beams, settings);
+  isac::rl::Rng rng(0);
+  Eigen::VectorXf obs(env.observation_size()), action(env.action_size());
+  env.reset(rng, obs);
+  int separation = 0, pressed = 0;
+  const double step = in.p.speed_max_3d * in.p.slot_duration();
+  for (int n = 1; n <= in.p.slots; ++n) {
+    for (int u = 0; u < in.p.uavs; ++u) action.segment(3 * u, 3) << 1.0f, 1.0f, -1.0f;
+    env.step(action, obs);
+    separation += env.last_step().separation_violations;
+    const auto& t = env.trajectory();
+    // UAV 0, whose margin is 0, rides its reach boundary on the way back.
+    pressed += n < in.p.slots &&
+               isac::model::distance(t.uav[0][n], in.p.end) > (in.p.slots - n) * step - 1e-6;
+  }
+  CHECK(pressed >= 5);
+  CHECK(separation == 0);
+  CHECK(isac::model::trajectory_violations(env.trajectory(), in.p).separation <= 0.0);
 }
 
 TEST_CASE("the projection keeps the heading change within heading_change_max") {
