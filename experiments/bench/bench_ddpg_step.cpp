@@ -5,14 +5,16 @@
 //   build/bench_ddpg_step [--jobs N] [--first R] [--seed S] [--crb G]
 //                         [--episodes E] [--sigma S] [--gamma G] [--ou THETA]
 //                         [--hidden H] [--agents B] [--alt-noise F] [--evaluations K]
-//                         [--correction C]
+//                         [--correction C] [--later-episodes E]
 //                         [--bcd] [--sca-return]
 //                         [--closed-form]
 //
 // Per realization: CPU seconds of the step, its greedy return, the objective
 // gain over BFWOT and the flight's largest lateral offset from the line.
 // --bcd runs the whole descent of `proposed` (docs/model.md §6.4) with
-// these learner settings instead: seconds of the job, BCD rounds, gain.
+// these learner settings instead: seconds of the job, BCD rounds, gain, and
+// every round's objective; --later-episodes gives rounds 2 and later their
+// own episode count.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -45,6 +47,7 @@ struct Options {
   bool bcd = false, sca_return = false;
   unsigned long seed = 2026;
   double correction = trajectory::UavEnvSettings{}.correction_penalty;
+  int later_episodes = 0;  // --bcd: episodes of rounds 2 and later (0: --episodes)
   model::ScenarioParams p;
   trajectory::LearnerSettings s;
 };
@@ -84,6 +87,8 @@ Options parse(int argc, char** argv) {
       o.s.agents = std::stoi(next());
     else if (a == "--hidden")
       o.s.hidden = std::stoi(next());
+    else if (a == "--later-episodes")
+      o.later_episodes = std::stoi(next());
     else if (a == "--correction")
       o.correction = std::stod(next());
     else if (a == "--evaluations")
@@ -197,8 +202,10 @@ int main(int argc, char** argv) {
       };
       const algorithms::TrajectoryStep step = [&](const model::Trajectory& current,
                                                   const std::vector<model::SlotBeams>&, int round) {
+        trajectory::LearnerSettings s = o.s;
+        if (round >= 2 && o.later_episodes > 0) s.episodes = o.later_episodes;
         return trajectory::learn_trajectory_ddpg(env, algorithms::agent_seed(r, "proposed", round),
-                                                 &current, o.s, &learner_time)
+                                                 &current, s, &learner_time)
             .trajectory;
       };
       algorithms::BcdTiming bcd_time;
