@@ -88,7 +88,9 @@ class UavEnvironment final : public rl::Environment {
   void observe(rl::VectorRef<float> observation) const;
   void evaluate(const std::vector<model::Vec3>& positions, int slot_index);
   // (8h) where possible: moves a projected waypoint that is closer than d_min
-  // to one of the first `count` UAVs already placed this slot.
+  // to one of the first `count` UAVs already placed this slot. The waypoint
+  // is UAV `count`'s (UAVs are placed in index order), so its shifts keep
+  // that UAV's reach margin.
   model::Vec3 separate(const model::Vec3& from, const model::Vec3* previous,
                        const model::Vec3& waypoint, const std::vector<model::Vec3>& placed,
                        int count) const;
