@@ -74,13 +74,14 @@ int bcd_history_capacity(const model::ScenarioParams& p) {
 
 JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r,
                   const BeamStep& beam_step, const TrajectoryStep& trajectory_step,
-                  BcdTiming* timing) {
+                  BcdTiming* timing, int patience) {
   BcdTiming t;
   Solution current = solve_beams(p, r, trajectory::straight_line(p), beam_step, t);
   std::vector<double> history{current.score.sum_rate};
   // The trajectory steps' best candidate, accepted or not.
   std::vector<double> best_candidate;
   double best_candidate_rate = -std::numeric_limits<double>::infinity();
+  int rejected_in_a_row = 0;
   for (int round = 1; round <= p.algorithm.bcd_max_iterations; ++round) {
     const auto start = Clock::now();
     model::Trajectory candidate_path = trajectory_step(current.trajectory, current.beams, round);
@@ -95,7 +96,8 @@ JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r
     if (accepted) current = std::move(candidate);
     history.push_back(current.score.sum_rate);
     const double gain = (current.score.sum_rate - before) / std::max(std::abs(before), 1e-300);
-    if (!accepted || gain < p.algorithm.bcd_tolerance) break;
+    rejected_in_a_row = accepted ? 0 : rejected_in_a_row + 1;
+    if (rejected_in_a_row > patience || (accepted && gain < p.algorithm.bcd_tolerance)) break;
   }
   if (timing) {
     timing->beamforming_s += t.beamforming_s;

@@ -10,9 +10,9 @@
 // it, and the engine scores the pair (score_solution). The candidate
 // replaces the current solution only if its objective is not lower and it
 // is no less feasible (status no worse; with unmet CRBs, no smaller fraction
-// of (slot, target) pairs meeting them). A rejected round gains nothing, so
-// -- like an accepted round whose relative gain is below bcd_tolerance -- it
-// ends the descent. history[0] is the start's objective and history[k] the
+// of (slot, target) pairs meeting them). An accepted round whose relative
+// gain is below bcd_tolerance ends the descent, and so does a rejected round
+// beyond the step's patience (below). history[0] is the start's objective and history[k] the
 // objective kept after round k: never decreasing, at most
 // bcd_max_iterations + 1 entries. learned_trajectory and learned_sum_rate
 // are the candidate with the highest objective over all rounds, whether the
@@ -44,8 +44,11 @@ struct BcdTiming {
 
 int bcd_history_capacity(const model::ScenarioParams& p);
 
+// `patience` rejected rounds in a row are tolerated before the descent ends:
+// worth it for a trajectory step that draws a new candidate from the same
+// solution (a learner seeded per round), not for a deterministic one.
 JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r,
                   const BeamStep& beam_step, const TrajectoryStep& trajectory_step,
-                  BcdTiming* timing = nullptr);
+                  BcdTiming* timing = nullptr, int patience = 0);
 
 }  // namespace isac::algorithms

@@ -1,6 +1,7 @@
 #include "engine/algorithms/learned_bcd.hpp"
 
 #include "engine/algorithms/agent_seed.hpp"
+#include "engine/trajectory/beam_tracker.hpp"
 
 namespace isac::algorithms {
 
@@ -9,27 +10,40 @@ JobResult run_learned_bcd(const model::ScenarioParams& p, const scenario::Realiz
   const char* name = learner == TrajectoryLearner::ddpg ? "proposed" : "a2c";
   const trajectory::LearnerSettings settings = trajectory::learner_settings(p);
   trajectory::LearnerTiming learner_time;
+  // Where the coming beam step's FP starts: the current solution's beams
+  // tracked to the candidate's positions (docs/model.md §6.4); empty for the
+  // BFWOT start, which starts from the fixed beams.
+  std::vector<model::SlotBeams> start;
   const BeamStep beam_step = [&](const model::Trajectory& path,
                                  const std::vector<model::SlotChannels>& channels) {
-    return beamforming::optimize_beams(p, r.nodes, path, channels);
+    beamforming::BeamformingResult bf =
+        beamforming::optimize_beams(p, r.nodes, path, channels, start.empty() ? nullptr : &start);
+    start.clear();
+    return bf;
   };
-  const TrajectoryStep trajectory_step = [&](const model::Trajectory& current,
-                                             const std::vector<model::SlotBeams>&, int round) {
-    // The reward scores each slot with beams re-adapted to the positions
-    // flown (docs/model.md, "Trajectory step and BCD"): the current
-    // beams, held fixed, would be mis-aimed anywhere else.
-    trajectory::UavEnvSettings reward;
-    reward.fixed_beams_at_positions = true;
-    trajectory::UavEnvironment env(p, r.nodes, r.slots, {}, reward);
-    const std::uint64_t seed = agent_seed(r, name, round);
-    if (learner == TrajectoryLearner::a2c)
-      return trajectory::learn_trajectory_a2c(env, seed, settings).trajectory;
-    // Each round trains fresh agents that start around the current
-    // trajectory (their demonstration), so round k refines round k-1's flight.
-    return trajectory::learn_trajectory_ddpg(env, seed, &current, settings, &learner_time)
-        .trajectory;
-  };
-  JobResult out = run_bcd(p, r, beam_step, trajectory_step, timing ? &timing->bcd : nullptr);
+  const TrajectoryStep trajectory_step =
+      [&](const model::Trajectory& current, const std::vector<model::SlotBeams>& beams, int round) {
+        // The reward scores each slot with beams re-adapted to the positions
+        // flown (docs/model.md, "Trajectory step and BCD"): the current
+        // beams, held fixed, would be mis-aimed anywhere else.
+        trajectory::UavEnvSettings reward;
+        reward.fixed_beams_at_positions = true;
+        trajectory::UavEnvironment env(p, r.nodes, r.slots, {}, reward);
+        const std::uint64_t seed = agent_seed(r, name, round);
+        model::Trajectory flight;
+        if (learner == TrajectoryLearner::a2c) {
+          flight = trajectory::learn_trajectory_a2c(env, seed, settings).trajectory;
+        } else {
+          // Each round trains fresh agents that start around the current
+          // trajectory (their demonstration), so round k refines round k-1's flight.
+          flight = trajectory::learn_trajectory_ddpg(env, seed, &current, settings, &learner_time)
+                       .trajectory;
+        }
+        start = trajectory::BeamTracker(p, r.nodes, r.slots, current, beams).beams_at(flight);
+        return flight;
+      };
+  JobResult out = run_bcd(p, r, beam_step, trajectory_step, timing ? &timing->bcd : nullptr,
+                          p.algorithm.bcd_patience);
   if (timing) {
     timing->learner.update_s += learner_time.update_s;
     timing->learner.env_s += learner_time.env_s;

@@ -221,6 +221,11 @@ std::vector<ParamKey> table() {
        .field = &nested<&P::algorithm, &A::bcd_tolerance>,
        .range = above(0),
        .meaning = "the BCD stops when the relative objective gain falls below this"},
+      {.name = "bcd_patience",
+       .field = &nested<&P::algorithm, &A::bcd_patience>,
+       .range = closed(0, 1000),
+       .meaning = "rejected rounds in a row after which the BCD of proposed and a2c goes on "
+                  "(their agents are seeded anew each round; sca ignores it)"},
       {.name = "rl_episodes",
        .field = &nested<&P::algorithm, &A::rl_episodes>,
        .range = closed(1, 1000000),

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 
 #include "engine/model/energy.hpp"
 #include "engine/model/geometry.hpp"
 #include "engine/model/slot_gradient.hpp"
+#include "engine/trajectory/beam_tracker.hpp"
 #include "engine/trajectory/detour.hpp"
 
 namespace isac::trajectory {
@@ -46,24 +46,11 @@ class Merit {
   Merit(const model::ScenarioParams& p, const model::GroundNodes& nodes,
         const std::vector<model::SlotFading>& fading, const model::Trajectory& reference,
         const std::vector<model::SlotBeams>& beams)
-      : p_(p), nodes_(nodes), fading_(fading), beams_(beams), k_(model::link_constants(p)) {
-    tracking_.resize(p.slots);
-    for (int s = 0; s < p.slots; ++s) {
-      model::BeamTracking& t = tracking_[s];
-      t.reference = reference.at(s + 1);
-      t.crb_threshold = p.crb_threshold;
-      // The CRB-exact sensing power at the reference decides which UAVs
-      // re-solve their power split: those whose CRBs fit in P_max there.
-      t.adapt.assign(p.uavs, true);
-      t.p_max = std::numeric_limits<double>::max();
-      const model::SlotRateGradient at = model::slot_rate_gradient(
-          t.reference, nodes, fading[s], beams[s], k_, p.slot_duration(), &t, false);
-      for (int u = 0; u < p.uavs; ++u) t.adapt[u] = at.sensing_power[u] <= p.p_max;
-      t.p_max = p.p_max;
-      // The user beams follow in the FP's closed form (fitted to the beams here).
-      model::fit_fp_tracking(t.reference, nodes, fading[s], beams[s], k_, t);
-    }
-  }
+      : p_(p),
+        nodes_(nodes),
+        fading_(fading),
+        beams_(beams),
+        tracker_(p, nodes, fading, reference, beams) {}
 
   Linearization evaluate(const model::Trajectory& trajectory, bool with_gradient,
                          const Layout& layout) const {
@@ -72,9 +59,9 @@ class Merit {
     for (int s = 0; s < p_.slots; ++s) {
       const int n = s + 1;
       const bool free = layout.free(n);
-      const model::SlotRateGradient g =
-          model::slot_rate_gradient(trajectory.at(n), nodes_, fading_[s], beams_[s], k_,
-                                    p_.slot_duration(), &tracking_[s], with_gradient && free);
+      const model::SlotRateGradient g = model::slot_rate_gradient(
+          trajectory.at(n), nodes_, fading_[s], beams_[s], tracker_.constants(), p_.slot_duration(),
+          &tracker_.slot(s), with_gradient && free);
       if (!g.feasible) {
         out.feasible = false;
         return out;
@@ -93,12 +80,7 @@ class Merit {
 
   // The tracked beams of every slot at `trajectory`.
   std::vector<model::SlotBeams> beams_at(const model::Trajectory& trajectory) const {
-    std::vector<model::SlotBeams> out;
-    out.reserve(p_.slots);
-    for (int s = 0; s < p_.slots; ++s)
-      out.push_back(model::tracked_beams(trajectory.at(s + 1), nodes_, fading_[s], beams_[s], k_,
-                                         tracking_[s]));
-    return out;
+    return tracker_.beams_at(trajectory);
   }
 
  private:
@@ -106,8 +88,7 @@ class Merit {
   const model::GroundNodes& nodes_;
   const std::vector<model::SlotFading>& fading_;
   const std::vector<model::SlotBeams>& beams_;
-  model::LinkConstants k_;
-  std::vector<model::BeamTracking> tracking_;
+  BeamTracker tracker_;
 };
 
 // Flight energy the UAVs may spend: what (8d) leaves after the largest

@@ -14,7 +14,7 @@ namespace isac::trajectory {
 // The values below the paper's are ours, measured on the UAV task
 // (docs/model.md, "Trajectory step and BCD"; docs/rl.md).
 struct LearnerSettings {
-  int episodes = 100;           // training episodes of N steps each
+  int episodes = 70;            // training episodes of N steps each
   int hidden = 64;              // width of both hidden layers of every network
   int agents = 4;               // independent learners per step; the best greedy flight is kept
   int replay_size = 1600;       // DDPG replay buffer (paper)

@@ -149,6 +149,41 @@ TEST_CASE("BCD: a gain below the tolerance ends the descent") {
   CHECK(out.history[1] > out.history[0]);
 }
 
+TEST_CASE("BCD: a patient descent continues past a rejected round") {
+  const model::ScenarioParams p = small_params();
+  const scenario::Realization r = scenario::make_realization(p, 3, 3);
+  // The start at 80 % of P_max; then a rejected candidate (10 %), an
+  // accepted one (full power), and rejected ones.
+  const auto descent = [&](int patience, int& rounds) {
+    const algorithms::BeamStep beams = [&, calls = 0](
+                                           const model::Trajectory&,
+                                           const std::vector<model::SlotChannels>& ch) mutable {
+      const int call = calls++;
+      return fixed_beams_at(p, r, ch, call == 0 ? 0.8 : call == 2 ? 1.0 : 0.1);
+    };
+    const algorithms::TrajectoryStep step = [&](const model::Trajectory&,
+                                                const std::vector<model::SlotBeams>&, int) {
+      ++rounds;
+      return raised(p);
+    };
+    return algorithms::run_bcd(p, r, beams, step, nullptr, patience);
+  };
+  int impatient_rounds = 0, patient_rounds = 0;
+  const algorithms::JobResult impatient = descent(0, impatient_rounds);
+  const algorithms::JobResult patient = descent(1, patient_rounds);
+  CHECK(impatient_rounds == 1);
+  CHECK(impatient.history.size() == 2);
+  // Rejected, accepted, then two rejected in a row end it.
+  CHECK(patient_rounds == 4);
+  REQUIRE(patient.history.size() == 5);
+  CHECK(patient.history[1] == patient.history[0]);
+  CHECK(patient.history[2] > patient.history[1]);
+  CHECK(patient.history[4] == patient.history[2]);
+  CHECK(patient.sum_rate > impatient.sum_rate);
+  const model::Trajectory up = raised(p);
+  CHECK(patient.trajectory[3 * 3 + 2] == up.uav[0][3].z);
+}
+
 TEST_CASE("twobf: a learned trajectory with the fixed beams, feasible and finite") {
   model::ScenarioParams p = small_params();
   p.algorithm.rl_episodes = 3;
