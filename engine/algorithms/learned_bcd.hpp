@@ -1,8 +1,9 @@
 #pragma once
 // `proposed` (BCD with the FP beamforming step and a DDPG trajectory step)
 // and `a2c` (the same descent with an A2C trajectory learner): run_bcd with
-// beamforming::optimize_beams as the beam step and the UAV environment,
-// holding the current beams, as the learner's task.
+// beamforming::optimize_beams as the beam step, started in every round from
+// the current beams tracked to the candidate (trajectory::BeamTracker), and
+// the UAV environment as the learner's task.
 #include "engine/algorithms/bcd.hpp"
 #include "engine/trajectory/trajectory_learner.hpp"
 

@@ -1,9 +1,9 @@
 // Throughput of the `proposed` algorithm (BCD: FP beamforming + DDPG
 // trajectory step) and the cost of one job of each learned algorithm.
 //
-//   build/bench_proposed [--jobs N] [--episodes E] [--hidden H] [--bcd K]
-//                        [--slots N] [--bf K] [--closed-form] [--out DIR]
-//                        [--skip-jobs] [--skip-sweep] [--skip-batch]
+//   build/bench_proposed [--jobs N] [--seed S] [--crb G] [--episodes E] [--hidden H]
+//                        [--bcd K] [--slots N] [--bf K] [--closed-form] [--out DIR]
+//                        [--skip-jobs] [--skip-a2c] [--skip-sweep] [--skip-batch]
 //
 // 1. Per job, one thread, `--jobs` realizations: seconds of CPU time in
 //    beamforming, DDPG updates, environment steps (with the actions that
@@ -62,6 +62,8 @@ struct TimedSink : sweep::ResultSink {
 
 struct Options {
   int jobs = 4;
+  unsigned long seed = 2026;
+  bool a2c = true;
   model::ScenarioParams p;
   std::string dir = "/tmp";
   bool jobs_table = true, sweep = true, batch = true;
@@ -80,6 +82,12 @@ Options parse(int argc, char** argv) {
     };
     if (a == "--jobs")
       o.jobs = next();
+    else if (a == "--seed")
+      o.seed = static_cast<unsigned long>(next());
+    else if (a == "--crb" && i + 1 < argc)
+      o.p.crb_threshold = std::atof(argv[++i]);
+    else if (a == "--skip-a2c")
+      o.a2c = false;
     else if (a == "--episodes")
       o.p.algorithm.rl_episodes = next();
     else if (a == "--hidden")
@@ -120,11 +128,12 @@ void per_job(const Options& o) {
               "env", "score", "rounds", "gain %", "accepted");
   for (const auto learner :
        {algorithms::TrajectoryLearner::ddpg, algorithms::TrajectoryLearner::a2c}) {
+    if (learner == algorithms::TrajectoryLearner::a2c && !o.a2c) continue;
     algorithms::LearnedBcdTiming t;
     double total = 0, gain = 0, rounds = 0;
     int improved = 0;
     for (int r = 0; r < o.jobs; ++r) {
-      const scenario::Realization real = scenario::make_realization(o.p, 2026, r);
+      const scenario::Realization real = scenario::make_realization(o.p, o.seed, r);
       const auto c0 = Clock::now();
       const algorithms::JobResult res = algorithms::run_learned_bcd(o.p, real, learner, &t);
       total += since(c0);
@@ -146,7 +155,7 @@ void per_job(const Options& o) {
   for (const char* name : {"twobf"}) {
     double total = 0, rate = 0;
     for (int r = 0; r < o.jobs; ++r) {
-      const scenario::Realization real = scenario::make_realization(o.p, 2026, r);
+      const scenario::Realization real = scenario::make_realization(o.p, o.seed, r);
       const auto c0 = Clock::now();
       rate += algorithms::run_algorithm(name, o.p, real).sum_rate;
       total += since(c0);
@@ -191,7 +200,7 @@ void batching(const Options& o) {
   std::vector<trajectory::UavEnvironment> envs;
   const model::Trajectory line = trajectory::straight_line(o.p);
   for (int r = 0; r < 2; ++r) {
-    real.push_back(scenario::make_realization(o.p, 2026, r));
+    real.push_back(scenario::make_realization(o.p, o.seed, r));
     const auto ch = algorithms::trajectory_channels(o.p, real[r], line);
     envs.emplace_back(o.p, real[r].nodes, real[r].slots,
                       algorithms::fixed_slot_beams(o.p, real[r], ch));
