@@ -1,26 +1,33 @@
 #include "engine/algorithms/learned_bcd.hpp"
 
+#include <functional>
+
 #include "engine/algorithms/agent_seed.hpp"
 #include "engine/trajectory/beam_tracker.hpp"
 
 namespace isac::algorithms {
+
+void TrackedBeamStep::track(const model::Trajectory& current,
+                            const std::vector<model::SlotBeams>& beams,
+                            const model::Trajectory& candidate) {
+  start_ = trajectory::BeamTracker(p_, r_.nodes, r_.slots, current, beams).beams_at(candidate);
+}
+
+beamforming::BeamformingResult TrackedBeamStep::operator()(
+    const model::Trajectory& path, const std::vector<model::SlotChannels>& channels) {
+  beamforming::BeamformingResult bf =
+      beamforming::optimize_beams(p_, r_.nodes, path, channels, start_.empty() ? nullptr : &start_);
+  start_.clear();
+  return bf;
+}
 
 JobResult run_learned_bcd(const model::ScenarioParams& p, const scenario::Realization& r,
                           TrajectoryLearner learner, LearnedBcdTiming* timing) {
   const char* name = learner == TrajectoryLearner::ddpg ? "proposed" : "a2c";
   const trajectory::LearnerSettings settings = trajectory::learner_settings(p);
   trajectory::LearnerTiming learner_time;
-  // Where the coming beam step's FP starts: the current solution's beams
-  // tracked to the candidate's positions (docs/model.md §6.4); empty for the
-  // BFWOT start, which starts from the fixed beams.
-  std::vector<model::SlotBeams> start;
-  const BeamStep beam_step = [&](const model::Trajectory& path,
-                                 const std::vector<model::SlotChannels>& channels) {
-    beamforming::BeamformingResult bf =
-        beamforming::optimize_beams(p, r.nodes, path, channels, start.empty() ? nullptr : &start);
-    start.clear();
-    return bf;
-  };
+  TrackedBeamStep tracked(p, r);
+  const BeamStep beam_step = std::ref(tracked);
   const TrajectoryStep trajectory_step =
       [&](const model::Trajectory& current, const std::vector<model::SlotBeams>& beams, int round) {
         // The reward scores each slot with beams re-adapted to the positions
@@ -39,7 +46,7 @@ JobResult run_learned_bcd(const model::ScenarioParams& p, const scenario::Realiz
           flight = trajectory::learn_trajectory_ddpg(env, seed, &current, settings, &learner_time)
                        .trajectory;
         }
-        start = trajectory::BeamTracker(p, r.nodes, r.slots, current, beams).beams_at(flight);
+        tracked.track(current, beams, flight);
         return flight;
       };
   JobResult out = run_bcd(p, r, beam_step, trajectory_step, timing ? &timing->bcd : nullptr,

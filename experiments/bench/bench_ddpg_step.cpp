@@ -20,10 +20,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <functional>
 #include <string>
 
 #include "engine/algorithms/agent_seed.hpp"
 #include "engine/algorithms/bcd.hpp"
+#include "engine/algorithms/learned_bcd.hpp"
 #include "engine/algorithms/registry.hpp"
 #include "engine/algorithms/solution_metrics.hpp"
 #include "engine/beamforming/beamforming.hpp"
@@ -196,18 +198,20 @@ int main(int argc, char** argv) {
       continue;
     }
     if (o.bcd) {
-      const algorithms::BeamStep beams = [&](const model::Trajectory& path,
-                                             const std::vector<model::SlotChannels>& ch) {
-        return beamforming::optimize_beams(o.p, r.nodes, path, ch);
-      };
-      const algorithms::TrajectoryStep step = [&](const model::Trajectory& current,
-                                                  const std::vector<model::SlotBeams>&, int round) {
-        trajectory::LearnerSettings s = o.s;
-        if (round >= 2 && o.later_episodes > 0) s.episodes = o.later_episodes;
-        return trajectory::learn_trajectory_ddpg(env, algorithms::agent_seed(r, "proposed", round),
-                                                 &current, s, &learner_time)
-            .trajectory;
-      };
+      algorithms::TrackedBeamStep tracked(o.p, r);
+      const algorithms::BeamStep beams = std::ref(tracked);
+      const algorithms::TrajectoryStep step =
+          [&](const model::Trajectory& current, const std::vector<model::SlotBeams>& current_beams,
+              int round) {
+            trajectory::LearnerSettings s = o.s;
+            if (round >= 2 && o.later_episodes > 0) s.episodes = o.later_episodes;
+            model::Trajectory flight =
+                trajectory::learn_trajectory_ddpg(env, algorithms::agent_seed(r, "proposed", round),
+                                                  &current, s, &learner_time)
+                    .trajectory;
+            tracked.track(current, current_beams, flight);
+            return flight;
+          };
       algorithms::BcdTiming bcd_time;
       const algorithms::JobResult res = algorithms::run_bcd(o.p, r, beams, step, &bcd_time);
       const double seconds = cpu_seconds() - c0;
