@@ -86,6 +86,7 @@ JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r
     const auto start = Clock::now();
     model::Trajectory candidate_path = trajectory_step(current.trajectory, current.beams, round);
     t.trajectory_s += seconds_since(start);
+    if (candidate_path.uav.empty()) break;
     Solution candidate = solve_beams(p, r, std::move(candidate_path), beam_step, t);
     const double before = current.score.sum_rate;
     const bool accepted = acceptable(candidate.score, current.score);

@@ -30,7 +30,8 @@ namespace isac::algorithms {
 using BeamStep = std::function<beamforming::BeamformingResult(
     const model::Trajectory&, const std::vector<model::SlotChannels>&)>;
 // A candidate trajectory for the current solution's beams in round `round`
-// (1-based), starting from the current trajectory.
+// (1-based), starting from the current trajectory; an empty one (no UAVs)
+// ends the descent.
 using TrajectoryStep = std::function<model::Trajectory(
     const model::Trajectory& current, const std::vector<model::SlotBeams>& beams, int round)>;
 

@@ -1,6 +1,9 @@
 #include "engine/algorithms/sca.hpp"
 
 #include <algorithm>
+#include <chrono>
+
+#include "engine/trajectory/detour.hpp"
 
 namespace isac::algorithms {
 
@@ -8,9 +11,10 @@ JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r
                   ScaBcdTiming* timing) {
   const trajectory::ScaSettings settings = trajectory::sca_settings(p);
   ScaBcdTiming t;
-  // The beam step of a round starts from the trajectory step's tracked beams
-  // and runs at most kRoundFpIterations FP iterations; the BFWOT start,
-  // before any step, runs the job's full FP from the fixed beams.
+  // A round's beam step starts from the trajectory step's tracked beams and
+  // runs at most kRoundFpIterations FP iterations; with no such start (the
+  // BFWOT start, the detour round) it runs the job's full FP from the fixed
+  // beams.
   model::ScenarioParams round_params = p;
   round_params.algorithm.bf_max_iterations =
       std::min(p.algorithm.bf_max_iterations, kRoundFpIterations);
@@ -23,20 +27,40 @@ JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r
     t.fp_iterations.push_back(bf.fp_iterations);
     return bf;
   };
+  // The SCA step is deterministic: once one of its rounds is rejected, the
+  // next would repeat it, so the descent ends (an empty candidate). A
+  // rejected detour round is followed by the SCA step from the line.
+  model::Trajectory last_sca;
   const TrajectoryStep trajectory_step = [&](const model::Trajectory& current,
                                              const std::vector<model::SlotBeams>& beams,
                                              int round) {
-    trajectory::ScaSettings s = settings;
-    s.detour_start = round == 1;
-    trajectory::ScaStepResult step = trajectory::sca_step(p, r.nodes, r.slots, current, beams, s);
+    if (!last_sca.uav.empty() && current.uav != last_sca.uav) return model::Trajectory{};
+    if (round == 1) {
+      const auto t0 = std::chrono::steady_clock::now();
+      trajectory::DetourStart detour = trajectory::detour_start(
+          p, r.nodes, r.slots, kDetourStopRange * p.altitude_min, kDetourBackoff);
+      t.step.merit_s +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (!detour.trajectory.uav.empty()) {
+        ScaRound record;
+        record.detour = true;
+        record.detour_fractions = detour.fractions;
+        t.rounds.push_back(record);
+        start.clear();
+        return std::move(detour.trajectory);
+      }
+    }
+    trajectory::ScaStepResult step =
+        trajectory::sca_step(p, r.nodes, r.slots, current, beams, settings);
     t.step.merit_s += step.timing.merit_s;
     t.step.projection_s += step.timing.projection_s;
-    t.rounds.push_back(
-        {step.merit_start, step.merit_end, step.subproblems, step.kept, step.detour_fraction});
+    t.rounds.push_back({step.merit_start, step.merit_end, step.subproblems, step.kept, false, {}});
     start = std::move(step.beams);
+    last_sca = step.trajectory;
     return std::move(step.trajectory);
   };
-  JobResult out = run_bcd(p, r, beam_step, trajectory_step, &t.bcd);
+  // Patience 1 lets a rejected detour round be followed by the SCA step.
+  JobResult out = run_bcd(p, r, beam_step, trajectory_step, &t.bcd, 1);
   if (timing) *timing = t;
   return out;
 }

@@ -13,11 +13,18 @@ namespace isac::algorithms {
 // descent's later rounds carry the FP on where a round stops it.
 inline constexpr int kRoundFpIterations = 15;
 
+// The detour round (trajectory/detour.hpp, docs/model.md §6.7): the dwell
+// stops this many altitude_min short of the users' centroid, and the flight
+// takes this fraction of each UAV's largest feasible detour.
+inline constexpr double kDetourStopRange = 0.5;
+inline constexpr double kDetourBackoff = 0.8;
+
 // What the trajectory step did in one BCD round.
 struct ScaRound {
   double merit_start = 0, merit_end = 0;  // bit/Hz, the step's merit (tracked beams)
   int subproblems = 0, kept = 0;
-  double detour_fraction = 0;  // of the detour the step started from (0: none)
+  bool detour = false;                   // the detour round (no SCA step, no merit)
+  std::vector<double> detour_fractions;  // [U] of each UAV's detour there
 };
 
 struct ScaBcdTiming {

@@ -1,5 +1,6 @@
 #include "engine/model/energy.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/model/geometry.hpp"
@@ -17,6 +18,19 @@ double flight_power(double v, double vertical_speed, const EnergyConstants& c) {
   const double x = v2 / (2.0 * a0sq);
   const double induced = c.c1 * std::sqrt(1.0 / (std::sqrt(1.0 + x * x) + x));
   return blade + parasite + induced + c.c2 * std::abs(vertical_speed);
+}
+
+double least_power_speed(const EnergyConstants& c, double v_max) {
+  const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
+  double lo = 0, hi = std::max(v_max, 0.0);
+  for (int it = 0; it < 100 && hi - lo > 1e-9; ++it) {
+    const double a = hi - ratio * (hi - lo), b = lo + ratio * (hi - lo);
+    if (flight_power(a, 0, c) <= flight_power(b, 0, c))
+      hi = b;
+    else
+      lo = a;
+  }
+  return 0.5 * (lo + hi);
 }
 
 double slot_flight_energy(const Vec3& from, const Vec3& to, double tau, const EnergyConstants& c) {

@@ -8,6 +8,7 @@ namespace isac::model {
 
 struct Vec3 {
   double x = 0, y = 0, z = 0;
+  bool operator==(const Vec3&) const = default;
 };
 
 struct Point2 {

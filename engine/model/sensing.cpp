@@ -57,4 +57,11 @@ double required_fisher_trace(const TargetSensing& t, double noise_power, double 
   return noise_power / (2.0 * threshold * t.beta * t.beta);
 }
 
+double least_sensing_power(const TargetSensing& t, double noise_power, double threshold) {
+  const Eigen::SelfAdjointEigenSolver<CMatrix> eig(t.fisher_gain, Eigen::EigenvaluesOnly);
+  const double largest = eig.eigenvalues().size() > 0 ? eig.eigenvalues().maxCoeff() : 0.0;
+  if (!(largest > 0)) return std::numeric_limits<double>::infinity();
+  return required_fisher_trace(t, noise_power, threshold) / largest;
+}
+
 }  // namespace isac::model

@@ -31,4 +31,9 @@ double crb(const TargetSensing& t, const CMatrix& covariance, double noise_power
 // The right side of (8b) as a linear constraint: tr(Q I) >= noise / (2 Gamma beta^2).
 double required_fisher_trace(const TargetSensing& t, double noise_power, double threshold);
 
+// The least sensing power meeting the CRB: the required Fisher trace over
+// the largest eigenvalue of Q (a rank-one beam along its eigenvector);
+// +infinity when Q = 0.
+double least_sensing_power(const TargetSensing& t, double noise_power, double threshold);
+
 }  // namespace isac::model

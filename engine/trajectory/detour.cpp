@@ -3,6 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <numbers>
+
+#include "engine/model/energy.hpp"
+#include "engine/model/geometry.hpp"
+#include "engine/model/sensing.hpp"
+#include "engine/trajectory/flight_feasibility.hpp"
 #include "engine/trajectory/straight_line.hpp"
 
 namespace isac::trajectory {
@@ -30,6 +36,21 @@ int slots_for(model::Point2 a, model::Point2 b, double step) {
   return static_cast<int>(std::ceil(distance(a, b) / step - 1e-12));
 }
 
+// Whether UAV u's targets can meet their CRBs within P_max (the least
+// sensing power, model::least_sensing_power) in slot s at position o.
+bool sensing_fits(const model::ScenarioParams& p, const model::GroundNodes& nodes,
+                  const model::SlotFading& fading, const model::LinkConstants& k, int u,
+                  const model::Vec3& o) {
+  double power = 0;
+  for (std::size_t t = 0; t < nodes.targets.size(); ++t) {
+    if (nodes.target_uav[t] != u) continue;
+    const model::TargetSensing ts = model::target_sensing(
+        model::link_geometry(o, nodes.targets[t]), fading.nlos_echo[t], k.rcs, k.kappa, k.los);
+    power += model::least_sensing_power(ts, k.noise_power, p.crb_threshold);
+  }
+  return power <= p.p_max;
+}
+
 }  // namespace
 
 model::Point2 detour_target(const model::ScenarioParams& p, const model::GroundNodes& nodes, int u,
@@ -50,13 +71,19 @@ model::Point2 detour_target(const model::ScenarioParams& p, const model::GroundN
 }
 
 model::Trajectory detour(const model::ScenarioParams& p, const model::GroundNodes& nodes,
-                         double stop_range, double fraction, double slack) {
+                         double stop_range, const std::vector<double>& fractions, double slack,
+                         double dwell_step) {
   const model::Trajectory line = straight_line(p);
   model::Trajectory out = line;
   const int slots = p.slots;
   const double step = std::max(p.speed_max_3d * p.slot_duration() - slack, 1e-9);
   const model::Point2 s{p.start.x, p.start.y}, e{p.end.x, p.end.y};
+  const double ax = e.x - s.x, ay = e.y - s.y, length = std::hypot(ax, ay);
+  const model::Point2 axis =
+      length > 0 ? model::Point2{ax / length, ay / length} : model::Point2{1, 0};
   for (int u = 0; u < p.uavs; ++u) {
+    const double fraction = fractions[u];
+    if (fraction == 0) continue;
     model::Point2 target = detour_target(p, nodes, u, stop_range);
     const model::Point2 q = nearest_on_line(p, target);
     // Moved towards the line (which the slots always reach) until the
@@ -79,11 +106,81 @@ model::Trajectory detour(const model::ScenarioParams& p, const model::GroundNode
         o = lerp(s, target, static_cast<double>(n) / out_slots);
       else if (n > slots - back_slots)
         o = lerp(target, e, static_cast<double>(n - (slots - back_slots)) / back_slots);
+      else if (dwell_step > 0) {
+        const double side = (n - out_slots) % 2 == 0 ? -0.5 : 0.5;
+        o = {target.x + side * dwell_step * axis.x, target.y + side * dwell_step * axis.y};
+      }
       const model::Vec3& l = line.uav[u][n];
       path[n] = {l.x + fraction * (o.x - l.x), l.y + fraction * (o.y - l.y), l.z};
     }
   }
   return out;
+}
+
+DetourStart detour_start(const model::ScenarioParams& p, const model::GroundNodes& nodes,
+                         const std::vector<model::SlotFading>& fading, double stop_range,
+                         double backoff) {
+  // The detour flies this much (m) below a_max tau per slot, room for the
+  // climb to the straight-line altitude and for the projection.
+  constexpr double kSlack = 2.0;
+  constexpr int kBisections = 7;
+  const model::LinkConstants k = model::link_constants(p);
+  const double dwell = p.heading_change_max >= std::numbers::pi
+                           ? p.slot_duration() * model::least_power_speed(p.energy, p.speed_max_3d)
+                           : 0.0;
+  const model::Trajectory line = straight_line(p);
+  // [u][s]: the CRBs of UAV u fit in P_max in slot s on the line.
+  std::vector<std::vector<bool>> fits_on_line(p.uavs, std::vector<bool>(p.slots));
+  for (int u = 0; u < p.uavs; ++u)
+    for (int s = 0; s < p.slots; ++s)
+      fits_on_line[u][s] = sensing_fits(p, nodes, fading[s], k, u, line.uav[u][s + 1]);
+  const auto feasible = [&](const std::vector<double>& fractions, model::Trajectory& out) {
+    out = detour(p, nodes, stop_range, fractions, kSlack, dwell);
+    if (!project_flight(out, p, 500) || !meets_flight_constraints(p, out)) return false;
+    for (int u = 0; u < p.uavs; ++u)
+      for (int s = 0; s < p.slots; ++s)
+        if (fits_on_line[u][s] && !sensing_fits(p, nodes, fading[s], k, u, out.uav[u][s + 1]))
+          return false;
+    return true;
+  };
+
+  DetourStart best;
+  best.fractions.assign(p.uavs, 0.0);
+  model::Trajectory candidate;
+  for (int u = 0; u < p.uavs; ++u) {
+    std::vector<double> fractions(p.uavs, 0.0);
+    double lo = 0, hi = 1;
+    for (int it = 0; it < kBisections; ++it) {
+      fractions[u] = it == 0 ? 1.0 : 0.5 * (lo + hi);
+      if (!feasible(fractions, candidate)) {
+        hi = fractions[u];
+        continue;
+      }
+      lo = fractions[u];
+      if (it == 0) break;
+    }
+    best.fractions[u] = lo;
+  }
+  // Together, at backoff times each UAV's own largest fraction, else at a
+  // smaller common multiple (the UAVs meet only through (8h)).
+  double lo = 0, hi = backoff;
+  for (int it = 0; it < kBisections; ++it) {
+    const double scale = it == 0 ? backoff : 0.5 * (lo + hi);
+    std::vector<double> fractions = best.fractions;
+    for (double& f : fractions) f *= scale;
+    if (!feasible(fractions, candidate)) {
+      hi = scale;
+      continue;
+    }
+    lo = scale;
+    best.trajectory = candidate;
+    if (it == 0) break;
+  }
+  for (double& f : best.fractions) f *= lo;
+  bool moved = false;
+  for (double f : best.fractions) moved = moved || f > 0;
+  if (!moved) best = DetourStart{{}, std::vector<double>(p.uavs, 0.0)};
+  return best;
 }
 
 }  // namespace isac::trajectory

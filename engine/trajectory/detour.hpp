@@ -1,14 +1,16 @@
 #pragma once
 // A flight towards each UAV's own users (docs/model.md §6.7, "Detour
-// start"): where `sca`'s first trajectory step starts, in place of the
-// straight line. Built from the realization's ground nodes, not from the
-// job's cluster centres.
+// round"): the trajectory of `sca`'s first BCD round, in place of a step
+// from the straight line. Built from the realization's ground nodes, not
+// from the job's cluster centres.
+#include <vector>
+
 #include "engine/model/slot.hpp"
 #include "engine/model/trajectory.hpp"
 
 namespace isac::trajectory {
 
-// Where UAV u's detour heads: the centroid of its users moved `stop_range`
+// Where UAV u's detour dwells: the centroid of its users moved `stop_range`
 // (m, horizontal) towards the nearest point of the start -> end segment, at
 // most to that point; that point of the segment nearest the start if the
 // UAV serves no user.
@@ -16,13 +18,34 @@ model::Point2 detour_target(const model::ScenarioParams& p, const model::GroundN
                             double stop_range);
 
 // Every UAV flies from o[0] towards its target at a_max tau per slot (less
-// `slack`, m), hovers there, and leaves in time to reach o[N] at a_max tau
-// per slot, at its straight-line altitude; the path is then the mixture
-// line + fraction (detour - line). A target the slots cannot reach and
-// return from is moved towards the line until they can. Meets (8f) and (8g),
-// and (8e) where the climb to the straight-line altitude fits in `slack`;
-// the caller projects it and checks (8d), (8h) and the heading bound.
+// `slack`, m), dwells there, and leaves in time to reach o[N] at a_max tau
+// per slot, at its straight-line altitude; UAV u's path is then the mixture
+// line + fractions[u] (detour - line). The dwell hovers (`dwell_step` 0) or
+// goes back and forth along the start -> end axis by `dwell_step` m per
+// slot: at the least-power speed that costs less energy than a hover. A
+// target the slots cannot reach and return from is moved towards the line
+// until they can. Meets (8f) and (8g), and (8e) where the climb to the
+// straight-line altitude fits in `slack`; the caller projects it and checks
+// (8d), (8h) and the heading bound.
 model::Trajectory detour(const model::ScenarioParams& p, const model::GroundNodes& nodes,
-                         double stop_range, double fraction, double slack);
+                         double stop_range, const std::vector<double>& fractions, double slack,
+                         double dwell_step);
+
+struct DetourStart {
+  model::Trajectory trajectory;   // empty when no UAV can leave the line
+  std::vector<double> fractions;  // [U] of each UAV's detour
+};
+
+// The detour round's trajectory: for each UAV the largest fraction, among 1
+// and a bisection below it, at which the projected flight meets (8d)-(8h)
+// and the heading bound (flight_feasibility.hpp) and the UAV's targets can
+// meet their CRBs within P_max in every slot where they could on the line
+// (model::least_sensing_power); then `backoff` times those fractions where
+// that passes the same checks for all UAVs together (else smaller common
+// multiples of them). The dwell goes back and forth at the least-power
+// speed while heading_change_max allows reversals, else hovers.
+DetourStart detour_start(const model::ScenarioParams& p, const model::GroundNodes& nodes,
+                         const std::vector<model::SlotFading>& fading, double stop_range,
+                         double backoff);
 
 }  // namespace isac::trajectory

@@ -8,7 +8,7 @@
 #include "engine/model/geometry.hpp"
 #include "engine/model/slot_gradient.hpp"
 #include "engine/trajectory/beam_tracker.hpp"
-#include "engine/trajectory/detour.hpp"
+#include "engine/trajectory/flight_feasibility.hpp"
 
 namespace isac::trajectory {
 namespace {
@@ -19,10 +19,7 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-// The projection keeps steps this much (m) below a_max tau, so that its
-// rounding never carries a candidate over (8e); and the energy is treated as
-// active this much (J) below its allowance.
-constexpr double kLengthMargin = 1e-6;
+// The energy is treated as active this much (J) below its allowance.
 constexpr double kEnergyMargin = 150.0;
 
 // The free coordinates: x, y, H of o_u[n] for n = 1..N-1 ((8f) fixes o[0], o[N]).
@@ -90,74 +87,6 @@ class Merit {
   const std::vector<model::SlotBeams>& beams_;
   BeamTracker tracker_;
 };
-
-// Flight energy the UAVs may spend: what (8d) leaves after the largest
-// communication and sensing energy (P_max in every slot).
-double flight_allowance(const model::ScenarioParams& p) {
-  return p.energy_budget - p.slots * p.slot_duration() * p.p_max;
-}
-
-// Moves a and b towards each other (only the free ones) until |b - a| <= length.
-void shorten(model::Vec3& a, bool a_free, model::Vec3& b, bool b_free, double length) {
-  const double d = model::distance(a, b);
-  if (d <= length || !(a_free || b_free)) return;
-  const double excess = d - length;
-  const double share = a_free && b_free ? 0.5 * excess : excess;
-  const model::Vec3 unit{(b.x - a.x) / d, (b.y - a.y) / d, (b.z - a.z) / d};
-  if (a_free) a = {a.x + share * unit.x, a.y + share * unit.y, a.z + share * unit.z};
-  if (b_free) b = {b.x - share * unit.x, b.y - share * unit.y, b.z - share * unit.z};
-}
-
-// Pushes a and b apart horizontally, half each, until |a - b| >= length. The
-// horizontal direction is theirs, or across the start -> end axis when they
-// are on one vertical (a to its left); pushing along a vertical could fight
-// the altitude limits.
-void separate(model::Vec3& a, model::Vec3& b, double length, const model::ScenarioParams& p) {
-  const double dz = a.z - b.z;
-  const double h = std::hypot(a.x - b.x, a.y - b.y);
-  if (h * h + dz * dz >= length * length) return;
-  double ux = 0, uy = 0;
-  if (h > 1e-9) {
-    ux = (a.x - b.x) / h;
-    uy = (a.y - b.y) / h;
-  } else {
-    const double ax = p.end.x - p.start.x, ay = p.end.y - p.start.y;
-    const double norm = std::hypot(ax, ay);
-    ux = norm > 0 ? -ay / norm : 1.0;
-    uy = norm > 0 ? ax / norm : 0.0;
-  }
-  const double push = 0.5 * (std::sqrt(length * length - dz * dz) - h);
-  a = {a.x + push * ux, a.y + push * uy, a.z};
-  b = {b.x - push * ux, b.y - push * uy, b.z};
-}
-
-// A trajectory near `t` that meets (8e), (8g) and (8h): cyclic projections
-// onto the odd steps and the even steps of every path (each a product of
-// independent pairs, projected in closed form), the altitude box, and the
-// separations, with the step bound tightened by kLengthMargin and the
-// separation widened by it. (8f) holds throughout: o[0] and o[N] never move.
-// Returns false if the result still breaks one of them after `sweeps` cycles.
-bool project_flight(model::Trajectory& t, const model::ScenarioParams& p, int sweeps) {
-  const int slots = t.slots();
-  const double length = p.speed_max_3d * p.slot_duration() - kLengthMargin;
-  const double apart = p.separation_min + kLengthMargin;
-  const auto free = [&](int n) { return n >= 1 && n < slots; };
-  for (int sweep = 0; sweep < sweeps; ++sweep) {
-    for (int n = 1; n < slots; ++n)
-      for (int a = 0; a < t.uavs(); ++a)
-        for (int b = a + 1; b < t.uavs(); ++b) separate(t.uav[a][n], t.uav[b][n], apart, p);
-    for (model::Path& path : t.uav) {
-      for (int parity = 1; parity >= 0; --parity)
-        for (int n = 2 - parity; n <= slots; n += 2)
-          shorten(path[n - 1], free(n - 1), path[n], free(n), length);
-      for (int n = 1; n < slots; ++n)
-        path[n].z = std::clamp(path[n].z, p.altitude_min, p.altitude_max);
-    }
-    const model::TrajectoryViolations v = model::trajectory_violations(t, p);
-    if (v.speed <= 0 && v.altitude <= 0 && v.separation <= 0) return true;
-  }
-  return false;
-}
 
 // The gradient of each path in the metric |D|^2 + mu |first differences of
 // D|^2 (o[0], o[N] fixed): (I + mu T)^{-1} g per UAV and coordinate, T the
@@ -240,63 +169,6 @@ model::Trajectory moved(const model::ScenarioParams& p, const model::Trajectory&
   return out;
 }
 
-bool meets_flight_constraints(const model::ScenarioParams& p, const model::Trajectory& t) {
-  const model::TrajectoryViolations v = model::trajectory_violations(t, p);
-  if (v.speed > 0 || v.altitude > 0 || v.separation > 0 || v.endpoints > 0 || v.heading > 0)
-    return false;
-  for (const model::Path& path : t.uav)
-    if (model::path_flight_energy(path, p.slot_duration(), p.energy) > flight_allowance(p))
-      return false;
-  return true;
-}
-
-// Replaces out.trajectory and lin by the detour start (trajectory/detour.hpp)
-// at the largest fraction, among 1 and a bisection below it, that meets
-// (8d)-(8h) and the heading bound after the projection and where the
-// tracked beams still meet the CRBs that fitted in P_max; keeps `current`
-// if none does.
-void start_from_detour(const model::ScenarioParams& p, const model::GroundNodes& nodes,
-                       const Merit& merit, const Layout& layout, const ScaSettings& settings,
-                       ScaStepResult& out, Linearization& lin) {
-  const auto start = Clock::now();
-  // The detour flies this much (m) below a_max tau per slot, room for the
-  // climb to the straight-line altitude and for the projection.
-  constexpr double kSlack = 2.0;
-  constexpr int kBisections = 7;
-  double lo = 0, hi = 1;
-  model::Trajectory found;
-  for (int it = 0; it < kBisections; ++it) {
-    const double f = it == 0 ? 1.0 : 0.5 * (lo + hi);
-    model::Trajectory candidate =
-        detour(p, nodes, settings.detour_stop_range * p.altitude_min, f, kSlack);
-    if (!project_flight(candidate, p, 500) || !meets_flight_constraints(p, candidate) ||
-        !merit.evaluate(candidate, false, layout).feasible) {
-      hi = f;
-      continue;
-    }
-    lo = f;
-    found = std::move(candidate);
-    if (it == 0) break;
-  }
-  if (!found.uav.empty() && settings.detour_backoff < 1.0) {
-    const double f = settings.detour_backoff * lo;
-    model::Trajectory candidate =
-        detour(p, nodes, settings.detour_stop_range * p.altitude_min, f, kSlack);
-    if (project_flight(candidate, p, 500) && meets_flight_constraints(p, candidate) &&
-        merit.evaluate(candidate, false, layout).feasible) {
-      lo = f;
-      found = std::move(candidate);
-    }
-  }
-  if (!found.uav.empty()) {
-    out.detour_fraction = lo;
-    out.trajectory = std::move(found);
-    lin = merit.evaluate(out.trajectory, true, layout);
-    out.merit_detour = out.merit_end = lin.merit;
-  }
-  out.timing.merit_s += seconds_since(start);
-}
-
 }  // namespace
 
 ScaSettings sca_settings(const model::ScenarioParams& p) {
@@ -318,7 +190,6 @@ ScaStepResult sca_step(const model::ScenarioParams& p, const model::GroundNodes&
   out.timing.merit_s += seconds_since(start);
   out.merit_start = out.merit_end = lin.merit;
   if (!lin.feasible || layout.size() == 0) return out;
-  if (settings.detour_start) start_from_detour(p, nodes, merit, layout, settings, out, lin);
 
   double radius = settings.initial_radius;
   const double radius_max = 4.0 * p.speed_max_3d * p.slot_duration();

@@ -26,15 +26,6 @@ struct ScaSettings {
   double min_radius = 0.05;    // the step ends when the radius falls below (m)
   double tolerance = 1e-4;     // ... or when a kept step gains less than this (relative)
   double smoothing = 5;        // mu of the step's metric |D|^2 + mu |differences of D|^2
-  // Start from the detour of trajectory/detour.hpp (stopping this many
-  // altitude_min short of the users' centroid) instead of `current`, when a
-  // fraction of it is feasible (docs/model.md §6.7, "Detour start").
-  bool detour_start = false;
-  double detour_stop_range = 0.5;
-  // The start is this fraction of the largest feasible detour fraction
-  // (where that is feasible too), leaving the step room to move before the
-  // energy budget binds.
-  double detour_backoff = 0.8;
 };
 
 ScaSettings sca_settings(const model::ScenarioParams& p);
@@ -53,16 +44,11 @@ struct ScaStepResult {
   double merit_end = 0;
   int subproblems = 0;
   int kept = 0;
-  // The fraction of the detour the step started from (0: it started from
-  // `current`) and the merit there.
-  double detour_fraction = 0;
-  double merit_detour = 0;
   ScaTiming timing;
 };
 
 // `beams[n]` were designed for slot n at current.at(n + 1). The result meets
-// (8d)-(8h) whenever `current` does (it is `current`, or the detour start
-// with settings.detour_start, if no step is kept).
+// (8d)-(8h) whenever `current` does (it is `current` if no step is kept).
 ScaStepResult sca_step(const model::ScenarioParams& p, const model::GroundNodes& nodes,
                        const std::vector<model::SlotFading>& fading,
                        const model::Trajectory& current, const std::vector<model::SlotBeams>& beams,

@@ -108,13 +108,18 @@ int main(int argc, char** argv) {
         peer_wall, wall / peer_wall, res.history.size() - 1, res.history.front(), res.sum_rate,
         100 * g, energy / 1e3, algorithms::to_string(res.status));
     if (o.rounds)
-      for (std::size_t k = 0; k < t.rounds.size(); ++k)
-        std::printf(
-            "     round %zu: merit %.2f -> %.2f (from %.2f of the detour; %d subproblems, %d "
-            "kept), %d FP iterations, objective %.2f\n",
-            k + 1, t.rounds[k].merit_start, t.rounds[k].merit_end, t.rounds[k].detour_fraction,
-            t.rounds[k].subproblems, t.rounds[k].kept, t.fp_iterations[k + 1],
-            k + 1 < res.history.size() ? res.history[k + 1] : res.sum_rate);
+      for (std::size_t k = 0; k < t.rounds.size(); ++k) {
+        const algorithms::ScaRound& round = t.rounds[k];
+        const double objective = k + 1 < res.history.size() ? res.history[k + 1] : res.sum_rate;
+        if (round.detour) {
+          std::printf("     round %zu: detour, fractions", k + 1);
+          for (double f : round.detour_fractions) std::printf(" %.2f", f);
+        } else {
+          std::printf("     round %zu: merit %.2f -> %.2f (%d subproblems, %d kept)", k + 1,
+                      round.merit_start, round.merit_end, round.subproblems, round.kept);
+        }
+        std::printf(", %d FP iterations, objective kept %.2f\n", t.fp_iterations[k + 1], objective);
+      }
     total += wall;
     beams += t.bcd.beamforming_s;
     merit += t.step.merit_s;

@@ -184,6 +184,25 @@ TEST_CASE("BCD: a patient descent continues past a rejected round") {
   CHECK(patient.trajectory[3 * 3 + 2] == up.uav[0][3].z);
 }
 
+TEST_CASE("BCD: an empty candidate ends the descent, whatever the patience") {
+  const model::ScenarioParams p = small_params();
+  const scenario::Realization r = scenario::make_realization(p, 3, 3);
+  const algorithms::BeamStep beams =
+      [&, calls = 0](const model::Trajectory&, const std::vector<model::SlotChannels>& ch) mutable {
+        return fixed_beams_at(p, r, ch, calls++ == 0 ? 0.8 : 1.0);
+      };
+  int rounds = 0;
+  const algorithms::TrajectoryStep step = [&](const model::Trajectory&,
+                                              const std::vector<model::SlotBeams>&, int round) {
+    ++rounds;
+    return round == 1 ? raised(p) : model::Trajectory{};
+  };
+  const algorithms::JobResult out = algorithms::run_bcd(p, r, beams, step, nullptr, 5);
+  CHECK(rounds == 2);
+  REQUIRE(out.history.size() == 2);
+  CHECK(out.history[1] > out.history[0]);
+}
+
 TEST_CASE("twobf: a learned trajectory with the fixed beams, feasible and finite") {
   model::ScenarioParams p = small_params();
   p.algorithm.rl_episodes = 3;

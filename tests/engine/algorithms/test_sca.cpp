@@ -1,6 +1,7 @@
 // The sca trajectory step and algorithm (docs/model.md §6.7): every kept
 // iterate meets (8d)-(8h) exactly, the step never lowers its merit, and the
 // descent's history never decreases.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -9,6 +10,9 @@
 #include "engine/algorithms/solution_metrics.hpp"
 #include "engine/beamforming/beamforming.hpp"
 #include "engine/model/energy.hpp"
+#include "engine/model/geometry.hpp"
+#include "engine/model/sensing.hpp"
+#include "engine/trajectory/detour.hpp"
 #include "engine/trajectory/straight_line.hpp"
 
 using namespace isac;
@@ -87,7 +91,7 @@ TEST_CASE("sca improves on its BFWOT start with a feasible solution") {
   CHECK(again.history == res.history);
 }
 
-TEST_CASE("sca caps each round's FP, not the BFWOT start's") {
+TEST_CASE("sca caps the FP of its SCA rounds, not the BFWOT start's or the detour round's") {
   model::ScenarioParams p = small_params();
   p.algorithm.bcd_tolerance = 0;  // every round that gains runs
   const scenario::Realization real = scenario::make_realization(p, 32, 0);
@@ -101,8 +105,16 @@ TEST_CASE("sca caps each round's FP, not the BFWOT start's") {
   CHECK(timing.fp_iterations[0] == bfwot.fp_iterations);
   CHECK(res.history.front() == Approx(bfwot.history.back()).epsilon(1e-12));
   CHECK(bfwot.fp_iterations > algorithms::kRoundFpIterations);
-  for (std::size_t k = 1; k < timing.fp_iterations.size(); ++k)
+  // Round 1 is the detour, whose FP starts from the fixed beams and runs in
+  // full; the SCA rounds after it are capped.
+  REQUIRE(timing.rounds.size() + 1 == timing.fp_iterations.size());
+  REQUIRE(timing.rounds.size() >= 2);
+  CHECK(timing.rounds[0].detour);
+  CHECK(timing.fp_iterations[1] <= p.algorithm.bf_max_iterations);
+  for (std::size_t k = 2; k < timing.fp_iterations.size(); ++k) {
+    CHECK_FALSE(timing.rounds[k - 1].detour);
     CHECK(timing.fp_iterations[k] <= algorithms::kRoundFpIterations);
+  }
   // A job's own smaller cap applies to the rounds too.
   p.algorithm.bf_max_iterations = 4;
   algorithms::ScaBcdTiming tight;
@@ -128,47 +140,88 @@ TEST_CASE("trajectory_violations measures the heading change between moving slot
   CHECK(model::trajectory_violations(t, p).heading == 0);
 }
 
-TEST_CASE("the sca step's detour start meets (8d)-(8h) and heads for the users") {
+TEST_CASE("the detour round meets (8d)-(8h), heads for the users and keeps the CRBs reachable") {
   for (double heading : {3.14159265358979323846, 0.3}) {
     model::ScenarioParams p = small_params();
     p.heading_change_max = heading;
+    const model::LinkConstants k = model::link_constants(p);
     for (int r = 0; r < 2; ++r) {
       const scenario::Realization real = scenario::make_realization(p, 33, r);
       const model::Trajectory line = trajectory::straight_line(p);
-      const std::vector<model::SlotBeams> beams = line_beams(p, real, line);
-      trajectory::ScaSettings settings = trajectory::sca_settings(p);
-      settings.detour_start = true;
-      settings.iterations = 0;  // the start itself
-      const trajectory::ScaStepResult start =
-          trajectory::sca_step(p, real.nodes, real.slots, line, beams, settings);
+      const trajectory::DetourStart start = trajectory::detour_start(
+          p, real.nodes, real.slots, algorithms::kDetourStopRange * p.altitude_min,
+          algorithms::kDetourBackoff);
       INFO("realization " << r << ", heading bound " << heading);
+      REQUIRE(start.fractions.size() == static_cast<std::size_t>(p.uavs));
+      if (heading > 3) REQUIRE_FALSE(start.trajectory.uav.empty());
+      if (start.trajectory.uav.empty()) continue;
       check_flight(p, start.trajectory);
-      if (heading > 3) REQUIRE(start.detour_fraction > 0);
-      if (start.detour_fraction > 0) {
-        // Every UAV is closer to its users' centroid at mid-flight than on the line.
-        for (int u = 0; u < p.uavs; ++u) {
-          double cx = 0, cy = 0;
-          int count = 0;
-          for (std::size_t v = 0; v < real.nodes.users.size(); ++v)
-            if (real.nodes.user_uav[v] == u) {
-              cx += real.nodes.users[v].x;
-              cy += real.nodes.users[v].y;
-              ++count;
-            }
-          cx /= count;
-          cy /= count;
-          const model::Vec3& o = start.trajectory.uav[u][p.slots / 2];
-          const model::Vec3& l = line.uav[u][p.slots / 2];
-          CHECK(std::hypot(o.x - cx, o.y - cy) < std::hypot(l.x - cx, l.y - cy));
+      for (int u = 0; u < p.uavs; ++u) {
+        CHECK(start.fractions[u] >= 0);
+        CHECK(start.fractions[u] <= algorithms::kDetourBackoff);
+        if (start.fractions[u] == 0) continue;
+        // It comes closer to its users' centroid than the line does.
+        double cx = 0, cy = 0;
+        int count = 0;
+        for (std::size_t v = 0; v < real.nodes.users.size(); ++v)
+          if (real.nodes.user_uav[v] == u) {
+            cx += real.nodes.users[v].x;
+            cy += real.nodes.users[v].y;
+            ++count;
+          }
+        cx /= count;
+        cy /= count;
+        double detour_gap = 1e300, line_gap = 1e300;
+        for (int n = 0; n <= p.slots; ++n) {
+          const model::Vec3 &o = start.trajectory.uav[u][n], &l = line.uav[u][n];
+          detour_gap = std::min(detour_gap, std::hypot(o.x - cx, o.y - cy));
+          line_gap = std::min(line_gap, std::hypot(l.x - cx, l.y - cy));
         }
-        CHECK(start.merit_end == start.merit_detour);
+        // (A centroid within the stop range of the line is a dwell on it.)
+        if (line_gap > algorithms::kDetourStopRange * p.altitude_min + 1)
+          CHECK(detour_gap < line_gap);
       }
-      settings.iterations = trajectory::sca_settings(p).iterations;
-      const trajectory::ScaStepResult step =
-          trajectory::sca_step(p, real.nodes, real.slots, line, beams, settings);
-      check_flight(p, step.trajectory);
-      CHECK(step.detour_fraction == start.detour_fraction);
-      CHECK(step.merit_end >= step.merit_detour);
+      // Wherever a UAV's CRBs could be met within P_max on the line, they
+      // still can on the detour.
+      const auto least = [&](const model::Vec3& o, int s, int u) {
+        double power = 0;
+        for (std::size_t t = 0; t < real.nodes.targets.size(); ++t)
+          if (real.nodes.target_uav[t] == u)
+            power += model::least_sensing_power(
+                model::target_sensing(model::link_geometry(o, real.nodes.targets[t]),
+                                      real.slots[s].nlos_echo[t], k.rcs, k.kappa, k.los),
+                k.noise_power, p.crb_threshold);
+        return power;
+      };
+      for (int s = 0; s < p.slots; ++s)
+        for (int u = 0; u < p.uavs; ++u)
+          if (least(line.uav[u][s + 1], s, u) <= p.p_max)
+            CHECK(least(start.trajectory.uav[u][s + 1], s, u) <= p.p_max);
     }
+  }
+}
+
+TEST_CASE(
+    "the detour dwells back and forth at the least-power speed, which costs less than a hover") {
+  const model::ScenarioParams p;  // the defaults: 50 slots leave time to dwell
+  const scenario::Realization real = scenario::make_realization(p, 33, 0);
+  const double step = p.slot_duration() * model::least_power_speed(p.energy, p.speed_max_3d);
+  const std::vector<double> full(p.uavs, 1.0);
+  const model::Trajectory zigzag = trajectory::detour(p, real.nodes, 0, full, 2.0, step);
+  const model::Trajectory hover = trajectory::detour(p, real.nodes, 0, full, 2.0, 0.0);
+  for (int u = 0; u < p.uavs; ++u) {
+    int dwell = 0;
+    for (int n = 1; n < p.slots; ++n) {
+      const model::Vec3 &a = hover.uav[u][n - 1], &b = hover.uav[u][n];
+      if (std::hypot(b.x - a.x, b.y - a.y) > 0) continue;
+      ++dwell;
+      // Where the hover stays, the zig-zag moves by the least-power step.
+      const model::Vec3 &za = zigzag.uav[u][n - 1], &zb = zigzag.uav[u][n];
+      CHECK(std::hypot(zb.x - za.x, zb.y - za.y) <= step + 1e-9);
+    }
+    INFO("UAV " << u);
+    CHECK(dwell > 0);
+    CHECK(model::path_flight_energy(zigzag.uav[u], p.slot_duration(), p.energy) <
+          model::path_flight_energy(hover.uav[u], p.slot_duration(), p.energy));
   }
 }

@@ -203,3 +203,44 @@ TEST_CASE("fixed beams meet the CRB with the least power and give users the rest
   CHECK(ms.crb[0] > 1e-12);
   CHECK(starved.user.col(0).squaredNorm() == 0.0);
 }
+
+TEST_CASE("the least-power speed is the minimum of the flight power") {
+  const EnergyConstants c;
+  const double v = least_power_speed(c, 20);
+  // A fine scan agrees, and the power is flat there (a minimum, not an end).
+  double best = 0;
+  for (int i = 0; i <= 20000; ++i)
+    if (flight_power(i * 1e-3, 0, c) < flight_power(best, 0, c)) best = i * 1e-3;
+  CHECK(v == Approx(best).margin(2e-3));
+  CHECK(v > 5);
+  CHECK(v < 15);
+  CHECK(flight_power(v, 0, c) < flight_power(0, 0, c));
+  const double h = 1e-3;
+  CHECK(std::abs(flight_power(v + h, 0, c) - flight_power(v - h, 0, c)) / (2 * h) < 1e-2);
+  // A speed cap below the minimum is the answer itself.
+  CHECK(least_power_speed(c, 4) == Approx(4).margin(1e-6));
+}
+
+TEST_CASE(
+    "the least sensing power meets the CRB along Q's top eigenvector, and no beam does better") {
+  const LosConstants k{11.95, 0.136};
+  const CMatrix phi = random_matrix(4, 21);
+  const TargetSensing t =
+      target_sensing(link_geometry({0, 0, 150}, {90, 60}), phi, 0.0199526, 1.0, k);
+  const double least = least_sensing_power(t, 1e-14, 1e-6);
+  const Eigen::SelfAdjointEigenSolver<CMatrix> eig(t.fisher_gain);
+  const CVector top = eig.eigenvectors().col(3);
+  CHECK(crb(t, least * top * top.adjoint(), 1e-14) == Approx(1e-6).epsilon(1e-10));
+  // Steering beams and random unit beams all need at least as much.
+  for (unsigned seed = 0; seed < 20; ++seed) {
+    std::srand(seed + 100);
+    const CVector b = seed == 0 ? CVector(steering_vector(t.elevation, 4) / 2.0)
+                                : CVector(CVector::Random(4).normalized());
+    const double power =
+        required_fisher_trace(t, 1e-14, 1e-6) / (b.adjoint() * t.fisher_gain * b).value().real();
+    CHECK(power >= least * (1 - 1e-12));
+  }
+  TargetSensing blind = t;
+  blind.fisher_gain.setZero();
+  CHECK(std::isinf(least_sensing_power(blind, 1e-14, 1e-6)));
+}
