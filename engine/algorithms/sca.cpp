@@ -28,8 +28,9 @@ JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r
     return bf;
   };
   // The SCA step is deterministic: once one of its rounds is rejected, the
-  // next would repeat it, so the descent ends (an empty candidate). A
-  // rejected detour round is followed by the SCA step from the line.
+  // next would repeat it, so the descent ends (an empty candidate), as it
+  // does when a step keeps no move. A rejected detour round is followed by
+  // the SCA step from the line.
   model::Trajectory last_sca;
   const TrajectoryStep trajectory_step = [&](const model::Trajectory& current,
                                              const std::vector<model::SlotBeams>& beams,
@@ -37,8 +38,7 @@ JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r
     if (!last_sca.uav.empty() && current.uav != last_sca.uav) return model::Trajectory{};
     if (round == 1) {
       const auto t0 = std::chrono::steady_clock::now();
-      trajectory::DetourStart detour = trajectory::detour_start(
-          p, r.nodes, r.slots, kDetourStopRange * p.altitude_min, kDetourBackoff);
+      trajectory::DetourStart detour = trajectory::detour_start(p, r.nodes, r.slots);
       t.step.merit_s +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (!detour.trajectory.uav.empty()) {
@@ -54,6 +54,7 @@ JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r
         trajectory::sca_step(p, r.nodes, r.slots, current, beams, settings);
     t.step.merit_s += step.timing.merit_s;
     t.step.projection_s += step.timing.projection_s;
+    if (step.kept == 0) return model::Trajectory{};
     t.rounds.push_back({step.merit_start, step.merit_end, step.subproblems, step.kept, false, {}});
     start = std::move(step.beams);
     last_sca = step.trajectory;

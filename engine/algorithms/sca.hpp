@@ -13,12 +13,6 @@ namespace isac::algorithms {
 // descent's later rounds carry the FP on where a round stops it.
 inline constexpr int kRoundFpIterations = 15;
 
-// The detour round (trajectory/detour.hpp, docs/model.md §6.7): the dwell
-// stops this many altitude_min short of the users' centroid, and the flight
-// takes this fraction of each UAV's largest feasible detour.
-inline constexpr double kDetourStopRange = 0.5;
-inline constexpr double kDetourBackoff = 0.8;
-
 // What the trajectory step did in one BCD round.
 struct ScaRound {
   double merit_start = 0, merit_end = 0;  // bit/Hz, the step's merit (tracked beams)

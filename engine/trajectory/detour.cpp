@@ -53,8 +53,8 @@ bool sensing_fits(const model::ScenarioParams& p, const model::GroundNodes& node
 
 }  // namespace
 
-model::Point2 detour_target(const model::ScenarioParams& p, const model::GroundNodes& nodes, int u,
-                            double stop_range) {
+model::Point2 detour_target(const model::ScenarioParams& p, const model::GroundNodes& nodes,
+                            int u) {
   model::Point2 centroid;
   int count = 0;
   for (std::size_t v = 0; v < nodes.users.size(); ++v) {
@@ -64,15 +64,11 @@ model::Point2 detour_target(const model::ScenarioParams& p, const model::GroundN
     ++count;
   }
   if (count == 0) return nearest_on_line(p, {p.start.x, p.start.y});
-  centroid = {centroid.x / count, centroid.y / count};
-  const model::Point2 q = nearest_on_line(p, centroid);
-  const double gap = distance(centroid, q);
-  return gap > stop_range ? lerp(centroid, q, stop_range / gap) : q;
+  return {centroid.x / count, centroid.y / count};
 }
 
 model::Trajectory detour(const model::ScenarioParams& p, const model::GroundNodes& nodes,
-                         double stop_range, const std::vector<double>& fractions, double slack,
-                         double dwell_step) {
+                         const std::vector<double>& fractions, double slack, double dwell_step) {
   const model::Trajectory line = straight_line(p);
   model::Trajectory out = line;
   const int slots = p.slots;
@@ -84,7 +80,7 @@ model::Trajectory detour(const model::ScenarioParams& p, const model::GroundNode
   for (int u = 0; u < p.uavs; ++u) {
     const double fraction = fractions[u];
     if (fraction == 0) continue;
-    model::Point2 target = detour_target(p, nodes, u, stop_range);
+    model::Point2 target = detour_target(p, nodes, u);
     const model::Point2 q = nearest_on_line(p, target);
     // Moved towards the line (which the slots always reach) until the
     // flight out and back fits in the horizon.
@@ -118,8 +114,7 @@ model::Trajectory detour(const model::ScenarioParams& p, const model::GroundNode
 }
 
 DetourStart detour_start(const model::ScenarioParams& p, const model::GroundNodes& nodes,
-                         const std::vector<model::SlotFading>& fading, double stop_range,
-                         double backoff) {
+                         const std::vector<model::SlotFading>& fading) {
   // The detour flies this much (m) below a_max tau per slot, room for the
   // climb to the straight-line altitude and for the projection.
   constexpr double kSlack = 2.0;
@@ -135,7 +130,7 @@ DetourStart detour_start(const model::ScenarioParams& p, const model::GroundNode
     for (int s = 0; s < p.slots; ++s)
       fits_on_line[u][s] = sensing_fits(p, nodes, fading[s], k, u, line.uav[u][s + 1]);
   const auto feasible = [&](const std::vector<double>& fractions, model::Trajectory& out) {
-    out = detour(p, nodes, stop_range, fractions, kSlack, dwell);
+    out = detour(p, nodes, fractions, kSlack, dwell);
     if (!project_flight(out, p, 500) || !meets_flight_constraints(p, out)) return false;
     for (int u = 0; u < p.uavs; ++u)
       for (int s = 0; s < p.slots; ++s)
@@ -161,11 +156,11 @@ DetourStart detour_start(const model::ScenarioParams& p, const model::GroundNode
     }
     best.fractions[u] = lo;
   }
-  // Together, at backoff times each UAV's own largest fraction, else at a
-  // smaller common multiple (the UAVs meet only through (8h)).
-  double lo = 0, hi = backoff;
+  // Together at those fractions, else at the largest common multiple of
+  // them found (the UAVs meet only through (8h)).
+  double lo = 0, hi = 1;
   for (int it = 0; it < kBisections; ++it) {
-    const double scale = it == 0 ? backoff : 0.5 * (lo + hi);
+    const double scale = it == 0 ? 1.0 : 0.5 * (lo + hi);
     std::vector<double> fractions = best.fractions;
     for (double& f : fractions) f *= scale;
     if (!feasible(fractions, candidate)) {

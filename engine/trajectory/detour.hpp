@@ -10,12 +10,9 @@
 
 namespace isac::trajectory {
 
-// Where UAV u's detour dwells: the centroid of its users moved `stop_range`
-// (m, horizontal) towards the nearest point of the start -> end segment, at
-// most to that point; that point of the segment nearest the start if the
-// UAV serves no user.
-model::Point2 detour_target(const model::ScenarioParams& p, const model::GroundNodes& nodes, int u,
-                            double stop_range);
+// Where UAV u's detour dwells: the centroid of its users; the point of the
+// start -> end segment nearest the start if the UAV serves no user.
+model::Point2 detour_target(const model::ScenarioParams& p, const model::GroundNodes& nodes, int u);
 
 // Every UAV flies from o[0] towards its target at a_max tau per slot (less
 // `slack`, m), dwells there, and leaves in time to reach o[N] at a_max tau
@@ -28,24 +25,23 @@ model::Point2 detour_target(const model::ScenarioParams& p, const model::GroundN
 // straight-line altitude fits in `slack`; the caller projects it and checks
 // (8d), (8h) and the heading bound.
 model::Trajectory detour(const model::ScenarioParams& p, const model::GroundNodes& nodes,
-                         double stop_range, const std::vector<double>& fractions, double slack,
-                         double dwell_step);
+                         const std::vector<double>& fractions, double slack, double dwell_step);
 
 struct DetourStart {
   model::Trajectory trajectory;   // empty when no UAV can leave the line
   std::vector<double> fractions;  // [U] of each UAV's detour
 };
 
-// The detour round's trajectory: for each UAV the largest fraction, among 1
-// and a bisection below it, at which the projected flight meets (8d)-(8h)
-// and the heading bound (flight_feasibility.hpp) and the UAV's targets can
-// meet their CRBs within P_max in every slot where they could on the line
-// (model::least_sensing_power); then `backoff` times those fractions where
-// that passes the same checks for all UAVs together (else smaller common
-// multiples of them). The dwell goes back and forth at the least-power
-// speed while heading_change_max allows reversals, else hovers.
+// The detour round's trajectory: for each UAV (the others on the line) the
+// largest fraction, among 1 and a bisection below it, at which the
+// projected flight meets (8d)-(8h) and the heading bound
+// (flight_feasibility.hpp) and the UAV's targets can meet their CRBs within
+// P_max in every slot where they could on the line
+// (model::least_sensing_power); then all UAVs at those fractions where that
+// passes the same checks, else at a smaller common multiple of them. The
+// dwell goes back and forth at the least-power speed while
+// heading_change_max allows reversals, else hovers.
 DetourStart detour_start(const model::ScenarioParams& p, const model::GroundNodes& nodes,
-                         const std::vector<model::SlotFading>& fading, double stop_range,
-                         double backoff);
+                         const std::vector<model::SlotFading>& fading);
 
 }  // namespace isac::trajectory

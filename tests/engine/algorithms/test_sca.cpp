@@ -148,9 +148,7 @@ TEST_CASE("the detour round meets (8d)-(8h), heads for the users and keeps the C
     for (int r = 0; r < 2; ++r) {
       const scenario::Realization real = scenario::make_realization(p, 33, r);
       const model::Trajectory line = trajectory::straight_line(p);
-      const trajectory::DetourStart start = trajectory::detour_start(
-          p, real.nodes, real.slots, algorithms::kDetourStopRange * p.altitude_min,
-          algorithms::kDetourBackoff);
+      const trajectory::DetourStart start = trajectory::detour_start(p, real.nodes, real.slots);
       INFO("realization " << r << ", heading bound " << heading);
       REQUIRE(start.fractions.size() == static_cast<std::size_t>(p.uavs));
       if (heading > 3) REQUIRE_FALSE(start.trajectory.uav.empty());
@@ -158,7 +156,7 @@ TEST_CASE("the detour round meets (8d)-(8h), heads for the users and keeps the C
       check_flight(p, start.trajectory);
       for (int u = 0; u < p.uavs; ++u) {
         CHECK(start.fractions[u] >= 0);
-        CHECK(start.fractions[u] <= algorithms::kDetourBackoff);
+        CHECK(start.fractions[u] <= 1);
         if (start.fractions[u] == 0) continue;
         // It comes closer to its users' centroid than the line does.
         double cx = 0, cy = 0;
@@ -177,9 +175,7 @@ TEST_CASE("the detour round meets (8d)-(8h), heads for the users and keeps the C
           detour_gap = std::min(detour_gap, std::hypot(o.x - cx, o.y - cy));
           line_gap = std::min(line_gap, std::hypot(l.x - cx, l.y - cy));
         }
-        // (A centroid within the stop range of the line is a dwell on it.)
-        if (line_gap > algorithms::kDetourStopRange * p.altitude_min + 1)
-          CHECK(detour_gap < line_gap);
+        CHECK(detour_gap < line_gap);
       }
       // Wherever a UAV's CRBs could be met within P_max on the line, they
       // still can on the detour.
@@ -207,8 +203,8 @@ TEST_CASE(
   const scenario::Realization real = scenario::make_realization(p, 33, 0);
   const double step = p.slot_duration() * model::least_power_speed(p.energy, p.speed_max_3d);
   const std::vector<double> full(p.uavs, 1.0);
-  const model::Trajectory zigzag = trajectory::detour(p, real.nodes, 0, full, 2.0, step);
-  const model::Trajectory hover = trajectory::detour(p, real.nodes, 0, full, 2.0, 0.0);
+  const model::Trajectory zigzag = trajectory::detour(p, real.nodes, full, 2.0, step);
+  const model::Trajectory hover = trajectory::detour(p, real.nodes, full, 2.0, 0.0);
   for (int u = 0; u < p.uavs; ++u) {
     int dwell = 0;
     for (int n = 1; n < p.slots; ++n) {
