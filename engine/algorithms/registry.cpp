@@ -34,7 +34,7 @@ constexpr std::array kAlgorithms{
           [](const model::ScenarioParams& p, const scenario::Realization& r) {
             return run_sca(p, r);
           },
-          6.5, false},
+          4.5, false},
 };
 
 // Every algorithm's work grows with the slots and the users and targets
