@@ -1,8 +1,9 @@
 #pragma once
 // `sca`: block coordinate descent alternating the FP beamforming
-// (beamforming::optimize_beams) with the successive-convex-approximation
-// trajectory step (trajectory/sca_step.hpp), under run_bcd's acceptance rule
-// (docs/model.md §6, "Trajectory optimization (sca)").
+// (beamforming::optimize_beams) with trajectory rounds, under run_bcd's
+// acceptance rule (docs/model.md §6.7): the first flies each UAV to its
+// users (trajectory/detour.hpp), the others take the successive-convex-
+// approximation step (trajectory/sca_step.hpp).
 #include "engine/algorithms/bcd.hpp"
 #include "engine/trajectory/sca_step.hpp"
 
