@@ -51,6 +51,39 @@ bool sensing_fits(const model::ScenarioParams& p, const model::GroundNodes& node
   return power <= p.p_max;
 }
 
+double wrap_angle(double a) {
+  return std::remainder(a, 2.0 * std::numbers::pi);
+}
+
+// The dwell under a heading bound below pi: `edges` steps of `step` m from
+// `target`, each turning by the same angle theta from the previous one (the
+// first from the arrival heading `arrival`), theta the largest in magnitude
+// within `max_turn` at which one more such turn lines the UAV up for `end`:
+// an arc of a circle, so every heading change of the dwell, its entry and
+// its exit is |theta|. Returns the dwell's positions after `target`.
+std::vector<model::Point2> orbit(model::Point2 target, double arrival, model::Point2 end, int edges,
+                                 double step, double max_turn) {
+  std::vector<model::Point2> out(edges);
+  double exit = std::atan2(end.y - target.y, end.x - target.x);
+  for (int pass = 0; pass < 3; ++pass) {
+    const double gap = wrap_angle(exit - arrival);
+    const double full = 2.0 * std::numbers::pi;
+    double theta = 0;
+    for (int m = -edges - 2; m <= edges + 2; ++m) {
+      const double t = (gap + full * m) / (edges + 1);
+      if (std::abs(t) <= max_turn && std::abs(t) > std::abs(theta)) theta = t;
+    }
+    model::Point2 at = target;
+    for (int k = 1; k <= edges; ++k) {
+      const double heading = arrival + k * theta;
+      at = {at.x + step * std::cos(heading), at.y + step * std::sin(heading)};
+      out[k - 1] = at;
+    }
+    exit = std::atan2(end.y - at.y, end.x - at.x);
+  }
+  return out;
+}
+
 }  // namespace
 
 model::Point2 detour_target(const model::ScenarioParams& p, const model::GroundNodes& nodes,
@@ -68,7 +101,8 @@ model::Point2 detour_target(const model::ScenarioParams& p, const model::GroundN
 }
 
 model::Trajectory detour(const model::ScenarioParams& p, const model::GroundNodes& nodes,
-                         const std::vector<double>& fractions, double slack, double dwell_step) {
+                         const std::vector<double>& fractions, double slack, double dwell_step,
+                         double dwell_turn) {
   const model::Trajectory line = straight_line(p);
   model::Trajectory out = line;
   const int slots = p.slots;
@@ -95,14 +129,23 @@ model::Trajectory detour(const model::ScenarioParams& p, const model::GroundNode
     }
     const int out_slots = slots_for(s, target, step);
     const int back_slots = slots_for(target, e, step);
+    const int edges = slots - back_slots - out_slots;
+    const bool circling = dwell_step > 0 && dwell_turn < std::numbers::pi && edges > 0;
+    const std::vector<model::Point2> arc =
+        circling ? orbit(target, std::atan2(target.y - s.y, target.x - s.x), e, edges, dwell_step,
+                         dwell_turn)
+                 : std::vector<model::Point2>{};
+    const model::Point2 leave = circling ? arc.back() : target;
     model::Path& path = out.uav[u];
     for (int n = 1; n < slots; ++n) {
       model::Point2 o = target;
       if (n < out_slots)
         o = lerp(s, target, static_cast<double>(n) / out_slots);
       else if (n > slots - back_slots)
-        o = lerp(target, e, static_cast<double>(n - (slots - back_slots)) / back_slots);
-      else if (dwell_step > 0) {
+        o = lerp(leave, e, static_cast<double>(n - (slots - back_slots)) / back_slots);
+      else if (circling) {
+        if (n > out_slots) o = arc[n - out_slots - 1];
+      } else if (dwell_step > 0) {
         const double side = (n - out_slots) % 2 == 0 ? -0.5 : 0.5;
         o = {target.x + side * dwell_step * axis.x, target.y + side * dwell_step * axis.y};
       }
@@ -120,9 +163,11 @@ DetourStart detour_start(const model::ScenarioParams& p, const model::GroundNode
   constexpr double kSlack = 2.0;
   constexpr int kBisections = 7;
   const model::LinkConstants k = model::link_constants(p);
-  const double dwell = p.heading_change_max >= std::numbers::pi
-                           ? p.slot_duration() * model::least_power_speed(p.energy, p.speed_max_3d)
-                           : 0.0;
+  const double dwell = p.slot_duration() * model::least_power_speed(p.energy, p.speed_max_3d);
+  // Below pi the dwell circles, turning by half the bound: at the bound
+  // itself every move of the SCA rounds would break it somewhere.
+  const double turn =
+      p.heading_change_max >= std::numbers::pi ? std::numbers::pi : 0.5 * p.heading_change_max;
   const model::Trajectory line = straight_line(p);
   // [u][s]: the CRBs of UAV u fit in P_max in slot s on the line.
   std::vector<std::vector<bool>> fits_on_line(p.uavs, std::vector<bool>(p.slots));
@@ -130,7 +175,7 @@ DetourStart detour_start(const model::ScenarioParams& p, const model::GroundNode
     for (int s = 0; s < p.slots; ++s)
       fits_on_line[u][s] = sensing_fits(p, nodes, fading[s], k, u, line.uav[u][s + 1]);
   const auto feasible = [&](const std::vector<double>& fractions, model::Trajectory& out) {
-    out = detour(p, nodes, fractions, kSlack, dwell);
+    out = detour(p, nodes, fractions, kSlack, dwell, turn);
     if (!project_flight(out, p, 500) || !meets_flight_constraints(p, out)) return false;
     for (int u = 0; u < p.uavs; ++u)
       for (int s = 0; s < p.slots; ++s)

@@ -17,15 +17,18 @@ model::Point2 detour_target(const model::ScenarioParams& p, const model::GroundN
 // Every UAV flies from o[0] towards its target at a_max tau per slot (less
 // `slack`, m), dwells there, and leaves in time to reach o[N] at a_max tau
 // per slot, at its straight-line altitude; UAV u's path is then the mixture
-// line + fractions[u] (detour - line). The dwell hovers (`dwell_step` 0) or
-// goes back and forth along the start -> end axis by `dwell_step` m per
-// slot: at the least-power speed that costs less energy than a hover. A
-// target the slots cannot reach and return from is moved towards the line
-// until they can. Meets (8f) and (8g), and (8e) where the climb to the
-// straight-line altitude fits in `slack`; the caller projects it and checks
-// (8d), (8h) and the heading bound.
+// line + fractions[u] (detour - line). The dwell moves by `dwell_step` m
+// per slot (0: it hovers): at the least-power speed that costs less energy
+// than a hover. With `dwell_turn` pi it goes back and forth along the
+// start -> end axis; below pi it circles on an arc whose every heading
+// change, entry and exit included, is at most `dwell_turn`. A target the
+// slots cannot reach and return from is moved towards the line until they
+// can. Meets (8f) and (8g), and (8e) where the climb to the straight-line
+// altitude fits in `slack`; the caller projects it and checks (8d), (8h)
+// and the heading bound.
 model::Trajectory detour(const model::ScenarioParams& p, const model::GroundNodes& nodes,
-                         const std::vector<double>& fractions, double slack, double dwell_step);
+                         const std::vector<double>& fractions, double slack, double dwell_step,
+                         double dwell_turn);
 
 struct DetourStart {
   model::Trajectory trajectory;   // empty when no UAV can leave the line
@@ -39,8 +42,9 @@ struct DetourStart {
 // P_max in every slot where they could on the line
 // (model::least_sensing_power); then all UAVs at those fractions where that
 // passes the same checks, else at a smaller common multiple of them. The
-// dwell goes back and forth at the least-power speed while
-// heading_change_max allows reversals, else hovers.
+// dwell moves at the least-power speed: back and forth while
+// heading_change_max allows reversals, else circling with turns of half of
+// it.
 DetourStart detour_start(const model::ScenarioParams& p, const model::GroundNodes& nodes,
                          const std::vector<model::SlotFading>& fading);
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
 #include "engine/algorithms/registry.hpp"
 #include "engine/algorithms/sca.hpp"
@@ -203,8 +204,10 @@ TEST_CASE(
   const scenario::Realization real = scenario::make_realization(p, 33, 0);
   const double step = p.slot_duration() * model::least_power_speed(p.energy, p.speed_max_3d);
   const std::vector<double> full(p.uavs, 1.0);
-  const model::Trajectory zigzag = trajectory::detour(p, real.nodes, full, 2.0, step);
-  const model::Trajectory hover = trajectory::detour(p, real.nodes, full, 2.0, 0.0);
+  const model::Trajectory zigzag =
+      trajectory::detour(p, real.nodes, full, 2.0, step, std::numbers::pi);
+  const model::Trajectory hover =
+      trajectory::detour(p, real.nodes, full, 2.0, 0.0, std::numbers::pi);
   for (int u = 0; u < p.uavs; ++u) {
     int dwell = 0;
     for (int n = 1; n < p.slots; ++n) {
@@ -220,4 +223,39 @@ TEST_CASE(
     CHECK(model::path_flight_energy(zigzag.uav[u], p.slot_duration(), p.energy) <
           model::path_flight_energy(hover.uav[u], p.slot_duration(), p.energy));
   }
+}
+
+TEST_CASE("under a heading bound the detour dwells circling, every turn within the bound") {
+  model::ScenarioParams p;
+  p.heading_change_max = 1.0;
+  const scenario::Realization real = scenario::make_realization(p, 33, 0);
+  const double step = p.slot_duration() * model::least_power_speed(p.energy, p.speed_max_3d);
+  const std::vector<double> full(p.uavs, 1.0);
+  const model::Trajectory circling = trajectory::detour(p, real.nodes, full, 2.0, step, 0.5);
+  const model::Trajectory hover =
+      trajectory::detour(p, real.nodes, full, 2.0, 0.0, std::numbers::pi);
+  // Every heading change, the dwell's entry and exit included, within 0.5
+  // rad (a little over it allows for the exit's alignment), so the 1 rad
+  // bound holds with room.
+  model::ScenarioParams tight = p;
+  tight.heading_change_max = 0.5 + 1e-3;
+  CHECK(model::trajectory_violations(circling, tight).heading == 0);
+  for (int u = 0; u < p.uavs; ++u) {
+    INFO("UAV " << u);
+    int dwell = 0;
+    for (int n = 2; n < p.slots; ++n) {
+      const model::Vec3 &a = hover.uav[u][n - 1], &b = hover.uav[u][n];
+      if (std::hypot(b.x - a.x, b.y - a.y) > 0) continue;
+      ++dwell;
+      const model::Vec3 &ca = circling.uav[u][n - 1], &cb = circling.uav[u][n];
+      CHECK(std::hypot(cb.x - ca.x, cb.y - ca.y) == Approx(step).epsilon(1e-9));
+    }
+    CHECK(dwell > 0);
+    CHECK(model::path_flight_energy(circling.uav[u], p.slot_duration(), p.energy) <
+          model::path_flight_energy(hover.uav[u], p.slot_duration(), p.energy));
+  }
+  // The detour round under the bound: a feasible flight off the line.
+  const trajectory::DetourStart start = trajectory::detour_start(p, real.nodes, real.slots);
+  REQUIRE_FALSE(start.trajectory.uav.empty());
+  check_flight(p, start.trajectory);
 }
