@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <numbers>
 
 #include "engine/model/energy.hpp"
@@ -49,6 +48,23 @@ bool sensing_fits(const model::ScenarioParams& p, const model::GroundNodes& node
     power += model::least_sensing_power(ts, k.noise_power, p.crb_threshold);
   }
   return power <= p.p_max;
+}
+
+// The largest x among 1 and a bisection of (0, 1) in `steps` - 1 steps at
+// which `fits(x)` holds (0 if it never does); `fits` is tried in that order.
+template <typename Fits>
+double largest_feasible(int steps, Fits&& fits) {
+  double lo = 0, hi = 1;
+  for (int it = 0; it < steps; ++it) {
+    const double x = it == 0 ? 1.0 : 0.5 * (lo + hi);
+    if (!fits(x)) {
+      hi = x;
+      continue;
+    }
+    lo = x;
+    if (it == 0) break;
+  }
+  return lo;
 }
 
 double wrap_angle(double a) {
@@ -189,33 +205,20 @@ DetourStart detour_start(const model::ScenarioParams& p, const model::GroundNode
   model::Trajectory candidate;
   for (int u = 0; u < p.uavs; ++u) {
     std::vector<double> fractions(p.uavs, 0.0);
-    double lo = 0, hi = 1;
-    for (int it = 0; it < kBisections; ++it) {
-      fractions[u] = it == 0 ? 1.0 : 0.5 * (lo + hi);
-      if (!feasible(fractions, candidate)) {
-        hi = fractions[u];
-        continue;
-      }
-      lo = fractions[u];
-      if (it == 0) break;
-    }
-    best.fractions[u] = lo;
+    best.fractions[u] = largest_feasible(kBisections, [&](double f) {
+      fractions[u] = f;
+      return feasible(fractions, candidate);
+    });
   }
   // Together at those fractions, else at the largest common multiple of
   // them found (the UAVs meet only through (8h)).
-  double lo = 0, hi = 1;
-  for (int it = 0; it < kBisections; ++it) {
-    const double scale = it == 0 ? 1.0 : 0.5 * (lo + hi);
+  const double lo = largest_feasible(kBisections, [&](double scale) {
     std::vector<double> fractions = best.fractions;
     for (double& f : fractions) f *= scale;
-    if (!feasible(fractions, candidate)) {
-      hi = scale;
-      continue;
-    }
-    lo = scale;
+    if (!feasible(fractions, candidate)) return false;
     best.trajectory = candidate;
-    if (it == 0) break;
-  }
+    return true;
+  });
   for (double& f : best.fractions) f *= lo;
   bool moved = false;
   for (double f : best.fractions) moved = moved || f > 0;

@@ -56,6 +56,20 @@ std::vector<model::SlotBeams> line_beams(const model::ScenarioParams& p,
   return beamforming::optimize_beams(p, real.nodes, line, channels).beams;
 }
 
+// Horizontal length of UAV u's step into slot n.
+double horizontal_step(const model::Trajectory& t, int u, int n) {
+  const model::Vec3 &a = t.uav[u][n - 1], &b = t.uav[u][n];
+  return std::hypot(b.x - a.x, b.y - a.y);
+}
+
+// The slots n >= first (below N) in which UAV u of `hover` stands still.
+std::vector<int> hover_slots(const model::Trajectory& hover, int u, int first) {
+  std::vector<int> out;
+  for (int n = first; n < hover.slots(); ++n)
+    if (!(horizontal_step(hover, u, n) > 0)) out.push_back(n);
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("the sca step keeps (8d)-(8h) exactly and raises its merit") {
@@ -209,17 +223,11 @@ TEST_CASE(
   const model::Trajectory hover =
       trajectory::detour(p, real.nodes, full, 2.0, 0.0, std::numbers::pi);
   for (int u = 0; u < p.uavs; ++u) {
-    int dwell = 0;
-    for (int n = 1; n < p.slots; ++n) {
-      const model::Vec3 &a = hover.uav[u][n - 1], &b = hover.uav[u][n];
-      if (std::hypot(b.x - a.x, b.y - a.y) > 0) continue;
-      ++dwell;
-      // Where the hover stays, the zig-zag moves by the least-power step.
-      const model::Vec3 &za = zigzag.uav[u][n - 1], &zb = zigzag.uav[u][n];
-      CHECK(std::hypot(zb.x - za.x, zb.y - za.y) <= step + 1e-9);
-    }
+    const std::vector<int> dwell = hover_slots(hover, u, 1);
+    // Where the hover stays, the zig-zag moves by the least-power step.
+    for (int n : dwell) CHECK(horizontal_step(zigzag, u, n) <= step + 1e-9);
     INFO("UAV " << u);
-    CHECK(dwell > 0);
+    CHECK(!dwell.empty());
     CHECK(model::path_flight_energy(zigzag.uav[u], p.slot_duration(), p.energy) <
           model::path_flight_energy(hover.uav[u], p.slot_duration(), p.energy));
   }
@@ -242,15 +250,9 @@ TEST_CASE("under a heading bound the detour dwells circling, every turn within t
   CHECK(model::trajectory_violations(circling, tight).heading == 0);
   for (int u = 0; u < p.uavs; ++u) {
     INFO("UAV " << u);
-    int dwell = 0;
-    for (int n = 2; n < p.slots; ++n) {
-      const model::Vec3 &a = hover.uav[u][n - 1], &b = hover.uav[u][n];
-      if (std::hypot(b.x - a.x, b.y - a.y) > 0) continue;
-      ++dwell;
-      const model::Vec3 &ca = circling.uav[u][n - 1], &cb = circling.uav[u][n];
-      CHECK(std::hypot(cb.x - ca.x, cb.y - ca.y) == Approx(step).epsilon(1e-9));
-    }
-    CHECK(dwell > 0);
+    const std::vector<int> dwell = hover_slots(hover, u, 2);
+    for (int n : dwell) CHECK(horizontal_step(circling, u, n) == Approx(step).epsilon(1e-9));
+    CHECK(!dwell.empty());
     CHECK(model::path_flight_energy(circling.uav[u], p.slot_duration(), p.energy) <
           model::path_flight_energy(hover.uav[u], p.slot_duration(), p.energy));
   }
