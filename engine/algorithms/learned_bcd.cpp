@@ -31,7 +31,7 @@ JobResult run_learned_bcd(const model::ScenarioParams& p, const scenario::Realiz
   const TrajectoryStep trajectory_step =
       [&](const model::Trajectory& current, const std::vector<model::SlotBeams>& beams, int round) {
         // The reward scores each slot with beams re-adapted to the positions
-        // flown (docs/model.md, "Trajectory step and BCD"): the current
+        // flown (docs/model.md §6.4): the current
         // beams, held fixed, would be mis-aimed anywhere else.
         trajectory::UavEnvSettings reward;
         reward.fixed_beams_at_positions = true;

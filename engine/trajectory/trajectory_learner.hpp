@@ -12,7 +12,7 @@
 namespace isac::trajectory {
 
 // The values below the paper's are ours, measured on the UAV task
-// (docs/model.md, "Trajectory step and BCD"; docs/rl.md).
+// (docs/model.md §6.6; docs/rl.md).
 struct LearnerSettings {
   int episodes = 70;            // training episodes of N steps each
   int hidden = 64;              // width of both hidden layers of every network

@@ -1,5 +1,5 @@
 // How the UAV environment's reward ranks flights, against the objective
-// after FP beamforming (docs/model.md, "Trajectory step and BCD").
+// after FP beamforming (docs/model.md §6.6).
 //
 //   build/bench_trajectory_reward [REALIZATIONS [GAMMA [SEED]]]
 //     hand-steered flights (every UAV aims at a point a fraction of the way
