@@ -8,6 +8,12 @@ algorithm's mean distance from a UAV to its own users, over slots and
 realizations (the paper's "closer to their users" claim), for the job's
 trajectory and for the learner's own flight.
 
+The realization drawn is REALIZATION, or by default the first one whose
+straight line (`bfwot`) ends `ok`: one where every CRB can be met, so that
+the drawing is not of an instance no algorithm can solve (where every flight
+trades CRB penalties; docs/results.md). Without `bfwot` in the file, or with
+no such realization, realization 0.
+
 usage: /usr/bin/python3 scripts/plot_trajectories.py RESULTS.h5 OUT_STEM [REALIZATION]
 writes OUT_STEM.png and OUT_STEM.pdf"""
 import json
@@ -49,11 +55,17 @@ def main():
     if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
     path, stem = sys.argv[1], sys.argv[2]
-    realization = int(sys.argv[3]) if len(sys.argv) == 4 else 0
     shown = {}
     distances = defaultdict(list)
     with isac_results.Results(path) as r:
-        for row in r.jobs():
+        rows = list(r.jobs())
+        if len(sys.argv) == 4:
+            realization = int(sys.argv[3])
+        else:
+            solvable = sorted(row["realization"] for row in rows
+                              if row["algorithm"] == "bfwot" and row["status"] == "ok")
+            realization = solvable[0] if solvable else 0
+        for row in rows:
             job = row["job"]
             algorithm = row["algorithm"]
             traj = r.array("trajectory", job)
@@ -111,6 +123,7 @@ def main():
     ax2d.grid(True, alpha=0.3)
     ax2d.legend(fontsize=7, title="colour: UAV and its users/targets", title_fontsize=7)
     fig.suptitle(f"UAV trajectories, realization {realization}")
+    print(f"realization drawn: {realization}")
     isac_results.save_figure(fig, stem)
     for algorithm in sorted(distances, key=isac_results.order_key):
         d = distances[algorithm]

@@ -74,7 +74,7 @@ int bcd_history_capacity(const model::ScenarioParams& p) {
 
 JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r,
                   const BeamStep& beam_step, const TrajectoryStep& trajectory_step,
-                  BcdTiming* timing, int patience) {
+                  BcdTiming* timing, int patience, int start_patience) {
   BcdTiming t;
   Solution current = solve_beams(p, r, trajectory::straight_line(p), beam_step, t);
   std::vector<double> history{current.score.sum_rate};
@@ -82,6 +82,8 @@ JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r
   std::vector<double> best_candidate;
   double best_candidate_rate = -std::numeric_limits<double>::infinity();
   int rejected_in_a_row = 0;
+  bool moved = false;        // a round has gained at least bcd_tolerance
+  int stalled_at_start = 0;  // rounds before that
   for (int round = 1; round <= p.algorithm.bcd_max_iterations; ++round) {
     const auto start = Clock::now();
     model::Trajectory candidate_path = trajectory_step(current.trajectory, current.beams, round);
@@ -98,6 +100,9 @@ JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r
     history.push_back(current.score.sum_rate);
     const double gain = (current.score.sum_rate - before) / std::max(std::abs(before), 1e-300);
     rejected_in_a_row = accepted ? 0 : rejected_in_a_row + 1;
+    const bool progress = accepted && gain >= p.algorithm.bcd_tolerance;
+    moved = moved || progress;
+    if (!moved && ++stalled_at_start <= start_patience) continue;
     if (rejected_in_a_row > patience || (accepted && gain < p.algorithm.bcd_tolerance)) break;
   }
   if (timing) {

@@ -47,9 +47,14 @@ int bcd_history_capacity(const model::ScenarioParams& p);
 
 // `patience` rejected rounds in a row are tolerated before the descent ends:
 // worth it for a trajectory step that draws a new candidate from the same
-// solution (a learner seeded per round), not for a deterministic one.
+// solution (a learner seeded per round), not for a deterministic one. Until
+// a round gains at least bcd_tolerance, the first `start_patience` rounds
+// that do not (rejected, or accepted with a smaller gain) never end the
+// descent: a learner's first step from the straight line finds a flight off
+// it or stays, by the luck of its seeds, while a round without gain after
+// rounds that gained says the flight has settled.
 JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r,
                   const BeamStep& beam_step, const TrajectoryStep& trajectory_step,
-                  BcdTiming* timing = nullptr, int patience = 0);
+                  BcdTiming* timing = nullptr, int patience = 0, int start_patience = 0);
 
 }  // namespace isac::algorithms

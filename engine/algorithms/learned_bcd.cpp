@@ -50,7 +50,7 @@ JobResult run_learned_bcd(const model::ScenarioParams& p, const scenario::Realiz
         return flight;
       };
   JobResult out = run_bcd(p, r, beam_step, trajectory_step, timing ? &timing->bcd : nullptr,
-                          p.algorithm.bcd_patience);
+                          p.algorithm.bcd_patience, p.algorithm.bcd_start_patience);
   if (timing) {
     timing->learner.update_s += learner_time.update_s;
     timing->learner.env_s += learner_time.env_s;

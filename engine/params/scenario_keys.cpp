@@ -226,6 +226,11 @@ std::vector<ParamKey> table() {
        .range = closed(0, 1000),
        .meaning = "rejected rounds in a row after which the BCD of proposed and a2c goes on "
                   "(their agents are seeded anew each round; sca ignores it)"},
+      {.name = "bcd_start_patience",
+       .field = &nested<&P::algorithm, &A::bcd_start_patience>,
+       .range = closed(0, 1000),
+       .meaning = "rounds without a gain of bcd_tolerance that the BCD of proposed and a2c "
+                  "goes on after until its first such gain (sca ignores it)"},
       {.name = "rl_episodes",
        .field = &nested<&P::algorithm, &A::rl_episodes>,
        .range = closed(1, 1000000),

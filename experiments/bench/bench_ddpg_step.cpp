@@ -6,7 +6,7 @@
 //                         [--episodes E] [--sigma S] [--gamma G] [--ou THETA]
 //                         [--hidden H] [--agents B] [--alt-noise F] [--evaluations K]
 //                         [--correction C] [--later-episodes E]
-//                         [--bcd] [--sca-return]
+//                         [--bcd] [--patience P] [--start-patience P] [--sca-return]
 //                         [--closed-form]
 //
 // Per realization: CPU seconds of the step, its greedy return, the objective
@@ -14,7 +14,8 @@
 // --bcd runs the whole descent of `proposed` (docs/model.md §6.4) with
 // these learner settings instead: seconds of the job, BCD rounds, gain, and
 // every round's objective; --later-episodes gives rounds 2 and later their
-// own episode count.
+// own episode count, --patience and --start-patience set the descent's
+// bcd_patience and bcd_start_patience (docs/model.md §6.4).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -50,6 +51,8 @@ struct Options {
   unsigned long seed = 2026;
   double correction = trajectory::UavEnvSettings{}.correction_penalty;
   int later_episodes = 0;  // --bcd: episodes of rounds 2 and later (0: --episodes)
+  int patience = model::AlgorithmSettings{}.bcd_patience;  // --bcd: the descent's
+  int start_patience = model::AlgorithmSettings{}.bcd_start_patience;
   model::ScenarioParams p;
   trajectory::LearnerSettings s;
 };
@@ -97,6 +100,10 @@ Options parse(int argc, char** argv) {
       o.s.evaluations = std::stoi(next());
     else if (a == "--sca-return")
       o.sca_return = true;
+    else if (a == "--start-patience")
+      o.start_patience = std::stoi(next());
+    else if (a == "--patience")
+      o.patience = std::stoi(next());
     else if (a == "--bcd")
       o.bcd = true;
     else if (a == "--closed-form")
@@ -213,7 +220,8 @@ int main(int argc, char** argv) {
             return flight;
           };
       algorithms::BcdTiming bcd_time;
-      const algorithms::JobResult res = algorithms::run_bcd(o.p, r, beams, step, &bcd_time);
+      const algorithms::JobResult res =
+          algorithms::run_bcd(o.p, r, beams, step, &bcd_time, o.patience, o.start_patience);
       const double seconds = cpu_seconds() - c0;
       const double gain = 100 * (res.sum_rate - res.history.front()) / res.history.front();
       gain_sum += gain;

@@ -44,6 +44,21 @@ def check_figure(stem):
             sys.exit(f"{path}: not a {ext} image")
 
 
+def check_default_realization(results, stem):
+    """Without a realization the script draws the first one whose straight
+    line ends ok (realization 0 if there is none or no bfwot)."""
+    sys.path.insert(0, SCRIPTS)
+    import isac_results
+
+    with isac_results.Results(results) as r:
+        ok = sorted(row["realization"] for row in r.jobs()
+                    if row["algorithm"] == "bfwot" and row["status"] == "ok")
+    expected = ok[0] if ok else 0
+    out = run([sys.executable, os.path.join(SCRIPTS, "plot_trajectories.py"), results, stem])
+    if f"realization drawn: {expected}" not in out:
+        sys.exit(f"plot_trajectories.py should draw realization {expected}:\n{out}")
+
+
 def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
@@ -67,6 +82,9 @@ def main():
         for a in algorithms:
             if f"{a}: mean UAV-to-own-user distance" not in out:
                 sys.exit(f"plot_trajectories.py printed no distance for {a}:\n{out}")
+        if "realization drawn: 1" not in out:
+            sys.exit(f"plot_trajectories.py did not draw the realization asked for:\n{out}")
+        check_default_realization(results, stem)
     print("figures written and checked for", ", ".join(algorithms))
 
 

@@ -70,6 +70,24 @@ model::Trajectory raised(const model::ScenarioParams& p) {
   return t;
 }
 
+// run_bcd whose k-th beamforming (0: the start) has the fixed beams at
+// power(k) x P_max and whose every candidate is `raised`; rounds counts the
+// trajectory steps.
+algorithms::JobResult scripted_descent(const model::ScenarioParams& p,
+                                       const scenario::Realization& r, double (*power)(int),
+                                       int patience, int start_patience, int& rounds) {
+  const algorithms::BeamStep beams =
+      [&, calls = 0](const model::Trajectory&, const std::vector<model::SlotChannels>& ch) mutable {
+        return fixed_beams_at(p, r, ch, power(calls++));
+      };
+  const algorithms::TrajectoryStep step = [&](const model::Trajectory&,
+                                              const std::vector<model::SlotBeams>&, int) {
+    ++rounds;
+    return raised(p);
+  };
+  return algorithms::run_bcd(p, r, beams, step, nullptr, patience, start_patience);
+}
+
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
@@ -149,39 +167,44 @@ TEST_CASE("BCD: a gain below the tolerance ends the descent") {
   CHECK(out.history[1] > out.history[0]);
 }
 
-TEST_CASE("BCD: a patient descent continues past a rejected round") {
+TEST_CASE("BCD: patience continues past rejected rounds, start patience only before a gain") {
   const model::ScenarioParams p = small_params();
   const scenario::Realization r = scenario::make_realization(p, 3, 3);
-  // The start at 80 % of P_max; then a rejected candidate (10 %), an
-  // accepted one (full power), and rejected ones.
-  const auto descent = [&](int patience, int& rounds) {
-    const algorithms::BeamStep beams = [&, calls = 0](
-                                           const model::Trajectory&,
-                                           const std::vector<model::SlotChannels>& ch) mutable {
-      const int call = calls++;
-      return fixed_beams_at(p, r, ch, call == 0 ? 0.8 : call == 2 ? 1.0 : 0.1);
-    };
-    const algorithms::TrajectoryStep step = [&](const model::Trajectory&,
-                                                const std::vector<model::SlotBeams>&, int) {
-      ++rounds;
-      return raised(p);
-    };
-    return algorithms::run_bcd(p, r, beams, step, nullptr, patience);
-  };
-  int impatient_rounds = 0, patient_rounds = 0;
-  const algorithms::JobResult impatient = descent(0, impatient_rounds);
-  const algorithms::JobResult patient = descent(1, patient_rounds);
-  CHECK(impatient_rounds == 1);
-  CHECK(impatient.history.size() == 2);
-  // Rejected, accepted, then two rejected in a row end it.
-  CHECK(patient_rounds == 4);
-  REQUIRE(patient.history.size() == 5);
-  CHECK(patient.history[1] == patient.history[0]);
-  CHECK(patient.history[2] > patient.history[1]);
-  CHECK(patient.history[4] == patient.history[2]);
-  CHECK(patient.sum_rate > impatient.sum_rate);
-  const model::Trajectory up = raised(p);
-  CHECK(patient.trajectory[3 * 3 + 2] == up.uav[0][3].z);
+  SECTION("patience") {
+    // The start at 80 % of P_max; then a rejected candidate (10 %), an
+    // accepted one (full power), and rejected ones.
+    const auto power = [](int call) { return call == 0 ? 0.8 : call == 2 ? 1.0 : 0.1; };
+    int impatient_rounds = 0, patient_rounds = 0;
+    const algorithms::JobResult impatient = scripted_descent(p, r, power, 0, 0, impatient_rounds);
+    const algorithms::JobResult patient = scripted_descent(p, r, power, 1, 0, patient_rounds);
+    CHECK(impatient_rounds == 1);
+    CHECK(impatient.history.size() == 2);
+    // Rejected, accepted, then two rejected in a row end it.
+    CHECK(patient_rounds == 4);
+    REQUIRE(patient.history.size() == 5);
+    CHECK(patient.history[1] == patient.history[0]);
+    CHECK(patient.history[2] > patient.history[1]);
+    CHECK(patient.history[4] == patient.history[2]);
+    CHECK(patient.sum_rate > impatient.sum_rate);
+    const model::Trajectory up = raised(p);
+    CHECK(patient.trajectory[3 * 3 + 2] == up.uav[0][3].z);
+  }
+  SECTION("start patience") {
+    // The start at 80 % of P_max; two rejected candidates (10 %), an accepted
+    // one (full power), then rejected ones.
+    const auto power = [](int call) { return call == 0 ? 0.8 : call == 3 ? 1.0 : 0.1; };
+    int one_rounds = 0, two_rounds = 0;
+    const algorithms::JobResult one = scripted_descent(p, r, power, 0, 1, one_rounds);
+    const algorithms::JobResult two = scripted_descent(p, r, power, 0, 2, two_rounds);
+    CHECK(one_rounds == 2);
+    CHECK(one.sum_rate == one.history[0]);
+    // Two rejections forgiven, the gain, then the first rejection ends it.
+    CHECK(two_rounds == 4);
+    REQUIRE(two.history.size() == 5);
+    CHECK(two.history[2] == two.history[0]);
+    CHECK(two.history[3] > two.history[2]);
+    CHECK(two.history[4] == two.history[3]);
+  }
 }
 
 TEST_CASE("BCD: an empty candidate ends the descent, whatever the patience") {

@@ -82,6 +82,7 @@ void check_same(const model::ScenarioParams& a, const model::ScenarioParams& b) 
   CHECK(a.algorithm.bcd_max_iterations == b.algorithm.bcd_max_iterations);
   CHECK(a.algorithm.bcd_tolerance == b.algorithm.bcd_tolerance);
   CHECK(a.algorithm.bcd_patience == b.algorithm.bcd_patience);
+  CHECK(a.algorithm.bcd_start_patience == b.algorithm.bcd_start_patience);
   CHECK(a.algorithm.rl_episodes == b.algorithm.rl_episodes);
   CHECK(a.algorithm.rl_hidden == b.algorithm.rl_hidden);
   CHECK(a.algorithm.rl_agents == b.algorithm.rl_agents);
@@ -144,8 +145,9 @@ TEST_CASE(
   for (const auto& k : params::scenario_keys()) registry.push_back(k.name);
   std::vector<std::string> expected = model_table;
   expected.push_back("energy_preset");
-  for (const char* k : {"bf_max_iterations", "bf_tolerance", "bf_comm_step", "bcd_max_iterations",
-                        "bcd_tolerance", "bcd_patience", "rl_episodes", "rl_hidden", "rl_agents"})
+  for (const char* k :
+       {"bf_max_iterations", "bf_tolerance", "bf_comm_step", "bcd_max_iterations", "bcd_tolerance",
+        "bcd_patience", "bcd_start_patience", "rl_episodes", "rl_hidden", "rl_agents"})
     expected.push_back(k);
   std::sort(registry.begin(), registry.end());
   std::sort(expected.begin(), expected.end());
