@@ -12,7 +12,8 @@
 // is no less feasible (status no worse; with unmet CRBs, no smaller fraction
 // of (slot, target) pairs meeting them). An accepted round whose relative
 // gain is below bcd_tolerance ends the descent, and so does a rejected round
-// beyond the step's patience (below). history[0] is the start's objective and history[k] the
+// beyond the step's patience, except for the rounds start patience forgives
+// (below). history[0] is the start's objective and history[k] the
 // objective kept after round k: never decreasing, at most
 // bcd_max_iterations + 1 entries. learned_trajectory and learned_sum_rate
 // are the candidate with the highest objective over all rounds, whether the
