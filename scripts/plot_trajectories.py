@@ -62,9 +62,9 @@ def main():
         if len(sys.argv) == 4:
             realization = int(sys.argv[3])
         else:
-            solvable = sorted(row["realization"] for row in rows
-                              if row["algorithm"] == "bfwot" and row["status"] == "ok")
-            realization = solvable[0] if solvable else 0
+            realization = min((row["realization"] for row in rows
+                               if row["algorithm"] == "bfwot" and row["status"] == "ok"),
+                              default=0)
         for row in rows:
             job = row["job"]
             algorithm = row["algorithm"]

@@ -82,7 +82,7 @@ JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r
   std::vector<double> best_candidate;
   double best_candidate_rate = -std::numeric_limits<double>::infinity();
   int rejected_in_a_row = 0;
-  bool moved = false;        // a round has gained at least bcd_tolerance
+  bool gained = false;       // a round has gained at least bcd_tolerance
   int stalled_at_start = 0;  // rounds before that
   for (int round = 1; round <= p.algorithm.bcd_max_iterations; ++round) {
     const auto start = Clock::now();
@@ -101,9 +101,9 @@ JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r
     const double gain = (current.score.sum_rate - before) / std::max(std::abs(before), 1e-300);
     rejected_in_a_row = accepted ? 0 : rejected_in_a_row + 1;
     const bool progress = accepted && gain >= p.algorithm.bcd_tolerance;
-    moved = moved || progress;
-    if (!moved && ++stalled_at_start <= start_patience) continue;
-    if (rejected_in_a_row > patience || (accepted && gain < p.algorithm.bcd_tolerance)) break;
+    gained = gained || progress;
+    if (!gained && ++stalled_at_start <= start_patience) continue;
+    if (rejected_in_a_row > patience || (accepted && !progress)) break;
   }
   if (timing) {
     timing->beamforming_s += t.beamforming_s;

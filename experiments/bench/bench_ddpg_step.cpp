@@ -51,7 +51,8 @@ struct Options {
   unsigned long seed = 2026;
   double correction = trajectory::UavEnvSettings{}.correction_penalty;
   int later_episodes = 0;  // --bcd: episodes of rounds 2 and later (0: --episodes)
-  int patience = model::AlgorithmSettings{}.bcd_patience;  // --bcd: the descent's
+  // --bcd: the descent's bcd_patience and bcd_start_patience
+  int patience = model::AlgorithmSettings{}.bcd_patience;
   int start_patience = model::AlgorithmSettings{}.bcd_start_patience;
   model::ScenarioParams p;
   trajectory::LearnerSettings s;
