@@ -179,6 +179,7 @@ class FpRun {
     if (p_.algorithm.bf_comm_step == model::CommStep::closed_form) {
       out.user = comm_step_closed_form(sp, cw);
       ratio = 0;
+      relax(now, out);
       fit_user_power(sp, out);
       result_.timing.closed_form_s += since(t0);
       return;
@@ -200,8 +201,19 @@ class FpRun {
       out.user.col(v) = r.vector;
       if (r.vector.squaredNorm() > kNegligiblePower) ratio = std::max(ratio, r.ratio);
     }
+    relax(now, out);
     fit_user_power(sp, out);
     result_.timing.closed_form_s += since(t0);
+  }
+
+  // The relaxed FP step (docs/model.md §6.5): the user beams move a fraction
+  // of the way to the step's solution. The plain step switches weak users
+  // off within a few iterations and the FP settles at a poorer fixed point.
+  // Power stays within (8c): the squared norm is convex, so the blend spends
+  // at most what the larger of its two ends does.
+  void relax(const ScaledBeams& now, ScaledBeams& out) const {
+    const double a = p_.algorithm.bf_relaxation;
+    if (a < 1) out.user = now.user + a * (out.user - now.user);
   }
 
   void sensing_step(std::size_t n, const ScaledBeams& now, const Eigen::VectorXd& price,

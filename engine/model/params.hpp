@@ -32,16 +32,17 @@ struct EnergyConstants {
 enum class CommStep { conic, closed_form };
 
 struct AlgorithmSettings {
-  int bf_max_iterations = 100;              // FP iterations (communication + sensing step), a cap
-  double bf_tolerance = 1e-4;               // stop when the relative objective gain is below
-  CommStep bf_comm_step = CommStep::conic;  // the G-update: conic program or its closed form
-  int bcd_max_iterations = 8;               // beamforming/trajectory rounds of `proposed`, `a2c`
-  double bcd_tolerance = 1e-3;              // stop when the relative objective gain is below
-  int bcd_patience = 0;        // rejected rounds in a row `proposed`, `a2c` go on after
-  int bcd_start_patience = 2;  // rounds without gain forgiven until a round gains
-  int rl_episodes = 70;        // training episodes of one trajectory step
-  int rl_hidden = 64;          // width of each of the two hidden layers
-  int rl_agents = 4;           // independent learners per trajectory step
+  int bf_max_iterations = 100;  // FP iterations (communication + sensing step), a cap
+  double bf_tolerance = 1e-4;   // stop when the relative objective gain is below
+  CommStep bf_comm_step = CommStep::closed_form;  // the G-update: conic program or its closed form
+  double bf_relaxation = 0.5;   // fraction of the way each comm step moves the user beams
+  int bcd_max_iterations = 8;   // beamforming/trajectory rounds of `proposed`, `a2c`
+  double bcd_tolerance = 1e-3;  // stop when the relative objective gain is below
+  int bcd_patience = 0;         // rejected rounds in a row `proposed`, `a2c` go on after
+  int bcd_start_patience = 2;   // rounds without gain forgiven until a round gains
+  int rl_episodes = 70;         // training episodes of one trajectory step
+  int rl_hidden = 64;           // width of each of the two hidden layers
+  int rl_agents = 4;            // independent learners per trajectory step
 };
 
 struct ScenarioParams {

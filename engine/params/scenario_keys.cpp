@@ -202,7 +202,7 @@ std::vector<ParamKey> table() {
        .field = &nested<&P::algorithm, &A::bf_max_iterations>,
        .range = closed(1, 10000),
        .meaning = "most fractional-programming iterations of one beamforming step (a cap: on "
-                  "default realizations the FP meets bf_tolerance after 30-60)"},
+                  "default realizations the FP meets bf_tolerance after 45-80)"},
       {.name = "bf_tolerance",
        .field = &nested<&P::algorithm, &A::bf_tolerance>,
        .range = above(0),
@@ -213,6 +213,11 @@ std::vector<ParamKey> table() {
        .choices = {"conic", "closed_form"},
        .meaning =
            "the G-update of the communication step: the conic program, or its exact closed form"},
+      {.name = "bf_relaxation",
+       .field = &nested<&P::algorithm, &A::bf_relaxation>,
+       .range = closed(1e-3, 1),
+       .meaning = "each communication step moves the user beams this fraction of the way to the "
+                  "step's solution (1: the plain FP step)"},
       {.name = "bcd_max_iterations",
        .field = &nested<&P::algorithm, &A::bcd_max_iterations>,
        .range = closed(1, 1000),

@@ -79,6 +79,7 @@ void check_same(const model::ScenarioParams& a, const model::ScenarioParams& b) 
   CHECK(a.algorithm.bf_max_iterations == b.algorithm.bf_max_iterations);
   CHECK(a.algorithm.bf_tolerance == b.algorithm.bf_tolerance);
   CHECK(a.algorithm.bf_comm_step == b.algorithm.bf_comm_step);
+  CHECK(a.algorithm.bf_relaxation == b.algorithm.bf_relaxation);
   CHECK(a.algorithm.bcd_max_iterations == b.algorithm.bcd_max_iterations);
   CHECK(a.algorithm.bcd_tolerance == b.algorithm.bcd_tolerance);
   CHECK(a.algorithm.bcd_patience == b.algorithm.bcd_patience);
@@ -145,9 +146,9 @@ TEST_CASE(
   for (const auto& k : params::scenario_keys()) registry.push_back(k.name);
   std::vector<std::string> expected = model_table;
   expected.push_back("energy_preset");
-  for (const char* k :
-       {"bf_max_iterations", "bf_tolerance", "bf_comm_step", "bcd_max_iterations", "bcd_tolerance",
-        "bcd_patience", "bcd_start_patience", "rl_episodes", "rl_hidden", "rl_agents"})
+  for (const char* k : {"bf_max_iterations", "bf_tolerance", "bf_comm_step", "bf_relaxation",
+                        "bcd_max_iterations", "bcd_tolerance", "bcd_patience", "bcd_start_patience",
+                        "rl_episodes", "rl_hidden", "rl_agents"})
     expected.push_back(k);
   std::sort(registry.begin(), registry.end());
   std::sort(expected.begin(), expected.end());
