@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "engine/algorithms/solution_metrics.hpp"
 #include "engine/trajectory/straight_line.hpp"
@@ -24,19 +25,22 @@ struct Solution {
 };
 
 Solution solve_beams(const model::ScenarioParams& p, const scenario::Realization& r,
-                     model::Trajectory trajectory, const BeamStep& beam_step, BcdTiming& t) {
+                     Candidate candidate, const BeamStep& beam_step, RoundTrace& t) {
   auto start = Clock::now();
-  const std::vector<model::SlotChannels> channels = trajectory_channels(p, r, trajectory);
+  const std::vector<model::SlotChannels> channels = trajectory_channels(p, r, candidate.trajectory);
   t.scoring_s += seconds_since(start);
   start = Clock::now();
-  beamforming::BeamformingResult bf = beam_step(trajectory, channels);
+  beamforming::BeamformingResult bf =
+      beam_step(candidate.trajectory, channels, candidate.beam_start, candidate.fp_iterations);
   t.beamforming_s += seconds_since(start);
+  t.fp_iterations = bf.fp_iterations;
   start = Clock::now();
-  Solution s{std::move(trajectory), std::move(bf.beams), {}};
+  Solution s{std::move(candidate.trajectory), std::move(bf.beams), {}};
   s.score = score_solution(p, r, s.trajectory, channels, s.beams);
   s.score.rank_ratio = bf.rank_ratio;
   s.score.infeasible_pairs = bf.infeasible_pairs;
   t.scoring_s += seconds_since(start);
+  t.objective = s.score.sum_rate;
   return s;
 }
 
@@ -68,47 +72,100 @@ bool acceptable(const JobResult& candidate, const JobResult& current) {
 
 }  // namespace
 
+BcdRules BcdRules::from(const model::ScenarioParams& p) {
+  return {p.algorithm.bcd_max_iterations, p.algorithm.bcd_tolerance, p.algorithm.bcd_patience,
+          p.algorithm.bcd_start_patience};
+}
+
+void BcdRules::validate() const {
+  const auto fail = [](const char* what) {
+    throw std::invalid_argument(std::string("BcdRules: ") + what);
+  };
+  if (max_rounds < 1) fail("max_rounds must be at least 1");
+  if (!(tolerance >= 0) || !std::isfinite(tolerance))
+    fail("tolerance must be finite and not negative");
+  if (patience < 0) fail("patience must not be negative");
+  if (start_patience < 0) fail("start_patience must not be negative");
+}
+
+BeamStep bcd_beam_step(const model::ScenarioParams& p, const scenario::Realization& r) {
+  return [&p, &r](const model::Trajectory& path, const std::vector<model::SlotChannels>& channels,
+                  const std::vector<model::SlotBeams>& start, int fp_iterations) {
+    const std::vector<model::SlotBeams>* from = start.empty() ? nullptr : &start;
+    if (fp_iterations <= 0 || fp_iterations >= p.algorithm.bf_max_iterations)
+      return beamforming::optimize_beams(p, r.nodes, path, channels, from);
+    model::ScenarioParams capped = p;
+    capped.algorithm.bf_max_iterations = fp_iterations;
+    return beamforming::optimize_beams(capped, r.nodes, path, channels, from);
+  };
+}
+
+double BcdTrace::seconds(double RoundTrace::*phase) const {
+  double s = 0;
+  for (const RoundTrace& t : rounds) s += t.*phase;
+  return s;
+}
+
+double BcdTrace::phase_seconds(const std::string& name) const {
+  double s = 0;
+  for (const RoundTrace& t : rounds)
+    for (const StepPhase& ph : t.phases)
+      if (ph.name == name) s += ph.seconds;
+  return s;
+}
+
 int bcd_history_capacity(const model::ScenarioParams& p) {
   return p.algorithm.bcd_max_iterations + 1;
 }
 
 JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r,
-                  const BeamStep& beam_step, const TrajectoryStep& trajectory_step,
-                  BcdTiming* timing, int patience, int start_patience) {
-  BcdTiming t;
-  Solution current = solve_beams(p, r, trajectory::straight_line(p), beam_step, t);
+                  const BcdRules& rules, const BeamStep& beam_step,
+                  const TrajectoryStep& trajectory_step, BcdTrace* trace) {
+  rules.validate();
+  BcdTrace local;
+  BcdTrace& log = trace ? *trace : local;
+  log.rounds.clear();
+  log.rounds.emplace_back();
+  Candidate line;
+  line.trajectory = trajectory::straight_line(p);
+  Solution current = solve_beams(p, r, std::move(line), beam_step, log.rounds.back());
   std::vector<double> history{current.score.sum_rate};
   // The trajectory steps' best candidate, accepted or not.
   std::vector<double> best_candidate;
   double best_candidate_rate = -std::numeric_limits<double>::infinity();
   int rejected_in_a_row = 0;
-  bool gained = false;       // a round has gained at least bcd_tolerance
+  bool gained = false;       // a round has gained at least the tolerance
   int stalled_at_start = 0;  // rounds before that
-  for (int round = 1; round <= p.algorithm.bcd_max_iterations; ++round) {
+  bool last_accepted = false;
+  double last_gain = 0;
+  for (int round = 1; round <= rules.max_rounds; ++round) {
+    RoundTrace t;
     const auto start = Clock::now();
-    model::Trajectory candidate_path = trajectory_step(current.trajectory, current.beams, round);
-    t.trajectory_s += seconds_since(start);
-    if (candidate_path.uav.empty()) break;
-    Solution candidate = solve_beams(p, r, std::move(candidate_path), beam_step, t);
+    Candidate candidate = trajectory_step(
+        RoundOutcome{round, current.trajectory, current.beams, last_accepted, last_gain});
+    t.trajectory_s = seconds_since(start);
+    t.phases = std::move(candidate.phases);
+    if (candidate.trajectory.uav.empty()) break;
+    Solution next = solve_beams(p, r, std::move(candidate), beam_step, t);
     const double before = current.score.sum_rate;
-    const bool accepted = acceptable(candidate.score, current.score);
-    if (std::isfinite(candidate.score.sum_rate) && candidate.score.sum_rate > best_candidate_rate) {
-      best_candidate_rate = candidate.score.sum_rate;
-      best_candidate = candidate.score.trajectory;
+    t.accepted = acceptable(next.score, current.score);
+    if (std::isfinite(next.score.sum_rate) && next.score.sum_rate > best_candidate_rate) {
+      best_candidate_rate = next.score.sum_rate;
+      best_candidate = next.score.trajectory;
     }
-    if (accepted) current = std::move(candidate);
+    if (t.accepted) current = std::move(next);
     history.push_back(current.score.sum_rate);
-    const double gain = (current.score.sum_rate - before) / std::max(std::abs(before), 1e-300);
+    t.gain = (current.score.sum_rate - before) / std::max(std::abs(before), 1e-300);
+    last_accepted = t.accepted;
+    last_gain = t.gain;
+    const bool accepted = t.accepted;
+    const double gain = t.gain;
+    log.rounds.push_back(std::move(t));
     rejected_in_a_row = accepted ? 0 : rejected_in_a_row + 1;
-    const bool progress = accepted && gain >= p.algorithm.bcd_tolerance;
+    const bool progress = accepted && gain >= rules.tolerance;
     gained = gained || progress;
-    if (!gained && ++stalled_at_start <= start_patience) continue;
-    if (rejected_in_a_row > patience || (accepted && !progress)) break;
-  }
-  if (timing) {
-    timing->beamforming_s += t.beamforming_s;
-    timing->trajectory_s += t.trajectory_s;
-    timing->scoring_s += t.scoring_s;
+    if (!gained && ++stalled_at_start <= rules.start_patience) continue;
+    if (rejected_in_a_row > rules.patience || (accepted && !progress)) break;
   }
   JobResult out = std::move(current.score);
   out.history = std::move(history);

@@ -1,69 +1,56 @@
 #include "engine/algorithms/sca.hpp"
 
-#include <algorithm>
 #include <chrono>
 
 #include "engine/trajectory/detour.hpp"
 
 namespace isac::algorithms {
 
-JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r,
-                  ScaBcdTiming* timing) {
+TrajectoryStep sca_trajectory_step(const model::ScenarioParams& p, const scenario::Realization& r,
+                                   std::vector<ScaRound>* log) {
   const trajectory::ScaSettings settings = trajectory::sca_settings(p);
-  ScaBcdTiming t;
-  // A round's beam step starts from the trajectory step's tracked beams and
-  // runs at most kRoundFpIterations FP iterations; with no such start (the
-  // BFWOT start, the detour round) it runs the job's full FP from the fixed
-  // beams.
-  model::ScenarioParams round_params = p;
-  round_params.algorithm.bf_max_iterations =
-      std::min(p.algorithm.bf_max_iterations, kRoundFpIterations);
-  std::vector<model::SlotBeams> start;
-  const BeamStep beam_step = [&](const model::Trajectory& path,
-                                 const std::vector<model::SlotChannels>& channels) {
-    beamforming::BeamformingResult bf =
-        start.empty() ? beamforming::optimize_beams(p, r.nodes, path, channels)
-                      : beamforming::optimize_beams(round_params, r.nodes, path, channels, &start);
-    t.fp_iterations.push_back(bf.fp_iterations);
-    return bf;
-  };
-  // The SCA step is deterministic: once one of its rounds is rejected, the
-  // next would repeat it, so the descent ends (an empty candidate), as it
-  // does when a step keeps no move. A rejected detour round is followed by
-  // the SCA step from the line.
-  model::Trajectory last_sca;
-  const TrajectoryStep trajectory_step = [&](const model::Trajectory& current,
-                                             const std::vector<model::SlotBeams>& beams,
-                                             int round) {
-    if (!last_sca.uav.empty() && current.uav != last_sca.uav) return model::Trajectory{};
-    if (round == 1) {
+  // Whether the last round was an SCA step (its rejection ends the descent).
+  return [&p, &r, settings, log, last_was_sca = false](const RoundOutcome& last) mutable {
+    Candidate out;
+    if (last_was_sca && !last.last_accepted) return out;
+    if (last.round == 1) {
+      // The detour's beams come from the round's full FP from the fixed beams.
       const auto t0 = std::chrono::steady_clock::now();
       trajectory::DetourStart detour = trajectory::detour_start(p, r.nodes, r.slots);
-      t.step.merit_s +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      out.phases = {
+          {"merit", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
       if (!detour.trajectory.uav.empty()) {
-        ScaRound record;
-        record.detour = true;
-        record.detour_fractions = detour.fractions;
-        t.rounds.push_back(record);
-        start.clear();
-        return std::move(detour.trajectory);
+        if (log) log->push_back({0, 0, 0, 0, true, detour.fractions});
+        out.trajectory = std::move(detour.trajectory);
+        return out;
       }
     }
     trajectory::ScaStepResult step =
-        trajectory::sca_step(p, r.nodes, r.slots, current, beams, settings);
-    t.step.merit_s += step.timing.merit_s;
-    t.step.projection_s += step.timing.projection_s;
-    if (step.kept == 0) return model::Trajectory{};
-    t.rounds.push_back({step.merit_start, step.merit_end, step.subproblems, step.kept, false, {}});
-    start = std::move(step.beams);
-    last_sca = step.trajectory;
-    return std::move(step.trajectory);
+        trajectory::sca_step(p, r.nodes, r.slots, last.trajectory, last.beams, settings);
+    const double merit_s = out.phases.empty() ? 0.0 : out.phases[0].seconds;
+    out.phases = {{"merit", merit_s + step.timing.merit_s},
+                  {"projection", step.timing.projection_s}};
+    if (step.kept == 0) return out;
+    if (log)
+      log->push_back({step.merit_start, step.merit_end, step.subproblems, step.kept, false, {}});
+    last_was_sca = true;
+    out.trajectory = std::move(step.trajectory);
+    out.beam_start = std::move(step.beams);
+    out.fp_iterations = settings.round_fp_iterations;
+    return out;
   };
-  // Patience 1 lets a rejected detour round be followed by the SCA step.
-  JobResult out = run_bcd(p, r, beam_step, trajectory_step, &t.bcd, 1);
-  if (timing) *timing = t;
-  return out;
+}
+
+BcdRules sca_rules(const model::ScenarioParams& p) {
+  BcdRules rules = BcdRules::from(p);
+  rules.patience = 1;
+  rules.start_patience = 0;
+  return rules;
+}
+
+JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r, BcdTrace* trace,
+                  std::vector<ScaRound>* log) {
+  return run_bcd(p, r, sca_rules(p), bcd_beam_step(p, r), sca_trajectory_step(p, r, log), trace);
 }
 
 }  // namespace isac::algorithms

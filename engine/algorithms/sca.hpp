@@ -1,18 +1,12 @@
 #pragma once
-// `sca`: block coordinate descent alternating the FP beamforming
-// (beamforming::optimize_beams) with trajectory rounds, under run_bcd's
-// acceptance rule (docs/model.md §6.7): the first flies each UAV to its
-// users (trajectory/detour.hpp), the others take the successive-convex-
-// approximation step (trajectory/sca_step.hpp).
+// `sca`: block coordinate descent alternating the FP beamforming with
+// trajectory rounds, under run_bcd's acceptance rule (docs/model.md §6.7):
+// the first flies each UAV to its users (trajectory/detour.hpp), the others
+// take the successive-convex-approximation step (trajectory/sca_step.hpp).
 #include "engine/algorithms/bcd.hpp"
 #include "engine/trajectory/sca_step.hpp"
 
 namespace isac::algorithms {
-
-// FP iterations of the beam step in each BCD round (docs/model.md §6.7): the
-// round continues from beams already aimed at the new positions, and the
-// descent's later rounds carry the FP on where a round stops it.
-inline constexpr int kRoundFpIterations = 15;
 
 // What the trajectory step did in one BCD round.
 struct ScaRound {
@@ -22,15 +16,20 @@ struct ScaRound {
   std::vector<double> detour_fractions;  // [U] of each UAV's detour there
 };
 
-struct ScaBcdTiming {
-  BcdTiming bcd;
-  trajectory::ScaTiming step;  // the trajectory step's own split
-  std::vector<ScaRound> rounds;
-  // FP iterations of every beam step: [0] the BFWOT start, [k] round k.
-  std::vector<int> fp_iterations;
-};
+// sca's trajectory step; `log` (optional) receives one ScaRound per round
+// that returned a candidate. Its rounds name the phases "merit" (merit,
+// gradients, candidates' checks, the detour's construction) and
+// "projection".
+TrajectoryStep sca_trajectory_step(const model::ScenarioParams& p, const scenario::Realization& r,
+                                   std::vector<ScaRound>* log = nullptr);
+
+// sca's stopping rule: patience 1, so that a rejected detour round is
+// followed by the SCA step; its step ends the descent after a rejected SCA
+// round (a deterministic step would repeat it). The start patience does not
+// apply.
+BcdRules sca_rules(const model::ScenarioParams& p);
 
 JobResult run_sca(const model::ScenarioParams& p, const scenario::Realization& r,
-                  ScaBcdTiming* timing = nullptr);
+                  BcdTrace* trace = nullptr, std::vector<ScaRound>* log = nullptr);
 
 }  // namespace isac::algorithms

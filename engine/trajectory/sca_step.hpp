@@ -26,6 +26,10 @@ struct ScaSettings {
   double min_radius = 0.05;    // the step ends when the radius falls below (m)
   double tolerance = 1e-4;     // ... or when a kept step gains less than this (relative)
   double smoothing = 5;        // mu of the step's metric |D|^2 + mu |differences of D|^2
+  // FP iterations of the beam step after an SCA step (docs/model.md §6.7):
+  // it continues from beams already aimed at the new positions, and the
+  // descent's later rounds carry the FP on where a round stops it.
+  int round_fp_iterations = 15;
 };
 
 ScaSettings sca_settings(const model::ScenarioParams& p);

@@ -5,7 +5,7 @@
 //   build/bench_ddpg_step [--jobs N] [--first R] [--seed S] [--crb G]
 //                         [--episodes E] [--sigma S] [--gamma G] [--ou THETA]
 //                         [--hidden H] [--agents B] [--alt-noise F] [--evaluations K]
-//                         [--correction C] [--later-episodes E]
+//                         [--correction C]
 //                         [--bcd] [--patience P] [--start-patience P] [--sca-return]
 //                         [--closed-form]
 //
@@ -13,9 +13,10 @@
 // gain over BFWOT and the flight's largest lateral offset from the line.
 // --bcd runs the whole descent of `proposed` (docs/model.md §6.4) with
 // these learner settings instead: seconds of the job, BCD rounds, gain, and
-// every round's objective; --later-episodes gives rounds 2 and later their
-// own episode count, --patience and --start-patience set the descent's
-// bcd_patience and bcd_start_patience (docs/model.md §6.4).
+// every round's objective (the algorithm's own descent, run_bcd with
+// learned_trajectory_step; --correction applies to the single step only);
+// --patience and --start-patience set the descent's bcd_patience and
+// bcd_start_patience (docs/model.md §6.4).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -24,7 +25,6 @@
 #include <functional>
 #include <string>
 
-#include "engine/algorithms/agent_seed.hpp"
 #include "engine/algorithms/bcd.hpp"
 #include "engine/algorithms/learned_bcd.hpp"
 #include "engine/algorithms/registry.hpp"
@@ -50,7 +50,6 @@ struct Options {
   bool bcd = false, sca_return = false;
   unsigned long seed = 2026;
   double correction = trajectory::UavEnvSettings{}.correction_penalty;
-  int later_episodes = 0;  // --bcd: episodes of rounds 2 and later (0: --episodes)
   // --bcd: the descent's bcd_patience and bcd_start_patience
   int patience = model::AlgorithmSettings{}.bcd_patience;
   int start_patience = model::AlgorithmSettings{}.bcd_start_patience;
@@ -93,8 +92,6 @@ Options parse(int argc, char** argv) {
       o.s.agents = std::stoi(next());
     else if (a == "--hidden")
       o.s.hidden = std::stoi(next());
-    else if (a == "--later-episodes")
-      o.later_episodes = std::stoi(next());
     else if (a == "--correction")
       o.correction = std::stod(next());
     else if (a == "--evaluations")
@@ -163,7 +160,6 @@ int main(int argc, char** argv) {
     reward.fixed_beams_at_positions = true;
     reward.correction_penalty = o.correction;
     const trajectory::UavEnvironment env(o.p, r.nodes, r.slots, {}, reward);
-    trajectory::LearnerTiming learner_time;
     const double c0 = cpu_seconds();
     if (o.sca_return) {
       // The environment's return of the sca flight: how the reward ranks it.
@@ -206,23 +202,15 @@ int main(int argc, char** argv) {
       continue;
     }
     if (o.bcd) {
-      algorithms::TrackedBeamStep tracked(o.p, r);
-      const algorithms::BeamStep beams = std::ref(tracked);
-      const algorithms::TrajectoryStep step =
-          [&](const model::Trajectory& current, const std::vector<model::SlotBeams>& current_beams,
-              int round) {
-            trajectory::LearnerSettings s = o.s;
-            if (round >= 2 && o.later_episodes > 0) s.episodes = o.later_episodes;
-            model::Trajectory flight =
-                trajectory::learn_trajectory_ddpg(env, algorithms::agent_seed(r, "proposed", round),
-                                                  &current, s, &learner_time)
-                    .trajectory;
-            tracked.track(current, current_beams, flight);
-            return flight;
-          };
-      algorithms::BcdTiming bcd_time;
-      const algorithms::JobResult res =
-          algorithms::run_bcd(o.p, r, beams, step, &bcd_time, o.patience, o.start_patience);
+      // The descent of `proposed` itself, with these learner settings.
+      algorithms::BcdRules rules = algorithms::BcdRules::from(o.p);
+      rules.patience = o.patience;
+      rules.start_patience = o.start_patience;
+      algorithms::BcdTrace trace;
+      const algorithms::JobResult res = algorithms::run_bcd(
+          o.p, r, rules, algorithms::bcd_beam_step(o.p, r),
+          algorithms::learned_trajectory_step(o.p, r, algorithms::TrajectoryLearner::ddpg, o.s),
+          &trace);
       const double seconds = cpu_seconds() - c0;
       const double gain = 100 * (res.sum_rate - res.history.front()) / res.history.front();
       gain_sum += gain;
@@ -234,7 +222,8 @@ int main(int argc, char** argv) {
           o.first + k, seconds, res.history.size() - 1, res.history.front(), res.sum_rate, gain,
           lateral_offset(o.p, res.trajectory), algorithms::to_string(res.status),
           *std::max_element(res.energy_per_uav.begin(), res.energy_per_uav.end()) / 1000,
-          bcd_time.beamforming_s, learner_time.update_s, learner_time.env_s);
+          trace.seconds(&algorithms::RoundTrace::beamforming_s), trace.phase_seconds("updates"),
+          trace.phase_seconds("environment"));
       std::printf("      rounds:");
       for (double h : res.history) std::printf(" %.1f", h);
       std::printf("\n");

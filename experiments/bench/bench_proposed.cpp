@@ -129,7 +129,8 @@ void per_job(const Options& o) {
   for (const auto learner :
        {algorithms::TrajectoryLearner::ddpg, algorithms::TrajectoryLearner::a2c}) {
     if (learner == algorithms::TrajectoryLearner::a2c && !o.a2c) continue;
-    algorithms::LearnedBcdTiming t;
+    algorithms::BcdTrace t;
+    double beams = 0, updates = 0, env = 0, score = 0, trajectory = 0;
     double total = 0, gain = 0, rounds = 0;
     int improved = 0;
     for (int r = 0; r < o.jobs; ++r) {
@@ -137,6 +138,11 @@ void per_job(const Options& o) {
       const auto c0 = Clock::now();
       const algorithms::JobResult res = algorithms::run_learned_bcd(o.p, real, learner, &t);
       total += since(c0);
+      beams += t.seconds(&algorithms::RoundTrace::beamforming_s);
+      score += t.seconds(&algorithms::RoundTrace::scoring_s);
+      trajectory += t.seconds(&algorithms::RoundTrace::trajectory_s);
+      updates += t.phase_seconds("updates");
+      env += t.phase_seconds("environment");
       gain += (res.sum_rate - res.history.front()) / res.history.front();
       rounds += static_cast<double>(res.history.size()) - 1;
       improved += res.sum_rate > res.history.front();
@@ -144,13 +150,11 @@ void per_job(const Options& o) {
     const double n = o.jobs;
     const bool ddpg = learner == algorithms::TrajectoryLearner::ddpg;
     std::printf("%-9s %8.2f %8.2f %8s %8s %8.2f %8.2f %10.3f %5d/%d\n", ddpg ? "proposed" : "a2c",
-                total / n, t.bcd.beamforming_s / n,
-                ddpg ? std::to_string(t.learner.update_s / n).substr(0, 5).c_str() : "-",
-                ddpg ? std::to_string(t.learner.env_s / n).substr(0, 5).c_str() : "-",
-                t.bcd.scoring_s / n, rounds / n, 100 * gain / n, improved, o.jobs);
+                total / n, beams / n, ddpg ? std::to_string(updates / n).substr(0, 5).c_str() : "-",
+                ddpg ? std::to_string(env / n).substr(0, 5).c_str() : "-", score / n, rounds / n,
+                100 * gain / n, improved, o.jobs);
     if (!ddpg)
-      std::printf("%-9s trajectory step (A2C, not split): %.2f s per job\n", "",
-                  t.bcd.trajectory_s / n);
+      std::printf("%-9s trajectory step (A2C, not split): %.2f s per job\n", "", trajectory / n);
   }
   for (const char* name : {"twobf"}) {
     double total = 0, rate = 0;

@@ -93,10 +93,13 @@ int main(int argc, char** argv) {
     const auto p0 = Clock::now();
     algorithms::run_algorithm("bfwot", o.p, real);
     const double peer_wall = std::chrono::duration<double>(Clock::now() - p0).count();
-    algorithms::ScaBcdTiming t;
+    algorithms::BcdTrace t;
+    std::vector<algorithms::ScaRound> rounds;
     const std::clock_t cpu0 = std::clock();
     const auto c0 = Clock::now();
-    const algorithms::JobResult res = algorithms::run_sca(o.p, real, &t);
+    const algorithms::JobResult res = algorithms::run_sca(o.p, real, &t, &rounds);
+    const double round_beams = t.seconds(&algorithms::RoundTrace::beamforming_s);
+    const double round_score = t.seconds(&algorithms::RoundTrace::scoring_s);
     const double wall = std::chrono::duration<double>(Clock::now() - c0).count();
     const double job_cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
     double energy = 0;
@@ -104,12 +107,12 @@ int main(int argc, char** argv) {
     const double g = (res.sum_rate - res.history.front()) / res.history.front();
     std::printf(
         "%4d %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %6.1f %7zu %9.2f %9.2f %8.2f %10.2f %s\n", r,
-        wall, t.bcd.beamforming_s, t.step.merit_s, t.step.projection_s, t.bcd.scoring_s, job_cpu,
-        peer_wall, wall / peer_wall, res.history.size() - 1, res.history.front(), res.sum_rate,
-        100 * g, energy / 1e3, algorithms::to_string(res.status));
+        wall, round_beams, t.phase_seconds("merit"), t.phase_seconds("projection"), round_score,
+        job_cpu, peer_wall, wall / peer_wall, res.history.size() - 1, res.history.front(),
+        res.sum_rate, 100 * g, energy / 1e3, algorithms::to_string(res.status));
     if (o.rounds)
-      for (std::size_t k = 0; k < t.rounds.size(); ++k) {
-        const algorithms::ScaRound& round = t.rounds[k];
+      for (std::size_t k = 0; k < rounds.size(); ++k) {
+        const algorithms::ScaRound& round = rounds[k];
         const double objective = k + 1 < res.history.size() ? res.history[k + 1] : res.sum_rate;
         if (round.detour) {
           std::printf("     round %zu: detour, fractions", k + 1);
@@ -118,13 +121,14 @@ int main(int argc, char** argv) {
           std::printf("     round %zu: merit %.2f -> %.2f (%d subproblems, %d kept)", k + 1,
                       round.merit_start, round.merit_end, round.subproblems, round.kept);
         }
-        std::printf(", %d FP iterations, objective kept %.2f\n", t.fp_iterations[k + 1], objective);
+        std::printf(", %d FP iterations, objective kept %.2f\n", t.rounds[k + 1].fp_iterations,
+                    objective);
       }
     total += wall;
-    beams += t.bcd.beamforming_s;
-    merit += t.step.merit_s;
-    sub += t.step.projection_s;
-    score += t.bcd.scoring_s;
+    beams += round_beams;
+    merit += t.phase_seconds("merit");
+    sub += t.phase_seconds("projection");
+    score += round_score;
     cpu += job_cpu;
     peer += peer_wall;
     gain += g;

@@ -6,6 +6,8 @@
 // (8e)-(8h) on their trajectories, bit-identical repeats.
 #include <catch2/catch.hpp>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "engine/algorithms/bcd.hpp"
 #include "engine/algorithms/fixed.hpp"
@@ -24,6 +26,19 @@ model::ScenarioParams small_params() {
   p.end = {100, 250, 150};
   p.algorithm.bcd_max_iterations = 4;
   return p;
+}
+
+algorithms::Candidate candidate(model::Trajectory t) {
+  algorithms::Candidate c;
+  c.trajectory = std::move(t);
+  return c;
+}
+
+algorithms::BcdRules rules(const model::ScenarioParams& p, int patience, int start_patience) {
+  algorithms::BcdRules r = algorithms::BcdRules::from(p);
+  r.patience = patience;
+  r.start_patience = start_patience;
+  return r;
 }
 
 // The fixed beams with a fraction of P_max: more power, more rate.
@@ -56,10 +71,9 @@ model::ScenarioParams small_learned_params() {
 // A beam step whose every call has 10% more power than the last (from half
 // of P_max): each candidate is better than the one before.
 algorithms::BeamStep rising_power(const model::ScenarioParams& p, const scenario::Realization& r) {
-  return [&p, &r, calls = 0](const model::Trajectory&,
-                             const std::vector<model::SlotChannels>& ch) mutable {
-    return fixed_beams_at(p, r, ch, 0.5 + 0.1 * calls++);
-  };
+  return [&p, &r, calls = 0](const model::Trajectory&, const std::vector<model::SlotChannels>& ch,
+                             const std::vector<model::SlotBeams>&,
+                             int) mutable { return fixed_beams_at(p, r, ch, 0.5 + 0.1 * calls++); };
 }
 
 // The straight line with every UAV 10 m higher in the middle slots: feasible.
@@ -77,15 +91,14 @@ algorithms::JobResult scripted_descent(const model::ScenarioParams& p,
                                        const scenario::Realization& r, double (*power)(int),
                                        int patience, int start_patience, int& rounds) {
   const algorithms::BeamStep beams =
-      [&, calls = 0](const model::Trajectory&, const std::vector<model::SlotChannels>& ch) mutable {
-        return fixed_beams_at(p, r, ch, power(calls++));
-      };
-  const algorithms::TrajectoryStep step = [&](const model::Trajectory&,
-                                              const std::vector<model::SlotBeams>&, int) {
+      [&, calls = 0](const model::Trajectory&, const std::vector<model::SlotChannels>& ch,
+                     const std::vector<model::SlotBeams>&,
+                     int) mutable { return fixed_beams_at(p, r, ch, power(calls++)); };
+  const algorithms::TrajectoryStep step = [&](const algorithms::RoundOutcome&) {
     ++rounds;
-    return raised(p);
+    return candidate(raised(p));
   };
-  return algorithms::run_bcd(p, r, beams, step, nullptr, patience, start_patience);
+  return algorithms::run_bcd(p, r, rules(p, patience, start_patience), beams, step);
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
@@ -100,19 +113,25 @@ TEST_CASE("BCD: a candidate with a lower objective is rejected and the start is 
   const model::Trajectory line = trajectory::straight_line(p);
   // Beams at full power on the straight line, at a tenth of it anywhere else.
   const algorithms::BeamStep beams = [&](const model::Trajectory& t,
-                                         const std::vector<model::SlotChannels>& ch) {
+                                         const std::vector<model::SlotChannels>& ch,
+                                         const std::vector<model::SlotBeams>&, int) {
     const bool straight = t.uav[0][3].z == line.uav[0][3].z;
     return fixed_beams_at(p, r, ch, straight ? 1.0 : 0.1);
   };
   int rounds = 0;
-  const algorithms::TrajectoryStep step = [&](const model::Trajectory& current,
-                                              const std::vector<model::SlotBeams>&, int round) {
+  const algorithms::TrajectoryStep step = [&](const algorithms::RoundOutcome& last) {
     ++rounds;
-    CHECK(round == rounds);
-    CHECK(current.uav[1][4].z == line.uav[1][4].z);
-    return raised(p);
+    CHECK(last.round == rounds);
+    CHECK_FALSE(last.last_accepted);
+    CHECK(last.trajectory.uav[1][4].z == line.uav[1][4].z);
+    return candidate(raised(p));
   };
-  const algorithms::JobResult out = algorithms::run_bcd(p, r, beams, step);
+  algorithms::BcdTrace trace;
+  const algorithms::JobResult out = algorithms::run_bcd(p, r, rules(p, 0, 0), beams, step, &trace);
+  REQUIRE(trace.rounds.size() == 2);
+  CHECK_FALSE(trace.rounds[1].accepted);
+  CHECK(trace.rounds[1].gain == 0);
+  CHECK(trace.rounds[1].objective < trace.rounds[0].objective);
   const algorithms::JobResult fixed = algorithms::run_algorithm("fixed", p, r);
   CHECK(rounds == 1);  // a rejected round ends the descent
   REQUIRE(out.history.size() == 2);
@@ -135,12 +154,16 @@ TEST_CASE("BCD: better candidates are accepted until the maximum count") {
   const model::ScenarioParams p = small_params();
   const scenario::Realization r = scenario::make_realization(p, 3, 1);
   const algorithms::BeamStep beams = rising_power(p, r);
-  const algorithms::TrajectoryStep step = [&](const model::Trajectory&,
-                                              const std::vector<model::SlotBeams>&, int round) {
-    return round % 2 ? raised(p) : trajectory::straight_line(p);
+  std::vector<double> gains_seen;
+  const algorithms::TrajectoryStep step = [&](const algorithms::RoundOutcome& last) {
+    if (last.round > 1) {
+      CHECK(last.last_accepted);
+      gains_seen.push_back(last.last_gain);
+    }
+    return candidate(last.round % 2 ? raised(p) : trajectory::straight_line(p));
   };
-  algorithms::BcdTiming timing;
-  const algorithms::JobResult out = algorithms::run_bcd(p, r, beams, step, &timing);
+  algorithms::BcdTrace trace;
+  const algorithms::JobResult out = algorithms::run_bcd(p, r, rules(p, 0, 0), beams, step, &trace);
   // Every candidate was accepted, so the best one is the solution.
   CHECK(same_bits(out.learned_trajectory, out.trajectory));
   CHECK(out.learned_sum_rate == out.sum_rate);
@@ -150,8 +173,16 @@ TEST_CASE("BCD: better candidates are accepted until the maximum count") {
   // The last accepted candidate (round 4: the straight line) is the solution.
   const model::Trajectory line = trajectory::straight_line(p);
   CHECK(out.trajectory[3 * 3 + 2] == line.uav[0][3].z);
-  CHECK(timing.beamforming_s > 0);
-  CHECK(timing.scoring_s > 0);
+  // The trace has the start and every round; each round saw the last gain.
+  REQUIRE(trace.rounds.size() == out.history.size());
+  REQUIRE(gains_seen.size() + 2 == trace.rounds.size());
+  for (std::size_t k = 1; k < trace.rounds.size(); ++k) {
+    CHECK(trace.rounds[k].accepted);
+    CHECK(trace.rounds[k].gain == Approx(out.history[k] / out.history[k - 1] - 1));
+    if (k + 1 < trace.rounds.size()) CHECK(gains_seen[k - 1] == trace.rounds[k].gain);
+  }
+  CHECK(trace.seconds(&algorithms::RoundTrace::beamforming_s) > 0);
+  CHECK(trace.seconds(&algorithms::RoundTrace::scoring_s) > 0);
 }
 
 TEST_CASE("BCD: a gain below the tolerance ends the descent") {
@@ -159,10 +190,10 @@ TEST_CASE("BCD: a gain below the tolerance ends the descent") {
   p.algorithm.bcd_tolerance = 0.5;  // no 10% power step gains half the rate
   const scenario::Realization r = scenario::make_realization(p, 3, 2);
   const algorithms::BeamStep beams = rising_power(p, r);
-  const algorithms::TrajectoryStep step = [&](const model::Trajectory&,
-                                              const std::vector<model::SlotBeams>&,
-                                              int) { return raised(p); };
-  const algorithms::JobResult out = algorithms::run_bcd(p, r, beams, step);
+  const algorithms::TrajectoryStep step = [&](const algorithms::RoundOutcome&) {
+    return candidate(raised(p));
+  };
+  const algorithms::JobResult out = algorithms::run_bcd(p, r, rules(p, 0, 0), beams, step);
   REQUIRE(out.history.size() == 2);
   CHECK(out.history[1] > out.history[0]);
 }
@@ -207,20 +238,44 @@ TEST_CASE("BCD: patience continues past rejected rounds, start patience only bef
   }
 }
 
+TEST_CASE("BCD: rules out of range are refused by name") {
+  algorithms::BcdRules ok;
+  CHECK_NOTHROW(ok.validate());
+  const auto refused = [](algorithms::BcdRules r, const char* field) {
+    try {
+      r.validate();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what()).find(field) != std::string::npos;
+    }
+    return false;
+  };
+  algorithms::BcdRules r;
+  r.max_rounds = 0;
+  CHECK(refused(r, "max_rounds"));
+  r = {};
+  r.tolerance = -1;
+  CHECK(refused(r, "tolerance"));
+  r = {};
+  r.patience = -1;
+  CHECK(refused(r, "patience"));
+  r = {};
+  r.start_patience = -1;
+  CHECK(refused(r, "start_patience"));
+}
+
 TEST_CASE("BCD: an empty candidate ends the descent, whatever the patience") {
   const model::ScenarioParams p = small_params();
   const scenario::Realization r = scenario::make_realization(p, 3, 3);
   const algorithms::BeamStep beams =
-      [&, calls = 0](const model::Trajectory&, const std::vector<model::SlotChannels>& ch) mutable {
-        return fixed_beams_at(p, r, ch, calls++ == 0 ? 0.8 : 1.0);
-      };
+      [&, calls = 0](const model::Trajectory&, const std::vector<model::SlotChannels>& ch,
+                     const std::vector<model::SlotBeams>&,
+                     int) mutable { return fixed_beams_at(p, r, ch, calls++ == 0 ? 0.8 : 1.0); };
   int rounds = 0;
-  const algorithms::TrajectoryStep step = [&](const model::Trajectory&,
-                                              const std::vector<model::SlotBeams>&, int round) {
+  const algorithms::TrajectoryStep step = [&](const algorithms::RoundOutcome& last) {
     ++rounds;
-    return round == 1 ? raised(p) : model::Trajectory{};
+    return candidate(last.round == 1 ? raised(p) : model::Trajectory{});
   };
-  const algorithms::JobResult out = algorithms::run_bcd(p, r, beams, step, nullptr, 5);
+  const algorithms::JobResult out = algorithms::run_bcd(p, r, rules(p, 5, 0), beams, step);
   CHECK(rounds == 2);
   REQUIRE(out.history.size() == 2);
   CHECK(out.history[1] > out.history[0]);

@@ -110,31 +110,34 @@ TEST_CASE("sca caps the FP of its SCA rounds, not the BFWOT start's or the detou
   model::ScenarioParams p = small_params();
   p.algorithm.bcd_tolerance = 0;  // every round that gains runs
   const scenario::Realization real = scenario::make_realization(p, 32, 0);
-  algorithms::ScaBcdTiming timing;
-  const algorithms::JobResult res = algorithms::run_sca(p, real, &timing);
-  REQUIRE(timing.fp_iterations.size() == res.history.size());
+  algorithms::BcdTrace trace;
+  std::vector<algorithms::ScaRound> log;
+  const algorithms::JobResult res = algorithms::run_sca(p, real, &trace, &log);
+  REQUIRE(trace.rounds.size() == res.history.size());
   // The start is the BFWOT job's own beamforming.
   const model::Trajectory line = trajectory::straight_line(p);
   const beamforming::BeamformingResult bfwot = beamforming::optimize_beams(
       p, real.nodes, line, algorithms::trajectory_channels(p, real, line));
-  CHECK(timing.fp_iterations[0] == bfwot.fp_iterations);
+  const int round_cap = trajectory::sca_settings(p).round_fp_iterations;
+  CHECK(trace.rounds[0].fp_iterations == bfwot.fp_iterations);
   CHECK(res.history.front() == Approx(bfwot.history.back()).epsilon(1e-12));
-  CHECK(bfwot.fp_iterations > algorithms::kRoundFpIterations);
+  CHECK(bfwot.fp_iterations > round_cap);
   // Round 1 is the detour, whose FP starts from the fixed beams and runs in
   // full; the SCA rounds after it are capped.
-  REQUIRE(timing.rounds.size() + 1 == timing.fp_iterations.size());
-  REQUIRE(timing.rounds.size() >= 2);
-  CHECK(timing.rounds[0].detour);
-  CHECK(timing.fp_iterations[1] <= p.algorithm.bf_max_iterations);
-  for (std::size_t k = 2; k < timing.fp_iterations.size(); ++k) {
-    CHECK_FALSE(timing.rounds[k - 1].detour);
-    CHECK(timing.fp_iterations[k] <= algorithms::kRoundFpIterations);
+  REQUIRE(log.size() + 1 == trace.rounds.size());
+  REQUIRE(log.size() >= 2);
+  CHECK(log[0].detour);
+  CHECK(trace.rounds[1].fp_iterations <= p.algorithm.bf_max_iterations);
+  for (std::size_t k = 2; k < trace.rounds.size(); ++k) {
+    CHECK_FALSE(log[k - 1].detour);
+    CHECK(trace.rounds[k].fp_iterations <= round_cap);
   }
+  CHECK(trace.phase_seconds("merit") > 0);
   // A job's own smaller cap applies to the rounds too.
   p.algorithm.bf_max_iterations = 4;
-  algorithms::ScaBcdTiming tight;
+  algorithms::BcdTrace tight;
   algorithms::run_sca(p, real, &tight);
-  for (int n : tight.fp_iterations) CHECK(n <= 4);
+  for (const algorithms::RoundTrace& t : tight.rounds) CHECK(t.fp_iterations <= 4);
 }
 
 TEST_CASE("trajectory_violations measures the heading change between moving slots") {
