@@ -1,6 +1,7 @@
 #include "engine/algorithms/registry.hpp"
 
 #include <array>
+#include <cmath>
 #include <stdexcept>
 
 #include "engine/algorithms/bfwot.hpp"
@@ -13,28 +14,42 @@ namespace isac::algorithms {
 
 namespace {
 
+// Expected seconds of a job on one core of a two-thread sweep
+// (docs/performance.md, "Cost per job"): the beamforming's share grows with
+// the antennas as M^2.7 (the M x M decompositions of every FP step), the
+// rest as M^exponent; both with the slots and the nodes served
+// (scaled_size); a learner's share with its episodes and agents.
+struct Cost {
+  double beamforming_s;  // at the defaults
+  double rest_s;         // trajectory step, scoring, ... at the defaults
+  double rest_antenna_exponent;
+  bool learned;  // rest_s scales with rl_episodes x rl_agents
+};
+
 struct Entry {
   std::string_view name;
   int (*history_capacity)(const model::ScenarioParams&);
   JobResult (*run)(const model::ScenarioParams&, const scenario::Realization&);
-  // Seconds per job at the defaults on one core (docs/performance.md: sweep
-  // throughput, beamforming, proposed sweep), scaled by scaled_size().
-  double seconds_at_defaults;
-  bool learned;  // scales with the training episodes too
+  Cost cost;
 };
 
 constexpr std::array kAlgorithms{
-    Entry{"fixed", [](const model::ScenarioParams&) { return 1; }, run_fixed, 1.1e-3, false},
-    Entry{"bfwot", [](const model::ScenarioParams& p) { return p.algorithm.bf_max_iterations + 1; },
-          run_bfwot, 0.75, false},
-    Entry{"twobf", [](const model::ScenarioParams&) { return 1; }, run_twobf, 1.3, true},
-    Entry{"proposed", bcd_history_capacity, run_proposed, 6.3, true},
-    Entry{"a2c", bcd_history_capacity, run_a2c, 4.0, true},
-    Entry{"sca", bcd_history_capacity,
+    Entry{
+        "fixed", [](const model::ScenarioParams&) { return 1; }, run_fixed, {0, 1.1e-3, 2, false}},
+    Entry{"bfwot",
+          [](const model::ScenarioParams& p) { return p.algorithm.bf_max_iterations + 1; },
+          run_bfwot,
+          {0.2, 0, 0, false}},
+    Entry{
+        "twobf", [](const model::ScenarioParams&) { return 1; }, run_twobf, {0, 1.35, 0.15, true}},
+    Entry{"proposed", bcd_history_capacity, run_proposed, {0.42, 4.3, 0.5, true}},
+    Entry{"a2c", bcd_history_capacity, run_a2c, {6.5, 0.85, 0.4, true}},
+    Entry{"sca",
+          bcd_history_capacity,
           [](const model::ScenarioParams& p, const scenario::Realization& r) {
             return run_sca(p, r);
           },
-          4.5, false},
+          {0.5, 0.8, 1.0, false}},
 };
 
 // Every algorithm's work grows with the slots and the users and targets
@@ -62,9 +77,15 @@ int history_capacity(std::string_view algorithm, const model::ScenarioParams& p)
 }
 
 double expected_cost(std::string_view algorithm, const model::ScenarioParams& p) {
-  const Entry& e = find(algorithm);
-  const double episodes = e.learned ? p.algorithm.rl_episodes / 40.0 : 1.0;
-  return e.seconds_at_defaults * scaled_size(p) * episodes;
+  const Cost& c = find(algorithm).cost;
+  const model::AlgorithmSettings defaults;
+  const double antennas = p.antennas / 3.0;
+  const double learner =
+      c.learned ? (static_cast<double>(p.algorithm.rl_episodes) / defaults.rl_episodes) *
+                      (static_cast<double>(p.algorithm.rl_agents) / defaults.rl_agents)
+                : 1.0;
+  return scaled_size(p) * (c.beamforming_s * std::pow(antennas, 2.7) +
+                           c.rest_s * std::pow(antennas, c.rest_antenna_exponent) * learner);
 }
 
 JobResult run_algorithm(std::string_view algorithm, const model::ScenarioParams& p,
