@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "engine/beamforming/monotone_root.hpp"
+#include "engine/beamforming/top_eigenpair.hpp"
 
 namespace isac::beamforming {
 
@@ -78,17 +79,36 @@ class UavSensing {
                                     .cwiseSqrt()
                                     .cwiseInverse();
     const Matrix m = inv_root.asDiagonal() * rotated_[j] * inv_root.asDiagonal();
-    const Eigen::SelfAdjointEigenSolver<Matrix> top(m);
-    const int n = sp_.antennas;
-    const double lambda = top.eigenvalues()[n - 1];
+    double lambda = 0;
+    Vector y;
+    if (!top_pair(m, lambda, y)) {
+      const Eigen::SelfAdjointEigenSolver<Matrix> top(m);
+      const int n = sp_.antennas;
+      lambda = top.eigenvalues()[n - 1];
+      y = top.eigenvectors().col(n - 1);
+    }
     // x = C^-1/2 y in the eigenbasis; V is unitary, so its norm is the beam's.
-    const Vector x = inv_root.cwiseProduct(top.eigenvectors().col(n - 1));
+    const Vector x = inv_root.cwiseProduct(y);
     const double need = sp_.need[targets_[j]];
     if (beam) {
       const Vector antenna = eig_.eigenvectors() * x;
       *beam = (need / lambda) * (antenna * antenna.adjoint());
     }
     return need * x.squaredNorm() / lambda;
+  }
+
+  // The closed form where it applies (order 3), else false.
+  static bool top_pair(const Matrix& m, double& lambda, Vector& y) {
+    if constexpr (N == 3) {
+      TopEigenpair pair;
+      if (!top_eigenpair3(m, pair)) return false;
+      lambda = pair.value;
+      y = pair.vector;
+      return true;
+    } else {
+      (void)m, (void)lambda, (void)y;
+      return false;
+    }
   }
 
   double total_power(double mu) const {
