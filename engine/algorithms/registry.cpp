@@ -15,10 +15,10 @@ namespace isac::algorithms {
 namespace {
 
 // Expected seconds of a job on one core of a two-thread sweep
-// (docs/performance.md, "Cost per job"): the beamforming's share grows with
-// the antennas as M^2.7 (the M x M decompositions of every FP step), the
-// rest as M^exponent; both with the slots and the nodes served
-// (scaled_size); a learner's share with its episodes and agents.
+// (docs/performance.md, "Cost per job"): the beamforming's share is
+// antenna_scale() of it, the rest grows as M^exponent; both with the slots
+// and the nodes served (scaled_size); a learner's share with its episodes
+// and agents.
 struct Cost {
   double beamforming_s;  // at the defaults
   double rest_s;         // trajectory step, scoring, ... at the defaults
@@ -41,16 +41,23 @@ constexpr std::array kAlgorithms{
           run_bfwot,
           {0.2, 0, 0, false}},
     Entry{
-        "twobf", [](const model::ScenarioParams&) { return 1; }, run_twobf, {0, 1.35, 0.15, true}},
-    Entry{"proposed", bcd_history_capacity, run_proposed, {0.42, 4.3, 0.5, true}},
-    Entry{"a2c", bcd_history_capacity, run_a2c, {6.5, 0.85, 0.4, true}},
+        "twobf", [](const model::ScenarioParams&) { return 1; }, run_twobf, {0, 1.38, 0.15, true}},
+    Entry{"proposed", bcd_history_capacity, run_proposed, {0.2, 4.6, 0.5, true}},
+    Entry{"a2c", bcd_history_capacity, run_a2c, {3.0, 0.8, 0.4, true}},
     Entry{"sca",
           bcd_history_capacity,
           [](const model::ScenarioParams& p, const scenario::Realization& r) {
             return run_sca(p, r);
           },
-          {0.5, 0.8, 1.0, false}},
+          {0.25, 0.85, 1.0, false}},
 };
+
+// The beamforming's cost at M antennas over that at 3: its M x M
+// eigendecompositions grow as about M^2.7, and M = 3 alone has the sensing
+// step's closed-form eigenpair (half the time).
+double antenna_scale(int antennas) {
+  return antennas == 3 ? 1.0 : 2.0 * std::pow(antennas / 3.0, 2.7);
+}
 
 // Every algorithm's work grows with the slots and the users and targets
 // served in each; the defaults (N = 50, 12 users, 9 targets) are 1.
@@ -84,7 +91,7 @@ double expected_cost(std::string_view algorithm, const model::ScenarioParams& p)
       c.learned ? (static_cast<double>(p.algorithm.rl_episodes) / defaults.rl_episodes) *
                       (static_cast<double>(p.algorithm.rl_agents) / defaults.rl_agents)
                 : 1.0;
-  return scaled_size(p) * (c.beamforming_s * std::pow(antennas, 2.7) +
+  return scaled_size(p) * (c.beamforming_s * antenna_scale(p.antennas) +
                            c.rest_s * std::pow(antennas, c.rest_antenna_exponent) * learner);
 }
 
