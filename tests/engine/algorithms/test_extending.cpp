@@ -10,6 +10,7 @@
 #include "engine/algorithms/registry.hpp"
 #include "engine/trajectory/beam_tracker.hpp"
 #include "engine/trajectory/flight_feasibility.hpp"
+#include "small_scenario.hpp"
 
 using namespace isac;
 
@@ -65,14 +66,7 @@ algorithms::JobResult run_bend(const model::ScenarioParams& p, const scenario::R
 
 // --- the example's scenario: small enough for the fast suite -------------
 model::ScenarioParams small_params() {
-  model::ScenarioParams p;
-  p.slots = 12;
-  p.horizon = 12;
-  p.end = {120, 250, 150};
-  p.cluster_centres = {{40, 150}, {60, 350}, {90, 150}};
-  p.users_per_uav = {2, 2, 2};
-  p.targets_per_uav = {1, 1, 1};
-  p.crb_threshold = 5e-6;
+  model::ScenarioParams p = test::small_clustered_params();
   p.algorithm.bcd_max_iterations = 4;
   return p;
 }

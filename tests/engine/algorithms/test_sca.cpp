@@ -15,21 +15,15 @@
 #include "engine/model/sensing.hpp"
 #include "engine/trajectory/detour.hpp"
 #include "engine/trajectory/straight_line.hpp"
+#include "small_scenario.hpp"
 
 using namespace isac;
 
 namespace {
 
 model::ScenarioParams small_params() {
-  model::ScenarioParams p;
-  p.slots = 12;
-  p.horizon = 12;
-  p.end = {120, 250, 150};
-  p.cluster_centres = {{40, 150}, {60, 350}, {90, 150}};
-  p.users_per_uav = {2, 2, 2};
-  p.targets_per_uav = {1, 1, 1};
+  model::ScenarioParams p = test::small_clustered_params();
   p.energy_budget = 12 * 880.0;
-  p.crb_threshold = 5e-6;
   p.algorithm.bf_comm_step = model::CommStep::closed_form;
   p.algorithm.bcd_max_iterations = 3;
   return p;
