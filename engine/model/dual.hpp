@@ -4,6 +4,8 @@
 // derivatives of docs/model.md §6 (sca) instantiate the model's formulas with
 // Dual<3> (one UAV's x, y, H at a time), so each derivative is the exact
 // chain rule of the formula evaluated, to rounding, with no step size.
+// The arithmetic is forced inline: a Complex<Dual<3>> is 64 bytes, and a
+// product out of line passes its operands and result through memory.
 #include <array>
 #include <cmath>
 
@@ -23,28 +25,28 @@ struct Dual {
     return x;
   }
   // a * this + b * o, the building block of every rule below.
-  static Dual chain(double value, double a, const Dual& x) {
+  [[gnu::always_inline]] static Dual chain(double value, double a, const Dual& x) {
     Dual r(value);
     for (int i = 0; i < N; ++i) r.d[i] = a * x.d[i];
     return r;
   }
 
-  Dual& operator+=(const Dual& o) {
+  [[gnu::always_inline]] Dual& operator+=(const Dual& o) {
     v += o.v;
     for (int i = 0; i < N; ++i) d[i] += o.d[i];
     return *this;
   }
-  Dual& operator-=(const Dual& o) {
+  [[gnu::always_inline]] Dual& operator-=(const Dual& o) {
     v -= o.v;
     for (int i = 0; i < N; ++i) d[i] -= o.d[i];
     return *this;
   }
-  Dual& operator*=(const Dual& o) {
+  [[gnu::always_inline]] Dual& operator*=(const Dual& o) {
     for (int i = 0; i < N; ++i) d[i] = d[i] * o.v + v * o.d[i];
     v *= o.v;
     return *this;
   }
-  Dual& operator/=(const Dual& o) {
+  [[gnu::always_inline]] Dual& operator/=(const Dual& o) {
     const double inv = 1.0 / o.v;
     v *= inv;
     for (int i = 0; i < N; ++i) d[i] = (d[i] - v * o.d[i]) * inv;
@@ -53,60 +55,60 @@ struct Dual {
 };
 
 template <int N>
-Dual<N> operator+(Dual<N> a, const Dual<N>& b) {
+[[gnu::always_inline]] inline Dual<N> operator+(Dual<N> a, const Dual<N>& b) {
   return a += b;
 }
 template <int N>
-Dual<N> operator-(Dual<N> a, const Dual<N>& b) {
+[[gnu::always_inline]] inline Dual<N> operator-(Dual<N> a, const Dual<N>& b) {
   return a -= b;
 }
 template <int N>
-Dual<N> operator*(Dual<N> a, const Dual<N>& b) {
+[[gnu::always_inline]] inline Dual<N> operator*(Dual<N> a, const Dual<N>& b) {
   return a *= b;
 }
 template <int N>
-Dual<N> operator/(Dual<N> a, const Dual<N>& b) {
+[[gnu::always_inline]] inline Dual<N> operator/(Dual<N> a, const Dual<N>& b) {
   return a /= b;
 }
 template <int N>
-Dual<N> operator+(Dual<N> a, double b) {
+[[gnu::always_inline]] inline Dual<N> operator+(Dual<N> a, double b) {
   a.v += b;
   return a;
 }
 template <int N>
-Dual<N> operator+(double b, Dual<N> a) {
+[[gnu::always_inline]] inline Dual<N> operator+(double b, Dual<N> a) {
   a.v += b;
   return a;
 }
 template <int N>
-Dual<N> operator-(Dual<N> a, double b) {
+[[gnu::always_inline]] inline Dual<N> operator-(Dual<N> a, double b) {
   a.v -= b;
   return a;
 }
 template <int N>
-Dual<N> operator-(double b, const Dual<N>& a) {
+[[gnu::always_inline]] inline Dual<N> operator-(double b, const Dual<N>& a) {
   return Dual<N>::chain(b - a.v, -1.0, a);
 }
 template <int N>
-Dual<N> operator-(const Dual<N>& a) {
+[[gnu::always_inline]] inline Dual<N> operator-(const Dual<N>& a) {
   return Dual<N>::chain(-a.v, -1.0, a);
 }
 template <int N>
-Dual<N> operator*(Dual<N> a, double b) {
+[[gnu::always_inline]] inline Dual<N> operator*(Dual<N> a, double b) {
   a.v *= b;
   for (double& x : a.d) x *= b;
   return a;
 }
 template <int N>
-Dual<N> operator*(double b, Dual<N> a) {
+[[gnu::always_inline]] inline Dual<N> operator*(double b, Dual<N> a) {
   return a * b;
 }
 template <int N>
-Dual<N> operator/(Dual<N> a, double b) {
+[[gnu::always_inline]] inline Dual<N> operator/(Dual<N> a, double b) {
   return a * (1.0 / b);
 }
 template <int N>
-Dual<N> operator/(double b, const Dual<N>& a) {
+[[gnu::always_inline]] inline Dual<N> operator/(double b, const Dual<N>& a) {
   const double r = b / a.v;
   return Dual<N>::chain(r, -r / a.v, a);
 }
@@ -172,7 +174,7 @@ struct Complex {
 
   Complex() = default;
   Complex(T r, T i) : re(r), im(i) {}
-  Complex& operator+=(const Complex& o) {
+  [[gnu::always_inline]] Complex& operator+=(const Complex& o) {
     re += o.re;
     im += o.im;
     return *this;
@@ -180,35 +182,35 @@ struct Complex {
 };
 
 template <typename T>
-Complex<T> operator+(Complex<T> a, const Complex<T>& b) {
+[[gnu::always_inline]] inline Complex<T> operator+(Complex<T> a, const Complex<T>& b) {
   return a += b;
 }
 template <typename T>
-Complex<T> operator-(const Complex<T>& a, const Complex<T>& b) {
+[[gnu::always_inline]] inline Complex<T> operator-(const Complex<T>& a, const Complex<T>& b) {
   return {a.re - b.re, a.im - b.im};
 }
 template <typename T>
-Complex<T> operator*(const Complex<T>& a, const Complex<T>& b) {
+[[gnu::always_inline]] inline Complex<T> operator*(const Complex<T>& a, const Complex<T>& b) {
   return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
 }
 // A real scalar times a complex number; the result has the scalar type of
 // the product (a constant times a Complex<Dual> is a Complex<Dual>).
 template <typename T, typename S>
-auto operator*(const S& s, const Complex<T>& a) -> Complex<decltype(a.re * s)> {
+[[gnu::always_inline]] inline auto operator*(const S& s, const Complex<T>& a) -> Complex<decltype(a.re * s)> {
   return {a.re * s, a.im * s};
 }
 template <typename T>
-Complex<T> operator/(const Complex<T>& a, const Complex<T>& b) {
+[[gnu::always_inline]] inline Complex<T> operator/(const Complex<T>& a, const Complex<T>& b) {
   const T q = b.re * b.re + b.im * b.im;
   return {(a.re * b.re + a.im * b.im) / q, (a.im * b.re - a.re * b.im) / q};
 }
 template <typename T>
-Complex<T> conj(const Complex<T>& a) {
+[[gnu::always_inline]] inline Complex<T> conj(const Complex<T>& a) {
   return {a.re, -a.im};
 }
 // |a|^2.
 template <typename T>
-T norm(const Complex<T>& a) {
+[[gnu::always_inline]] inline T norm(const Complex<T>& a) {
   return a.re * a.re + a.im * a.im;
 }
 // exp(j phase).
