@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/algorithms/registry.hpp"
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/io/results_csv.hpp"
 #include "engine/io/results_file.hpp"
 #include "engine/io/results_reader.hpp"
@@ -55,7 +55,7 @@ Base make_base() {
   fs::create_directories(b.dir);
   b.original = (b.dir / "original.h5").string();
   b.copy = (b.dir / "edited.h5").string();
-  b.plan = sweep::parse_job_file(kJob, "fuzz.toml", algorithms::algorithm_names());
+  b.plan = sweep::parse_job_file(kJob, "fuzz.toml", catalog::algorithm_names());
   io::ResultsFile file = io::ResultsFile::create(b.original, b.plan, "fuzz", true);
   std::vector<io::JobRecord> records;
   for (std::size_t i = 0; i < b.plan.job_count(); ++i) {

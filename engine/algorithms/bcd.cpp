@@ -114,10 +114,6 @@ double BcdTrace::phase_seconds(const std::string& name) const {
   return s;
 }
 
-int bcd_history_capacity(const model::ScenarioParams& p) {
-  return p.algorithm.bcd_max_iterations + 1;
-}
-
 JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r,
                   const BcdRules& rules, const BeamStep& beam_step,
                   const TrajectoryStep& trajectory_step, BcdTrace* trace) {

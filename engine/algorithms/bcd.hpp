@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/algorithms/job_result.hpp"
+#include "engine/catalog/job_result.hpp"
 #include "engine/beamforming/beamforming.hpp"
 #include "engine/scenario/realization.hpp"
 
@@ -103,7 +103,6 @@ struct BcdTrace {
   double phase_seconds(const std::string& name) const;  // summed over the rounds
 };
 
-int bcd_history_capacity(const model::ScenarioParams& p);
 
 JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r,
                   const BcdRules& rules, const BeamStep& beam_step,

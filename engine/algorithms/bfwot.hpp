@@ -1,7 +1,7 @@
 #pragma once
 // `bfwot` (beamforming without trajectory, docs/model.md §6.2): the FP beamforming of
 // engine/beamforming on the straight-line trajectory.
-#include "engine/algorithms/job_result.hpp"
+#include "engine/catalog/job_result.hpp"
 #include "engine/scenario/realization.hpp"
 
 namespace isac::algorithms {

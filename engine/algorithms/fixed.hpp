@@ -3,7 +3,7 @@
 // No optimization at all: the floor every other algorithm must beat.
 #include <vector>
 
-#include "engine/algorithms/job_result.hpp"
+#include "engine/catalog/job_result.hpp"
 #include "engine/scenario/realization.hpp"
 
 namespace isac::algorithms {

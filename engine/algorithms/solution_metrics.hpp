@@ -4,7 +4,7 @@
 // results never comes from an optimizer's internal bookkeeping.
 #include <vector>
 
-#include "engine/algorithms/job_result.hpp"
+#include "engine/catalog/job_result.hpp"
 #include "engine/model/slot.hpp"
 #include "engine/model/trajectory.hpp"
 #include "engine/scenario/realization.hpp"

@@ -6,7 +6,7 @@
 // beams. One trajectory step, seeded with agent_seed(r, "twobf", 0), with
 // the BFWOT straight line as its demonstration (as the first BCD round of
 // `proposed` has).
-#include "engine/algorithms/job_result.hpp"
+#include "engine/catalog/job_result.hpp"
 #include "engine/scenario/realization.hpp"
 
 namespace isac::algorithms {

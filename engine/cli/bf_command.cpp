@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/algorithms/registry.hpp"
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/algorithms/solution_metrics.hpp"
 #include "engine/beamforming/sdp_export.hpp"
 #include "engine/cli/commands.hpp"
@@ -36,7 +36,7 @@ void export_sdp(const ExportOptions& o) {
   if (o.step != "comm" && o.step != "sensing")
     throw std::invalid_argument("--step must be comm or sensing, got '" + o.step + "'");
   if (o.iteration < 0) throw std::invalid_argument("--iteration must be >= 0");
-  const params::SweepPlan plan = sweep::load_job_file(o.job_file, algorithms::algorithm_names());
+  const params::SweepPlan plan = sweep::load_job_file(o.job_file, catalog::algorithm_names());
   if (o.point < 0 || o.point >= static_cast<int>(plan.points.size()))
     throw std::invalid_argument("--point " + std::to_string(o.point) + " is not in 0.." +
                                 std::to_string(plan.points.size() - 1));

@@ -2,7 +2,7 @@
 // file equal to a one-machine run (engine/io/results_merge.hpp).
 #include <iostream>
 
-#include "engine/algorithms/registry.hpp"
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/cli/commands.hpp"
 #include "engine/io/results_merge.hpp"
 #include "engine/sweep/job_file.hpp"
@@ -23,7 +23,7 @@ void merge(const MergeArgs& a) {
   const io::ShardHeader& first = checked.shards.front();
   // The job file as the shards stored it, expanded again by this build.
   const params::SweepPlan plan = sweep::parse_job_file(first.job_file_text, first.job_file_path,
-                                                       algorithms::algorithm_names());
+                                                       catalog::algorithm_names());
   io::write_merged(a.output, checked, plan, ISAC_VERSION, a.options);
   if (a.quiet) return;
   std::cerr << "isac merge: " << a.shards.size() << " shard files, " << checked.done << "/"

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <optional>
 
-#include "engine/algorithms/registry.hpp"
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/cli/commands.hpp"
 #include "engine/cli/run_shard.hpp"
 #include "engine/cli/stop_signals.hpp"
@@ -45,7 +45,7 @@ int run(const RunOptions& o) {
     throw std::invalid_argument("--resume and --force contradict each other: pick one");
   const std::optional<sweep::ShardSpec> shard =
       o.shard.empty() ? std::nullopt : std::optional(sweep::parse_shard_spec(o.shard, "--shard"));
-  const params::SweepPlan plan = sweep::load_job_file(o.job_file, algorithms::algorithm_names());
+  const params::SweepPlan plan = sweep::load_job_file(o.job_file, catalog::algorithm_names());
   io::FileOrigin origin;
   if (shard) origin.shard = shard_range(plan, shard);
   const bool existed = o.resume && std::filesystem::exists(o.output);

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/algorithms/registry.hpp"
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/cli/commands.hpp"
 #include "engine/io/results_size.hpp"
 #include "engine/params/param_key.hpp"
@@ -41,7 +41,7 @@ void add_validate_command(CLI::App& app) {
       return;
     }
     if (files->empty()) throw std::invalid_argument("validate: give at least one job file");
-    const std::vector<std::string> known = algorithms::algorithm_names();
+    const std::vector<std::string> known = catalog::algorithm_names();
     std::size_t invalid = 0;
     for (const std::string& file : *files) {
       try {

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/algorithms/job_result.hpp"
+#include "engine/catalog/job_result.hpp"
 #include "engine/io/hdf5_handle.hpp"
 #include "engine/io/output_lock.hpp"
 #include "engine/io/results_manifest.hpp"

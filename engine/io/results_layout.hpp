@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/algorithms/job_result.hpp"
+#include "engine/catalog/job_result.hpp"
 #include "engine/params/sweep_plan.hpp"
 
 namespace isac::io::layout {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/algorithms/job_result.hpp"
+#include "engine/catalog/job_result.hpp"
 #include "engine/io/hdf5_handle.hpp"
 #include "engine/io/results_manifest.hpp"
 

@@ -12,7 +12,7 @@
 
 #include <hdf5.h>
 
-#include "engine/algorithms/job_result.hpp"
+#include "engine/catalog/job_result.hpp"
 #include "engine/io/hdf5_error.hpp"
 #include "engine/io/results_manifest.hpp"
 

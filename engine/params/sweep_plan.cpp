@@ -1,6 +1,6 @@
 #include "engine/params/sweep_plan.hpp"
 
-#include "engine/algorithms/registry.hpp"
+#include "engine/catalog/algorithm_catalog.hpp"
 
 namespace isac::params {
 
@@ -22,7 +22,7 @@ JobShapes SweepPlan::shapes(std::size_t index) const {
   s.slots = p.slots;
   s.users = p.total_users();
   s.targets = p.total_targets();
-  s.history_capacity = algorithms::history_capacity(algorithms[j.algorithm], p);
+  s.history_capacity = catalog::history_capacity(algorithms[j.algorithm], p);
   return s;
 }
 

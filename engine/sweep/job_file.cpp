@@ -85,6 +85,7 @@ struct Entry {
   int line = 0;
   int column = 0;
   ParamValue value;
+  bool table = false;  // a [name] table or name = { ... }
 };
 
 // A scenario key given in the file, with its checked value(s).
@@ -172,11 +173,14 @@ void JobFileReader::read_entry(const Entry& e) {
   } else if (const auto key = params::find_scenario_key(e.name)) {
     read_scenario_key(e, *key);
   } else if (++unknown_keys_ > kShownProblems) {  // not shown: spare the search
-    problems_.push_back({e.line, e.name, "unknown key"});
+    problems_.push_back({e.line, e.name, e.table ? "tables are not supported" : "unknown key"});
   } else {
+    const std::string meant = params::closest_name(e.name, all_key_names());
     problems_.push_back(
         {e.line, e.name,
-         "unknown key; did you mean \"" + params::closest_name(e.name, all_key_names()) + "\"?"});
+         e.table ? "tables are not supported: every key stands at the top level (did you mean \"" +
+                       meant + "\"?)"
+                 : "unknown key; did you mean \"" + meant + "\"?"});
   }
 }
 
@@ -408,7 +412,8 @@ params::SweepPlan JobFileReader::read(std::string_view text) {
   std::vector<Entry> entries;
   for (auto&& [key, node] : root) {
     entries.push_back({std::string(key.str()), static_cast<int>(key.source().begin.line),
-                       static_cast<int>(key.source().begin.column), from_toml(node)});
+                       static_cast<int>(key.source().begin.column), from_toml(node),
+                       node.is_table()});
   }
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
     return a.line != b.line ? a.line < b.line : a.column < b.column;

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/algorithms/job_result.hpp"
+#include "engine/catalog/job_result.hpp"
 #include "engine/params/sweep_plan.hpp"
 #include "engine/sweep/progress.hpp"
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "engine/algorithms/registry.hpp"
+#include "engine/catalog/algorithm_catalog.hpp"
 
 namespace isac::sweep {
 
@@ -57,7 +57,7 @@ ShardSplit split_shards(const params::SweepPlan& plan, int count) {
   for (std::size_t p = 0; p < plan.points.size(); ++p)
     for (std::size_t a = 0; a < algorithms; ++a)
       unit[p * algorithms + a] =
-          algorithms::expected_cost(plan.algorithms[a], plan.points[p].params);
+          catalog::expected_cost(plan.algorithms[a], plan.points[p].params);
   std::vector<double> prefix(jobs + 1, 0.0);
   for (std::size_t i = 0; i < jobs; ++i) {
     const params::JobSpec j = plan.job(i);

@@ -1,7 +1,7 @@
 #pragma once
 // Splitting a sweep's jobs into N shards for N machines (`isac run --shard
 // I/N`). Each shard is a contiguous range of job indices, cut where the
-// running sum of the jobs' expected cost (algorithms::expected_cost) crosses
+// running sum of the jobs' expected cost (catalog::expected_cost) crosses
 // k/N of the total: the learned algorithms cost thousands of `fixed` jobs, so
 // equal counts would leave most machines idle. Contiguous ranges keep every
 // shard's rows one hyperslab per dataset, which makes merging a copy of
@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/params/sweep_plan.hpp"
 
 namespace isac::sweep {

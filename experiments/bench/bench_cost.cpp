@@ -17,7 +17,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -27,7 +26,7 @@
 #include "engine/algorithms/learned_bcd.hpp"
 #include "engine/algorithms/registry.hpp"
 #include "engine/algorithms/sca.hpp"
-#include "engine/sweep/job_file.hpp"
+#include "experiments/bench/job_range.hpp"
 
 using namespace isac;
 
@@ -60,32 +59,9 @@ algorithms::JobResult run_traced(const std::string& name, const model::ScenarioP
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_cost JOB.toml [--first R] [--jobs N]\n");
-    return 2;
-  }
-  int first = 0, jobs = -1;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    if ((a == "--first" || a == "--jobs") && i + 1 < argc)
-      (a == "--first" ? first : jobs) = std::atoi(argv[++i]);
-    else {
-      std::fprintf(stderr, "bench_cost: unknown option %s\n", a.c_str());
-      return 2;
-    }
-  }
-  params::SweepPlan plan;
-  try {
-    plan = sweep::load_job_file(argv[1], algorithms::algorithm_names());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  }
-  if (jobs < 0) jobs = plan.realizations - first;
-  if (first < 0 || jobs <= 0) {
-    std::fprintf(stderr, "bench_cost: no realization in the range\n");
-    return 2;
-  }
+  const bench::JobRange range = bench::read_job_range(argc, argv, "bench_cost");
+  const params::SweepPlan& plan = range.plan;
+  const int first = range.first, jobs = range.jobs;
   std::printf("%s: seed %llu, realizations %d..%d, one thread; seconds of CPU per job\n", argv[1],
               static_cast<unsigned long long>(plan.seed), first, first + jobs - 1);
   for (std::size_t pt = 0; pt < plan.points.size(); ++pt) {

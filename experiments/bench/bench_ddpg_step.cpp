@@ -1,28 +1,30 @@
 // One DDPG trajectory step from the straight line (the first round of
 // `proposed`, docs/model.md §6.6), scored as the BCD scores it: the learned
-// flight's objective after FP beamforming against the BFWOT objective.
+// flight's objective after FP beamforming against the BFWOT objective. The
+// scenario and the job-file keys (rl_episodes, rl_agents, rl_hidden,
+// bcd_patience, ...) come from the job file's first point; the options set
+// the learner's internal settings (trajectory::LearnerSettings), which are
+// not job-file keys.
 //
-//   build/bench_ddpg_step [--jobs N] [--first R] [--seed S] [--crb G]
-//                         [--episodes E] [--sigma S] [--gamma G] [--ou THETA]
-//                         [--hidden H] [--agents B] [--alt-noise F] [--evaluations K]
-//                         [--correction C]
-//                         [--bcd] [--patience P] [--start-patience P] [--sca-return]
-//                         [--closed-form]
+//   build/bench_ddpg_step JOB.toml [--first R] [--jobs N]
+//                         [--sigma S] [--gamma G] [--ou THETA] [--alt-noise F]
+//                         [--evaluations K] [--correction C] [--bcd] [--sca-return]
 //
 // Per realization: CPU seconds of the step, its greedy return, the objective
 // gain over BFWOT and the flight's largest lateral offset from the line.
 // --bcd runs the whole descent of `proposed` (docs/model.md §6.4) with
 // these learner settings instead: seconds of the job, BCD rounds, gain, and
 // every round's objective (the algorithm's own descent, run_bcd with
-// learned_trajectory_step; --correction applies to the single step only);
-// --patience and --start-patience set the descent's bcd_patience and
-// bcd_start_patience (docs/model.md §6.4).
+// learned_trajectory_step; --correction applies to the single step only).
+// --sca-return flies `sca`'s solution through the environment: how the
+// reward ranks it.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <functional>
+#include <vector>
 #include <string>
 
 #include "engine/algorithms/bcd.hpp"
@@ -34,6 +36,7 @@
 #include "engine/trajectory/straight_line.hpp"
 #include "engine/trajectory/trajectory_learner.hpp"
 #include "engine/trajectory/uav_env_projection.hpp"
+#include "experiments/bench/job_range.hpp"
 
 using namespace isac;
 
@@ -46,71 +49,47 @@ double cpu_seconds() {
 }
 
 struct Options {
-  int jobs = 4, first = 0;
+  int jobs = 0, first = 0;
   bool bcd = false, sca_return = false;
-  unsigned long seed = 2026;
+  std::uint64_t seed = 0;
   double correction = trajectory::UavEnvSettings{}.correction_penalty;
-  // --bcd: the descent's bcd_patience and bcd_start_patience
-  int patience = model::AlgorithmSettings{}.bcd_patience;
-  int start_patience = model::AlgorithmSettings{}.bcd_start_patience;
   model::ScenarioParams p;
   trajectory::LearnerSettings s;
 };
 
 Options parse(int argc, char** argv) {
   Options o;
-  o.p.crb_threshold = 5e-6;
+  // Read after the job file: the learner's settings start from its keys.
+  std::vector<std::function<void()>> learner;
+  const auto real = [](const auto& value) { return std::stod(value()); };
+  const bench::JobRange range = bench::read_job_range(
+      argc, argv, "bench_ddpg_step", [&](const std::string& a, const auto& value) {
+        if (a == "--sigma")
+          learner.push_back([&o, v = real(value)] { o.s.noise_sigma = v; });
+        else if (a == "--gamma")
+          learner.push_back([&o, v = real(value)] { o.s.gamma = v; });
+        else if (a == "--ou")
+          learner.push_back([&o, v = real(value)] { o.s.noise_theta = v; });
+        else if (a == "--alt-noise")
+          learner.push_back([&o, v = real(value)] { o.s.altitude_noise = v; });
+        else if (a == "--evaluations")
+          learner.push_back([&o, v = std::stoi(value())] { o.s.evaluations = v; });
+        else if (a == "--correction")
+          o.correction = real(value);
+        else if (a == "--sca-return")
+          o.sca_return = true;
+        else if (a == "--bcd")
+          o.bcd = true;
+        else
+          return false;
+        return true;
+      });
+  o.jobs = range.jobs;
+  o.first = range.first;
+  o.seed = range.plan.seed;
+  o.p = range.plan.points.front().params;
   o.s = trajectory::learner_settings(o.p);
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto next = [&] {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "bench_ddpg_step: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return std::string(argv[++i]);
-    };
-    if (a == "--jobs")
-      o.jobs = std::stoi(next());
-    else if (a == "--first")
-      o.first = std::stoi(next());
-    else if (a == "--seed")
-      o.seed = std::stoul(next());
-    else if (a == "--crb")
-      o.p.crb_threshold = std::stod(next());
-    else if (a == "--episodes")
-      o.s.episodes = std::stoi(next());
-    else if (a == "--sigma")
-      o.s.noise_sigma = std::stod(next());
-    else if (a == "--gamma")
-      o.s.gamma = std::stod(next());
-    else if (a == "--ou")
-      o.s.noise_theta = std::stod(next());
-    else if (a == "--alt-noise")
-      o.s.altitude_noise = std::stod(next());
-    else if (a == "--agents")
-      o.s.agents = std::stoi(next());
-    else if (a == "--hidden")
-      o.s.hidden = std::stoi(next());
-    else if (a == "--correction")
-      o.correction = std::stod(next());
-    else if (a == "--evaluations")
-      o.s.evaluations = std::stoi(next());
-    else if (a == "--sca-return")
-      o.sca_return = true;
-    else if (a == "--start-patience")
-      o.start_patience = std::stoi(next());
-    else if (a == "--patience")
-      o.patience = std::stoi(next());
-    else if (a == "--bcd")
-      o.bcd = true;
-    else if (a == "--closed-form")
-      o.p.algorithm.bf_comm_step = model::CommStep::closed_form;
-    else {
-      std::fprintf(stderr, "bench_ddpg_step: unknown option %s\n", a.c_str());
-      std::exit(2);
-    }
-  }
+  for (const auto& set : learner) set();
   return o;
 }
 
@@ -145,9 +124,9 @@ double lateral_offset(const model::ScenarioParams& p, const model::Trajectory& t
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
   std::printf(
-      "DDPG step, seed %lu, realizations %d..%d, crb %.3g, episodes %d, sigma %.2f, "
+      "DDPG step, seed %llu, realizations %d..%d, crb %.3g, episodes %d, sigma %.2f, "
       "gamma %.2f, ou %.2f, hidden %d\n",
-      o.seed, o.first, o.first + o.jobs - 1, o.p.crb_threshold, o.s.episodes, o.s.noise_sigma,
+      static_cast<unsigned long long>(o.seed), o.first, o.first + o.jobs - 1, o.p.crb_threshold, o.s.episodes, o.s.noise_sigma,
       o.s.gamma, o.s.noise_theta, o.s.hidden);
   std::printf("%5s %8s %10s %10s %10s %8s %10s\n", "real", "step s", "return", "bfwot", "learned",
               "gain %", "offset m");
@@ -203,12 +182,9 @@ int main(int argc, char** argv) {
     }
     if (o.bcd) {
       // The descent of `proposed` itself, with these learner settings.
-      algorithms::BcdRules rules = algorithms::BcdRules::from(o.p);
-      rules.patience = o.patience;
-      rules.start_patience = o.start_patience;
       algorithms::BcdTrace trace;
       const algorithms::JobResult res = algorithms::run_bcd(
-          o.p, r, rules, algorithms::bcd_beam_step(o.p, r),
+          o.p, r, algorithms::BcdRules::from(o.p), algorithms::bcd_beam_step(o.p, r),
           algorithms::learned_trajectory_step(o.p, r, algorithms::TrajectoryLearner::ddpg, o.s),
           &trace);
       const double seconds = cpu_seconds() - c0;

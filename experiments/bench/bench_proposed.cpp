@@ -1,37 +1,32 @@
 // Throughput of the `proposed` algorithm (BCD: FP beamforming + DDPG
-// trajectory step) and the cost of one job of each learned algorithm.
+// trajectory step) in a sweep, with the job file's settings (its first
+// point). The cost of one job and its phases: bench_cost.
 //
-//   build/bench_proposed [--jobs N] [--seed S] [--crb G] [--episodes E] [--hidden H]
-//                        [--bcd K] [--slots N] [--bf K] [--closed-form] [--out DIR]
-//                        [--skip-jobs] [--skip-a2c] [--skip-sweep] [--skip-batch]
+//   build/bench_proposed JOB.toml [--jobs N] [--out DIR] [--skip-sweep] [--skip-batch]
 //
-// 1. Per job, one thread, `--jobs` realizations: seconds of CPU time in
-//    beamforming, DDPG updates, environment steps (with the actions that
-//    drive them) and scoring, and the objective gain over the BFWOT start
-//    (history[0] of the BCD is the BFWOT objective); the same for `a2c`
-//    (trajectory step not split) and `twobf` (BFWOT is the BCD's start).
-// 2. The sweep: `--jobs` proposed jobs through the scheduler into an HDF5
-//    file on 1 and 2 threads (jobs per hour, and the writer's share).
-// 3. Batching across jobs: the trajectory steps of two jobs as two
-//    single-agent learners on two threads, against one lock-step learner of
-//    two agents on two threads.
+// 1. The sweep: realizations 0..N-1 of `proposed` (N: --jobs, by default
+//    the job file's realizations) through the scheduler into an HDF5 file
+//    in DIR (default /tmp) on 1 and 2 threads: jobs per hour, and the
+//    writer's share.
+// 2. Batching across jobs: the trajectory steps of realizations 0 and 1 as
+//    two single-agent learners on two threads, against one lock-step
+//    learner of two agents on two threads.
 #include <omp.h>
 #include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <string>
 
 #include "engine/algorithms/fixed.hpp"
-#include "engine/algorithms/learned_bcd.hpp"
-#include "engine/algorithms/registry.hpp"
 #include "engine/algorithms/solution_metrics.hpp"
 #include "engine/io/results_file.hpp"
 #include "engine/sweep/scheduler.hpp"
 #include "engine/trajectory/straight_line.hpp"
+#include "engine/trajectory/trajectory_learner.hpp"
+#include "engine/trajectory/uav_env.hpp"
+#include "experiments/bench/job_range.hpp"
 
 using namespace isac;
 
@@ -61,123 +56,37 @@ struct TimedSink : sweep::ResultSink {
 };
 
 struct Options {
-  int jobs = 4;
-  unsigned long seed = 2026;
-  bool a2c = true;
-  model::ScenarioParams p;
+  params::SweepPlan plan;  // the first point's `proposed` jobs, realizations 0..jobs-1
   std::string dir = "/tmp";
-  bool jobs_table = true, sweep = true, batch = true;
+  bool sweep = true, batch = true;
+  const model::ScenarioParams& p() const { return plan.points.front().params; }
 };
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto next = [&] {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "bench_proposed: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return std::atoi(argv[++i]);
-    };
-    if (a == "--jobs")
-      o.jobs = next();
-    else if (a == "--seed")
-      o.seed = static_cast<unsigned long>(next());
-    else if (a == "--crb" && i + 1 < argc)
-      o.p.crb_threshold = std::atof(argv[++i]);
-    else if (a == "--skip-a2c")
-      o.a2c = false;
-    else if (a == "--episodes")
-      o.p.algorithm.rl_episodes = next();
-    else if (a == "--hidden")
-      o.p.algorithm.rl_hidden = next();
-    else if (a == "--bcd")
-      o.p.algorithm.bcd_max_iterations = next();
-    else if (a == "--slots") {
-      o.p.slots = next();
-      o.p.horizon = o.p.slots;
-    } else if (a == "--out" && i + 1 < argc)
-      o.dir = argv[++i];
-    else if (a == "--closed-form")
-      o.p.algorithm.bf_comm_step = model::CommStep::closed_form;
-    else if (a == "--bf")
-      o.p.algorithm.bf_max_iterations = next();
-    else if (a == "--skip-jobs")
-      o.jobs_table = false;
-    else if (a == "--skip-sweep")
-      o.sweep = false;
-    else if (a == "--skip-batch")
-      o.batch = false;
-    else {
-      std::fprintf(stderr, "bench_proposed: unknown option %s\n", a.c_str());
-      std::exit(2);
-    }
-  }
-  if (o.jobs <= 0) {
-    std::fprintf(stderr, "bench_proposed: --jobs must be positive\n");
-    std::exit(2);
-  }
+  const bench::JobRange range = bench::read_job_range(
+      argc, argv, "bench_proposed", [&](const std::string& option, const auto& value) {
+        if (option == "--out")
+          o.dir = value();
+        else if (option == "--skip-sweep")
+          o.sweep = false;
+        else if (option == "--skip-batch")
+          o.batch = false;
+        else
+          return false;
+        return true;
+      });
+  o.plan = range.plan;
+  o.plan.points.resize(1);
+  o.plan.algorithms = {"proposed"};
+  o.plan.realizations = range.first + range.jobs;
   return o;
 }
 
-void per_job(const Options& o) {
-  std::printf("\n1. one job at a time, one thread (%d realizations; wall seconds per job)\n",
-              o.jobs);
-  std::printf("%-9s %8s %8s %8s %8s %8s %8s %10s %8s\n", "algorithm", "total", "beams", "updates",
-              "env", "score", "rounds", "gain %", "accepted");
-  for (const auto learner :
-       {algorithms::TrajectoryLearner::ddpg, algorithms::TrajectoryLearner::a2c}) {
-    if (learner == algorithms::TrajectoryLearner::a2c && !o.a2c) continue;
-    algorithms::BcdTrace t;
-    double beams = 0, updates = 0, env = 0, score = 0, trajectory = 0;
-    double total = 0, gain = 0, rounds = 0;
-    int improved = 0;
-    for (int r = 0; r < o.jobs; ++r) {
-      const scenario::Realization real = scenario::make_realization(o.p, o.seed, r);
-      const auto c0 = Clock::now();
-      const algorithms::JobResult res = algorithms::run_learned_bcd(o.p, real, learner, &t);
-      total += since(c0);
-      beams += t.seconds(&algorithms::RoundTrace::beamforming_s);
-      score += t.seconds(&algorithms::RoundTrace::scoring_s);
-      trajectory += t.seconds(&algorithms::RoundTrace::trajectory_s);
-      updates += t.phase_seconds("updates");
-      env += t.phase_seconds("environment");
-      gain += (res.sum_rate - res.history.front()) / res.history.front();
-      rounds += static_cast<double>(res.history.size()) - 1;
-      improved += res.sum_rate > res.history.front();
-    }
-    const double n = o.jobs;
-    const bool ddpg = learner == algorithms::TrajectoryLearner::ddpg;
-    std::printf("%-9s %8.2f %8.2f %8s %8s %8.2f %8.2f %10.3f %5d/%d\n", ddpg ? "proposed" : "a2c",
-                total / n, beams / n, ddpg ? std::to_string(updates / n).substr(0, 5).c_str() : "-",
-                ddpg ? std::to_string(env / n).substr(0, 5).c_str() : "-", score / n, rounds / n,
-                100 * gain / n, improved, o.jobs);
-    if (!ddpg)
-      std::printf("%-9s trajectory step (A2C, not split): %.2f s per job\n", "", trajectory / n);
-  }
-  for (const char* name : {"twobf"}) {
-    double total = 0, rate = 0;
-    for (int r = 0; r < o.jobs; ++r) {
-      const scenario::Realization real = scenario::make_realization(o.p, o.seed, r);
-      const auto c0 = Clock::now();
-      rate += algorithms::run_algorithm(name, o.p, real).sum_rate;
-      total += since(c0);
-    }
-    std::printf("%-9s %8.2f   (mean sum rate %.2f bit/Hz)\n", name, total / o.jobs, rate / o.jobs);
-  }
-}
-
 void sweep_throughput(const Options& o) {
-  params::SweepPlan plan;
-  plan.job_file_text = "realizations = " + std::to_string(o.jobs) + "\n";
-  plan.seed = 2026;
-  plan.realizations = o.jobs;
-  plan.algorithms = {"proposed"};
-  plan.points.resize(1);
-  plan.points[0].params = o.p;
-  plan.points[0].json = "{}";
-  std::printf("\n2. sweep of %d proposed jobs through the scheduler into HDF5\n", o.jobs);
+  const params::SweepPlan& plan = o.plan;
+  std::printf("\n1. sweep of %d proposed jobs through the scheduler into HDF5\n",
+              plan.realizations);
   std::printf("%8s %10s %10s %10s %12s\n", "threads", "wall s", "CPU s", "jobs/hour", "writer s");
   double rate1 = 0;
   for (int threads : {1, 2}) {
@@ -199,17 +108,17 @@ void sweep_throughput(const Options& o) {
 }
 
 void batching(const Options& o) {
-  std::printf("\n3. trajectory step of two jobs (DDPG, wall seconds)\n");
+  std::printf("\n2. trajectory step of two jobs (DDPG, wall seconds)\n");
   std::vector<scenario::Realization> real;
   std::vector<trajectory::UavEnvironment> envs;
-  const model::Trajectory line = trajectory::straight_line(o.p);
+  const model::Trajectory line = trajectory::straight_line(o.p());
   for (int r = 0; r < 2; ++r) {
-    real.push_back(scenario::make_realization(o.p, o.seed, r));
-    const auto ch = algorithms::trajectory_channels(o.p, real[r], line);
-    envs.emplace_back(o.p, real[r].nodes, real[r].slots,
-                      algorithms::fixed_slot_beams(o.p, real[r], ch));
+    real.push_back(scenario::make_realization(o.p(), o.plan.seed, r));
+    const auto ch = algorithms::trajectory_channels(o.p(), real[r], line);
+    envs.emplace_back(o.p(), real[r].nodes, real[r].slots,
+                      algorithms::fixed_slot_beams(o.p(), real[r], ch));
   }
-  const trajectory::LearnerSettings s = trajectory::learner_settings(o.p);
+  const trajectory::LearnerSettings s = trajectory::learner_settings(o.p());
   const trajectory::TrajectoryTask tasks[] = {{&envs[0], 1, &line}, {&envs[1], 2, &line}};
   auto t = Clock::now();
 #pragma omp parallel for num_threads(2) schedule(static)
@@ -230,14 +139,14 @@ void batching(const Options& o) {
 
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
-  const auto& a = o.p.algorithm;
+  const model::ScenarioParams& p = o.p();
+  const auto& a = p.algorithm;
   std::printf(
       "proposed: U=%d, N=%d, rl_episodes=%d, rl_hidden=%d, bcd_max_iterations=%d, "
       "bf_max_iterations=%d (%s), replay %d, batch %d\n",
-      o.p.uavs, o.p.slots, a.rl_episodes, a.rl_hidden, a.bcd_max_iterations, a.bf_max_iterations,
-      a.bf_comm_step == model::CommStep::conic ? "conic" : "closed form", o.p.replay_size,
-      o.p.batch_size);
-  if (o.jobs_table) per_job(o);
+      p.uavs, p.slots, a.rl_episodes, a.rl_hidden, a.bcd_max_iterations, a.bf_max_iterations,
+      a.bf_comm_step == model::CommStep::conic ? "conic" : "closed form", p.replay_size,
+      p.batch_size);
   if (o.sweep) sweep_throughput(o);
   if (o.batch) batching(o);
   return 0;

@@ -1,11 +1,9 @@
 // Cost and gain of `sca` (BCD: FP beamforming + the SCA trajectory step,
-// docs/model.md §6) at the defaults, one job at a time on one thread.
+// docs/model.md §6.7), one job at a time on one thread, with the job file's
+// settings (its first point).
 //
-//   build/bench_sca [--jobs N] [--seed S] [--first R] [--crb G] [--closed-form] [--rounds]
-//                   [--bcd K] [--bcdtol T] [--bftol T]
+//   build/bench_sca JOB.toml [--first R] [--jobs N] [--rounds]
 //
-// --bcd, --bcdtol and --bftol set bcd_max_iterations, bcd_tolerance and
-// bf_tolerance (the job-file keys) for measuring their effect.
 // Per job: wall seconds in beamforming (optimize_beams), in the trajectory
 // step (merit, gradients and linearizations / conic subproblems) and in
 // scoring; the job's CPU seconds (what the job costs whatever else the
@@ -15,12 +13,12 @@
 // job's objective); status and energy. --rounds prints every round's merit.
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <string>
 
 #include "engine/algorithms/registry.hpp"
 #include "engine/algorithms/sca.hpp"
+#include "experiments/bench/job_range.hpp"
 
 using namespace isac;
 
@@ -28,76 +26,35 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct Options {
-  int jobs = 4, first = 0;
-  unsigned long seed = 2026;
-  bool rounds = false;
-  model::ScenarioParams p;
-};
-
-Options parse(int argc, char** argv) {
-  Options o;
-  o.p.crb_threshold = 5e-6;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto next = [&] {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "bench_sca: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return std::string(argv[++i]);
-    };
-    if (a == "--jobs")
-      o.jobs = std::stoi(next());
-    else if (a == "--first")
-      o.first = std::stoi(next());
-    else if (a == "--seed")
-      o.seed = std::stoul(next());
-    else if (a == "--crb")
-      o.p.crb_threshold = std::stod(next());
-    else if (a == "--closed-form")
-      o.p.algorithm.bf_comm_step = model::CommStep::closed_form;
-    else if (a == "--bcd")
-      o.p.algorithm.bcd_max_iterations = std::stoi(next());
-    else if (a == "--bcdtol")
-      o.p.algorithm.bcd_tolerance = std::stod(next());
-    else if (a == "--bftol")
-      o.p.algorithm.bf_tolerance = std::stod(next());
-    else if (a == "--rounds")
-      o.rounds = true;
-    else {
-      std::fprintf(stderr, "bench_sca: unknown option %s\n", a.c_str());
-      std::exit(2);
-    }
-  }
-  if (o.jobs <= 0) {
-    std::fprintf(stderr, "bench_sca: --jobs must be positive\n");
-    std::exit(2);
-  }
-  return o;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options o = parse(argc, argv);
-  std::printf("sca, seed %lu, realizations %d..%d, crb_threshold %g, %s comm step\n", o.seed,
-              o.first, o.first + o.jobs - 1, o.p.crb_threshold,
-              o.p.algorithm.bf_comm_step == model::CommStep::conic ? "conic" : "closed-form");
+  bool print_rounds = false;
+  const bench::JobRange range =
+      bench::read_job_range(argc, argv, "bench_sca", [&](const std::string& option, const auto&) {
+        if (option != "--rounds") return false;
+        print_rounds = true;
+        return true;
+      });
+  const model::ScenarioParams& p = range.plan.points.front().params;
+  std::printf("sca, %s: seed %llu, realizations %d..%d, crb_threshold %g, %s comm step\n", argv[1],
+              static_cast<unsigned long long>(range.plan.seed), range.first,
+              range.first + range.jobs - 1, p.crb_threshold,
+              p.algorithm.bf_comm_step == model::CommStep::conic ? "conic" : "closed-form");
   std::printf("%4s %8s %8s %8s %8s %8s %8s %8s %6s %7s %9s %9s %8s %10s %s\n", "real", "total",
               "beams", "merit", "subprob", "score", "cpu", "bfwot s", "ratio", "rounds", "bfwot",
               "sca", "gain %", "energy kJ", "status");
   double total = 0, beams = 0, merit = 0, sub = 0, score = 0, cpu = 0, peer = 0, gain = 0;
-  for (int r = o.first; r < o.first + o.jobs; ++r) {
-    const scenario::Realization real = scenario::make_realization(o.p, o.seed, r);
+  for (int r = range.first; r < range.first + range.jobs; ++r) {
+    const scenario::Realization real = scenario::make_realization(p, range.plan.seed, r);
     const auto p0 = Clock::now();
-    algorithms::run_algorithm("bfwot", o.p, real);
+    algorithms::run_algorithm("bfwot", p, real);
     const double peer_wall = std::chrono::duration<double>(Clock::now() - p0).count();
     algorithms::BcdTrace t;
     std::vector<algorithms::ScaRound> rounds;
     const std::clock_t cpu0 = std::clock();
     const auto c0 = Clock::now();
-    const algorithms::JobResult res = algorithms::run_sca(o.p, real, &t, &rounds);
+    const algorithms::JobResult res = algorithms::run_sca(p, real, &t, &rounds);
     const double round_beams = t.seconds(&algorithms::RoundTrace::beamforming_s);
     const double round_score = t.seconds(&algorithms::RoundTrace::scoring_s);
     const double wall = std::chrono::duration<double>(Clock::now() - c0).count();
@@ -110,7 +67,7 @@ int main(int argc, char** argv) {
         wall, round_beams, t.phase_seconds("merit"), t.phase_seconds("projection"), round_score,
         job_cpu, peer_wall, wall / peer_wall, res.history.size() - 1, res.history.front(),
         res.sum_rate, 100 * g, energy / 1e3, algorithms::to_string(res.status));
-    if (o.rounds)
+    if (print_rounds)
       for (std::size_t k = 0; k < rounds.size(); ++k) {
         const algorithms::ScaRound& round = rounds[k];
         const double objective = k + 1 < res.history.size() ? res.history[k + 1] : res.sum_rate;
@@ -133,7 +90,7 @@ int main(int argc, char** argv) {
     peer += peer_wall;
     gain += g;
   }
-  const double n = o.jobs;
+  const double n = range.jobs;
   std::printf("mean %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %6.1f %7s %9s %9s %8.2f\n", total / n,
               beams / n, merit / n, sub / n, score / n, cpu / n, peer / n, total / peer, "", "", "",
               100 * gain / n);

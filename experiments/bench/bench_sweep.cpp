@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/algorithms/registry.hpp"
 #include "engine/io/results_file.hpp"
 #include "engine/sweep/scheduler.hpp"
 

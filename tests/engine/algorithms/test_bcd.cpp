@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/algorithms/bcd.hpp"
 #include "engine/algorithms/fixed.hpp"
 #include "engine/algorithms/registry.hpp"
@@ -167,7 +168,7 @@ TEST_CASE("BCD: better candidates are accepted until the maximum count") {
   // Every candidate was accepted, so the best one is the solution.
   CHECK(same_bits(out.learned_trajectory, out.trajectory));
   CHECK(out.learned_sum_rate == out.sum_rate);
-  REQUIRE(static_cast<int>(out.history.size()) == algorithms::bcd_history_capacity(p));
+  REQUIRE(static_cast<int>(out.history.size()) == catalog::history_capacity("proposed", p));
   for (std::size_t k = 1; k < out.history.size(); ++k) CHECK(out.history[k] > out.history[k - 1]);
   CHECK(out.sum_rate == out.history.back());
   // The last accepted candidate (round 4: the straight line) is the solution.
@@ -314,7 +315,7 @@ TEST_CASE("proposed and a2c: finite, monotone from the BFWOT start, feasible, re
       const algorithms::JobResult out = algorithms::run_algorithm(name, p, r);
       REQUIRE(std::isfinite(out.sum_rate));
       REQUIRE(!out.history.empty());
-      CHECK(static_cast<int>(out.history.size()) <= algorithms::history_capacity(name, p));
+      CHECK(static_cast<int>(out.history.size()) <= catalog::history_capacity(name, p));
       for (std::size_t i = 1; i < out.history.size(); ++i)
         CHECK(out.history[i] >= out.history[i - 1]);
       CHECK(out.history.back() == out.sum_rate);

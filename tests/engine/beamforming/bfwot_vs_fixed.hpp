@@ -5,6 +5,7 @@
 // slow test programs each compile it.
 #include <catch2/catch.hpp>
 
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/algorithms/registry.hpp"
 #include "engine/scenario/realization.hpp"
 #include "engine/sweep/job_file.hpp"
@@ -14,7 +15,7 @@ namespace isac::beamforming::test {
 inline void compare_bfwot_with_fixed(int realizations) {
   const params::SweepPlan plan =
       sweep::load_job_file(std::string(ISAC_SOURCE_DIR) + "/experiments/quick/fig_rate_vs_crb.toml",
-                           algorithms::algorithm_names());
+                           catalog::algorithm_names());
   REQUIRE(!plan.points.empty());
   const int count = std::min(realizations, plan.realizations);
   for (std::size_t i = 0; i < plan.points.size(); ++i) {

@@ -1,3 +1,4 @@
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "tests/engine/io/results_fixtures.hpp"
 
 #include <numeric>
@@ -38,7 +39,7 @@ namespace {
 std::vector<std::string> test_algorithms() {
   // Whatever the registry knows, at least two entries so that the algorithm
   // index matters (the same name twice is a legal plan).
-  std::vector<std::string> names = algorithms::algorithm_names();
+  std::vector<std::string> names = catalog::algorithm_names();
   if (names.size() == 1) names.push_back(names.front());
   return names;
 }

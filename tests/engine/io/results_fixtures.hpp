@@ -7,8 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/algorithms/job_result.hpp"
-#include "engine/algorithms/registry.hpp"
+#include "engine/catalog/job_result.hpp"
 #include "engine/io/results_file.hpp"
 #include "engine/params/sweep_plan.hpp"
 

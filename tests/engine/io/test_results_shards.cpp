@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <numeric>
 
-#include "engine/algorithms/registry.hpp"
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/io/results_error.hpp"
 #include "engine/io/results_file.hpp"
 #include "engine/io/results_merge.hpp"
@@ -81,7 +81,7 @@ TEST_CASE("shards are contiguous and cut where the expected cost crosses k/N") {
   std::vector<double> cost(plan.job_count());
   for (std::size_t i = 0; i < cost.size(); ++i) {
     const params::JobSpec j = plan.job(i);
-    cost[i] = algorithms::expected_cost(plan.algorithms[static_cast<std::size_t>(j.algorithm)],
+    cost[i] = catalog::expected_cost(plan.algorithms[static_cast<std::size_t>(j.algorithm)],
                                         plan.points[j.point].params);
   }
   const double total = std::accumulate(cost.begin(), cost.end(), 0.0);

@@ -201,6 +201,15 @@ TEST_CASE("edit distance and the closest name", "[param_keys]") {
   CHECK(params::edit_distance("uavs", "uavs") == 0);
   CHECK(params::closest_name("pmax_dbm", {"p_max_dbm", "noise_dbm", "alpha0_db"}) == "p_max_dbm");
   CHECK(params::closest_name("anntenas", {"uavs", "antennas"}) == "antennas");
+  // Case is ignored, and the notation of the paper and the docs is known.
+  const std::vector<std::string> algorithms{"fixed", "bfwot", "twobf", "proposed", "a2c", "sca"};
+  CHECK(params::closest_name("BFWOT", algorithms) == "bfwot");
+  CHECK(params::closest_name("SCA", algorithms) == "sca");
+  CHECK(params::closest_name("TWOBF", algorithms) == "twobf");
+  CHECK(params::closest_name("DDPG", algorithms) == "proposed");
+  CHECK(params::closest_name("d_min", {"speed_min", "separation_min"}) == "separation_min");
+  // An alias whose name is not a candidate falls back to the distance.
+  CHECK(params::closest_name("p_max", {"speed_max", "uavs"}) == "speed_max");
 }
 
 TEST_CASE("TOML text of values reads back through toml++ as the same value", "[param_keys]") {

@@ -203,7 +203,18 @@ TEST_CASE("unknown keys get the closest key", "[job_file][errors]") {
   CHECK(problems_of("\n\nrealisations = 3") ==
         Lines{"job.toml:3: realisations: unknown key; did you mean \"realizations\"?"});
   CHECK(problems_of("[energy]\nc0 = 3") ==
-        Lines{"job.toml:1: energy: unknown key; did you mean \"energy_c0\"?"});
+        Lines{"job.toml:1: energy: tables are not supported: every key stands at the top level "
+              "(did you mean \"energy_c0\"?)"});
+  CHECK(problems_of("scenario = { uavs = 3 }") ==
+        Lines{"job.toml:1: scenario: tables are not supported: every key stands at the top level "
+              "(did you mean \"start\"?)"});
+  // The names of the paper and the figures, and any case.
+  CHECK(problems_of("p_max = 1") ==
+        Lines{"job.toml:1: p_max: unknown key; did you mean \"p_max_dbm\"?"});
+  CHECK(problems_of("Gamma = 1e-6") ==
+        Lines{"job.toml:1: Gamma: unknown key; did you mean \"crb_threshold\"?"});
+  CHECK(problems_of("ANTENNAS = 4") ==
+        Lines{"job.toml:1: ANTENNAS: unknown key; did you mean \"antennas\"?"});
 }
 
 TEST_CASE("wrong types", "[job_file][errors]") {

@@ -1,4 +1,4 @@
-#include "engine/algorithms/job_result.hpp"
+#include "engine/catalog/job_result.hpp"
 
 namespace isac::algorithms {
 
