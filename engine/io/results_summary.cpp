@@ -57,9 +57,11 @@ std::size_t display_width(const std::string& s) {
 
 }  // namespace
 
-ResultsSummary summarize(const ResultsReader& reader) {
+ResultsSummary summarize(const ResultsReader& reader,
+                         std::optional<algorithms::JobStatus> only_status) {
   ResultsSummary out;
   out.manifest = reader.manifest();
+  out.status = only_status;
   const ResultsManifest& m = out.manifest;
   const std::vector<std::uint8_t> done = reader.done();
   const std::vector<double> sum_rate = reader.scalar("sum_rate");
@@ -81,6 +83,7 @@ ResultsSummary summarize(const ResultsReader& reader) {
     ++g.jobs;
     if (done[i] == 0) continue;
     ++out.done;
+    if (only_status && status[i] != *only_status) continue;
     g.sum_rate.push_back(sum_rate[i]);
     g.crb.push_back(crb[i]);
     const std::int64_t begin = energy.offsets[i], end = energy.offsets[i + 1];
@@ -149,7 +152,10 @@ std::string format_summary_table(const ResultsSummary& summary, const std::strin
   }
   std::string out = path + ": " + std::to_string(summary.done) + " of " +
                     std::to_string(summary.jobs) +
-                    " jobs done; means with 95% Student-t intervals over realizations\n";
+                    " jobs done; means with 95% Student-t intervals over realizations";
+  if (summary.status)
+    out += std::string(" of the ") + algorithms::to_string(*summary.status) + " jobs only";
+  out += "\n";
   for (const auto& line : cells) {
     std::string text;
     for (std::size_t c = 0; c < line.size(); ++c) {
@@ -172,6 +178,8 @@ nlohmann::json summary_to_json(const ResultsSummary& summary, const std::string&
   j["job_file"] = m.job_file_path;
   j["jobs"] = summary.jobs;
   j["done"] = summary.done;
+  j["status"] = summary.status ? nlohmann::json(algorithms::to_string(*summary.status))
+                               : nlohmann::json(nullptr);
   j["swept_keys"] = nlohmann::json::array();
   for (const SweptColumn& c : m.swept) j["swept_keys"].push_back(c.key);
   j["rows"] = nlohmann::json::array();

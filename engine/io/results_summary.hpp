@@ -3,6 +3,7 @@
 // realizations), the mean and 95% Student-t interval of the sum rate, the CRB
 // satisfaction and the energy per UAV, and how many jobs were not `ok`.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,7 @@ struct SummaryRow {
   std::size_t point = 0;
   int algorithm = 0;
   std::size_t jobs = 0;  // planned jobs of this (point, algorithm)
-  std::size_t n = 0;     // of which done
+  std::size_t n = 0;     // of which done (and of the summary's status, if it has one)
   MeanInterval sum_rate;
   MeanInterval crb_satisfaction;
   MeanInterval energy_per_uav;  // per job: mean over its UAVs of energy_per_uav (J)
@@ -28,10 +29,14 @@ struct ResultsSummary {
   ResultsManifest manifest;
   std::size_t jobs = 0;
   std::size_t done = 0;
+  // Only done jobs of this status enter n and the statistics; none: every
+  // done job, whatever its status.
+  std::optional<algorithms::JobStatus> status;
   std::vector<SummaryRow> rows;  // point-major, then algorithm order
 };
 
-ResultsSummary summarize(const ResultsReader& reader);
+ResultsSummary summarize(const ResultsReader& reader,
+                         std::optional<algorithms::JobStatus> status = std::nullopt);
 
 // An aligned plain-text table, one row per (point, algorithm).
 std::string format_summary_table(const ResultsSummary& summary, const std::string& path);

@@ -119,3 +119,27 @@ TEST_CASE("summary table and JSON carry the swept values and the numbers", "[io]
   REQUIRE(first["sum_rate"]["ci95_low"].get<double>() == Approx(2.5 - 2.0542603).epsilon(1e-6));
   REQUIRE(j["rows"][2 * plan.algorithms.size()]["sum_rate"]["mean"].is_null());
 }
+
+TEST_CASE("summary restricted to one status counts and averages only those jobs", "[io]") {
+  TempDir dir;
+  const params::SweepPlan plan = make_plan(4);
+  const std::string path = make_file(dir, plan);
+  const ResultsReader reader(path);
+  const ResultsSummary s = summarize(reader, algorithms::JobStatus::ok);
+  REQUIRE(s.done == 5);  // the file's progress is unchanged
+  // Realization 3 (crb_unmet) leaves: sum rates {1, 2, 3}.
+  const SummaryRow& full = row_of(s, 0, 0);
+  REQUIRE(full.n == 3);
+  REQUIRE(full.jobs == 4);
+  REQUIRE(full.sum_rate.mean == 2.0);
+  REQUIRE(full.not_ok == 0);
+  REQUIRE(row_of(s, 1, 1).n == 0);  // the lone job failed
+  REQUIRE_THAT(format_summary_table(s, path), Catch::Contains("of the ok jobs only"));
+  REQUIRE(summary_to_json(s, path)["status"] == "ok");
+  REQUIRE(summary_to_json(summarize(reader), path)["status"].is_null());
+
+  const ResultsSummary unmet = summarize(reader, algorithms::JobStatus::crb_unmet);
+  REQUIRE(row_of(unmet, 0, 0).n == 1);
+  REQUIRE(row_of(unmet, 0, 0).sum_rate.mean == 4.0);
+  REQUIRE(row_of(unmet, 0, 0).not_ok == 1);
+}
