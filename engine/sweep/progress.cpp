@@ -1,5 +1,6 @@
 #include "engine/sweep/progress.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -29,8 +30,20 @@ ProgressMeter::ProgressMeter(std::string label, std::size_t total, std::size_t a
       start_(std::chrono::steady_clock::now()),
       last_print_(start_) {}
 
-void ProgressMeter::advance(std::size_t jobs) {
+void ProgressMeter::expect_work(double work) {
+  work_expected_ = work;
+}
+
+double ProgressMeter::eta_seconds(double elapsed) const {
+  if (work_expected_ > 0 && work_done_ > 0)
+    return std::max(0.0, work_expected_ - work_done_) * elapsed / work_done_;
+  const double rate = elapsed > 0 ? (done_ - start_done_) / elapsed : 0.0;
+  return rate > 0 ? (total_ - done_) / rate : NAN;
+}
+
+void ProgressMeter::advance(std::size_t jobs, double work) {
   done_ += jobs;
+  work_done_ += work;
   const auto now = std::chrono::steady_clock::now();
   const double since = std::chrono::duration<double>(now - last_print_).count();
   if (since >= (interactive_ ? 0.25 : 5.0)) {
@@ -48,7 +61,7 @@ void ProgressMeter::print(bool final) {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed > 0 ? (done_ - start_done_) / elapsed : 0.0;
-  const double eta = rate > 0 ? (total_ - done_) / rate : NAN;
+  const double eta = eta_seconds(elapsed);
   char line[160];
   std::snprintf(line, sizeof line, "%s: %zu/%zu jobs (%.1f%%), %.1f jobs/s, %s %s", label_.c_str(),
                 done_, total_, total_ ? 100.0 * done_ / total_ : 100.0, rate,

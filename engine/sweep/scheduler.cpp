@@ -11,6 +11,7 @@
 
 #include "engine/algorithms/registry.hpp"
 #include "engine/scenario/realization.hpp"
+#include "engine/sweep/job_costs.hpp"
 
 namespace isac::sweep {
 
@@ -92,6 +93,12 @@ SweepStats run_sweep(const SweepPlan& plan, const std::vector<bool>& done, Resul
 
   SweepStats stats;
   stats.skipped = total - pending.size();
+  const JobCosts costs(plan);
+  if (progress) {
+    double work = 0;
+    for (const std::size_t i : pending) work += costs.of(i);
+    progress->expect_work(work);
+  }
   CompletionQueue queue(4 * options.batch_size);
   std::atomic<bool> failed{false};
   std::exception_ptr worker_error, writer_error;
@@ -109,7 +116,11 @@ SweepStats run_sweep(const SweepPlan& plan, const std::vector<bool>& done, Resul
         if (batch.empty()) continue;
         sink.write(batch);
         stats.completed += batch.size();
-        if (progress) progress->advance(batch.size());
+        if (progress) {
+          double work = 0;
+          for (const CompletedJob& c : batch) work += costs.of(c.first);
+          progress->advance(batch.size(), work);
+        }
       }
     } catch (...) {
       writer_error = std::current_exception();

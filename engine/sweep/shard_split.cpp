@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "engine/catalog/algorithm_catalog.hpp"
+#include "engine/sweep/job_costs.hpp"
 
 namespace isac::sweep {
 
@@ -51,18 +51,9 @@ ShardSplit split_shards(const params::SweepPlan& plan, int count) {
                                 " jobs into " + std::to_string(count) +
                                 " shards (at least 1, at most one shard per job)");
   }
-  // Cost of each (point, algorithm): every realization of it costs the same.
-  const std::size_t algorithms = plan.algorithms.size();
-  std::vector<double> unit(plan.points.size() * algorithms);
-  for (std::size_t p = 0; p < plan.points.size(); ++p)
-    for (std::size_t a = 0; a < algorithms; ++a)
-      unit[p * algorithms + a] =
-          catalog::expected_cost(plan.algorithms[a], plan.points[p].params);
+  const JobCosts costs(plan);
   std::vector<double> prefix(jobs + 1, 0.0);
-  for (std::size_t i = 0; i < jobs; ++i) {
-    const params::JobSpec j = plan.job(i);
-    prefix[i + 1] = prefix[i] + unit[j.point * algorithms + static_cast<std::size_t>(j.algorithm)];
-  }
+  for (std::size_t i = 0; i < jobs; ++i) prefix[i + 1] = prefix[i] + costs.of(i);
   ShardSplit split;
   split.bounds.assign(static_cast<std::size_t>(count) + 1, 0);
   split.bounds.back() = jobs;

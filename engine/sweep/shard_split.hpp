@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/params/sweep_plan.hpp"
 
 namespace isac::sweep {

@@ -3,6 +3,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "engine/sweep/progress.hpp"
 #include "engine/sweep/scheduler.hpp"
 
 using namespace isac;
@@ -160,4 +161,30 @@ TEST_CASE("durations print compactly") {
   CHECK(sweep::format_duration(12.2) == "12s");
   CHECK(sweep::format_duration(185) == "3m05s");
   CHECK(sweep::format_duration(3720) == "1h02m");
+}
+
+TEST_CASE("the ETA weighs the jobs left by their expected cost") {
+  // 10 jobs: one cheap job done in 5 s; the 9 left are expected to cost 90
+  // of the 100 units. Counting jobs would say 45 s; their cost says 4500 s.
+  sweep::ProgressMeter weighted("t", 10, 0, nullptr, false);
+  weighted.expect_work(100);
+  weighted.advance(1, 0.1);
+  CHECK(weighted.eta_seconds(5.0) == Approx(99.9 * 5.0 / 0.1));
+  sweep::ProgressMeter counted("t", 10, 0, nullptr, false);
+  counted.advance(1);
+  CHECK(counted.eta_seconds(5.0) == Approx(45.0));
+  // A resumed run's earlier jobs count towards done, not towards the rate.
+  sweep::ProgressMeter resumed("t", 10, 5, nullptr, false);
+  resumed.advance(1);
+  CHECK(resumed.eta_seconds(2.0) == Approx(8.0));
+}
+
+TEST_CASE("a sweep tells the progress meter the expected cost of its jobs") {
+  const params::SweepPlan plan = small_plan();
+  MemorySink sink;
+  sweep::ProgressMeter progress("t", plan.job_count(), 0, nullptr, false);
+  sweep::run_sweep(plan, {}, sink, {}, &progress);
+  REQUIRE(progress.done() == plan.job_count());
+  // All the expected work is done: nothing is left.
+  CHECK(progress.eta_seconds(1.0) == 0.0);
 }
