@@ -1,18 +1,22 @@
 // `isac validate JOB.toml...`: checks job files without running anything.
 // Prints one summary line per valid file (with the size its results file
-// will take); for an invalid one, every problem on
+// will take and the time its jobs are expected to take); for an invalid one, every problem on
 // its own line (FILE:LINE: key: message), then fails with exit code 2.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/cli/commands.hpp"
 #include "engine/io/results_size.hpp"
 #include "engine/params/param_key.hpp"
+#include "engine/sweep/job_costs.hpp"
 #include "engine/sweep/job_file.hpp"
+#include "engine/sweep/progress.hpp"
 #include "engine/sweep/shard_split.hpp"
 
 namespace isac::cli {
@@ -21,6 +25,17 @@ namespace {
 
 std::string counted(std::size_t n, const std::string& noun) {
   return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+// The sweep's expected CPU time and its wall time on this machine's cores,
+// from the cost model that also splits shards (docs/performance.md).
+std::string expected_time(const params::SweepPlan& plan) {
+  const sweep::JobCosts costs(plan);
+  double total = 0;
+  for (std::size_t i = 0; i < plan.job_count(); ++i) total += costs.of(i);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  return "about " + sweep::format_duration(total) + " of CPU, " +
+         sweep::format_duration(total / cores) + " on " + counted(cores, "thread");
 }
 
 }  // namespace
@@ -50,7 +65,8 @@ void add_validate_command(CLI::App& app) {
                   << counted(static_cast<std::size_t>(plan.realizations), "realization") << " x "
                   << counted(plan.algorithms.size(), "algorithm") << " = "
                   << counted(plan.job_count(), "job") << "; results file about "
-                  << io::format_bytes(io::results_file_bytes(plan)) << "\n";
+                  << io::format_bytes(io::results_file_bytes(plan)) << "; "
+                  << expected_time(plan) << "\n";
         if (*shards > 0) std::cout << sweep::describe_split(sweep::split_shards(plan, *shards));
       } catch (const sweep::JobFileError& e) {
         ++invalid;

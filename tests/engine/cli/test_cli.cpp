@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 #include <thread>
 
@@ -65,6 +66,21 @@ TEST_CASE("an invalid job file is refused before anything is written") {
   CHECK_FALSE(fs::exists(isac::io::ResultsFile::temporary_path(out)));
   CHECK(run_isac("validate " + job).code == 2);
   CHECK(run_isac("run " + d.path.string() + "/missing.toml -o " + out).code == 2);
+}
+
+TEST_CASE("validate prints the size and the expected time of a valid sweep") {
+  TempDir d;
+  const std::string cheap = d.file("cheap.toml", kSweep);
+  const std::string dear =
+      d.file("dear.toml", std::string(kSweep) + "algorithms = [\"fixed\", \"proposed\"]\n");
+  const Output a = run_isac("validate " + cheap), b = run_isac("validate " + dear);
+  REQUIRE(a.code == 0);
+  REQUIRE(b.code == 0);
+  CHECK(a.out.find("of CPU, ") != std::string::npos);
+  CHECK(a.out.find(" thread") != std::string::npos);
+  // 160 `proposed` jobs of 20 slots take minutes; 160 `fixed` jobs less than one.
+  CHECK(a.out.find("about 0s of CPU") != std::string::npos);
+  CHECK(std::regex_search(b.out, std::regex("about [1-9][0-9]*m[0-9]{2}s of CPU")));
 }
 
 TEST_CASE("results are identical for --threads 1 and --threads 2") {
