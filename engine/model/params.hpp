@@ -45,11 +45,19 @@ struct AlgorithmSettings {
   int rl_agents = 4;            // independent learners per trajectory step
 };
 
+// The per-UAV defaults for U UAVs (docs/model.md §1.1), the paper's at
+// U = 3: users 3, 4, 5 and targets 2, 3, 4 repeating, and cluster centre u at
+// x = 500 (u + 1) / (U + 1) m, y = 125 m for even u and 400 m for odd u,
+// beside the default line y = 250 m from x = 0 to 500 m.
+std::vector<int> default_users_per_uav(int uavs);
+std::vector<int> default_targets_per_uav(int uavs);
+std::vector<Point2> default_cluster_centres(int uavs);
+
 struct ScenarioParams {
   int uavs = 3;
   int antennas = 3;
-  std::vector<int> users_per_uav{3, 4, 5};
-  std::vector<int> targets_per_uav{2, 3, 4};
+  std::vector<int> users_per_uav = default_users_per_uav(3);
+  std::vector<int> targets_per_uav = default_targets_per_uav(3);
   double area_size = 500.0;
   Vec3 start{0, 250, 150};
   Vec3 end{500, 250, 150};
@@ -78,7 +86,7 @@ struct ScenarioParams {
   int replay_size = 1600;
   int batch_size = 32;
   AlgorithmSettings algorithm;
-  std::vector<Point2> cluster_centres{{125, 125}, {250, 400}, {375, 125}};
+  std::vector<Point2> cluster_centres = default_cluster_centres(3);
   double user_radius = 50.0;
   double target_radius = 100.0;
 

@@ -49,6 +49,19 @@ PointValues complete_point(const std::vector<const ParamValue*>& given) {
     }
   }
   const std::int64_t uavs = values[key_index("uavs")].integer;
+  // Per-UAV keys not given take the layout for this many UAVs (the defaults
+  // themselves at 3), so that `uavs = N` alone is a scenario.
+  model::ScenarioParams layout;
+  const int count = static_cast<int>(uavs);
+  layout.uavs = count;
+  layout.users_per_uav = model::default_users_per_uav(count);
+  layout.targets_per_uav = model::default_targets_per_uav(count);
+  layout.cluster_centres = model::default_cluster_centres(count);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const ParamShape shape = keys[i].shape();
+    if (!given[i] && (shape == ParamShape::per_uav_counts || shape == ParamShape::centres))
+      values[i] = keys[i].read(layout);
+  }
   for (std::size_t i = 0; i < keys.size(); ++i) {
     if (keys[i].shape() == ParamShape::per_uav_counts &&
         values[i].kind == ParamValue::Kind::integer)

@@ -60,9 +60,10 @@ TEST_CASE("eval params pass the checks across keys of a job file", "[json_params
         "horizon = 20.0 * 10.0 = 200.0 m (and 2 more problems)");
   CHECK(error_of({{"altitude_min", 210}}) ==
         "in.json: altitude_min: altitude_min = 210.0 exceeds altitude_max = 200.0");
-  CHECK(error_of({{"uavs", 2}}) ==
-        "in.json: uavs: users_per_uav has 3 entries but uavs = 2 (one per UAV) (and 2 more "
-        "problems)");
+  // The per-UAV keys not given follow uavs; those given must fit it.
+  CHECK(error_of({{"uavs", 2}}) == "(no error)");
+  CHECK(error_of({{"uavs", 2}, {"users_per_uav", {3, 4, 5}}}) ==
+        "in.json: users_per_uav: users_per_uav has 3 entries but uavs = 2 (one per UAV)");
   CHECK(error_of({{"batch_size", 4096}, {"replay_size", 100}}) ==
         "in.json: batch_size: batch_size = 4096 exceeds replay_size = 100");
   // Given together, the keys agree.

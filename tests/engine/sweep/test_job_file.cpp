@@ -318,10 +318,9 @@ TEST_CASE("contradictions between keys", "[job_file][errors][contradictions]") {
         Lines{"job.toml:1: speed_min: speed_min = 30.0 exceeds speed_max = 20.0"});
   CHECK(problems_of("users_per_uav = [3, 4]") ==
         Lines{"job.toml:1: users_per_uav: users_per_uav has 2 entries but uavs = 3 (one per UAV)"});
-  CHECK(problems_of("uavs = 2") ==
-        Lines{"job.toml:1: uavs: users_per_uav has 3 entries but uavs = 2 (one per UAV)",
-              "job.toml:1: uavs: targets_per_uav has 3 entries but uavs = 2 (one per UAV)",
-              "job.toml:1: uavs: cluster_centres has 3 entries but uavs = 2 (one per UAV)"});
+  // Per-UAV keys given explicitly must fit uavs; those not given follow it.
+  CHECK(problems_of("uavs = 2\nusers_per_uav = [3, 4, 5]") ==
+        Lines{"job.toml:2: users_per_uav: users_per_uav has 3 entries but uavs = 2 (one per UAV)"});
   CHECK(problems_of("speed_max = 9\nspeed_min = 5") ==
         Lines{"job.toml:1: speed_max: end is 500.0 m from start horizontally, farther than "
               "speed_max * horizon = 9.0 * 50.0 = 450.0 m"});
@@ -520,6 +519,50 @@ TEST_CASE("energy presets can be swept; explicit constants win", "[job_file]") {
   CHECK(json["energy_preset"] == "zeng2019");
   CHECK(json["energy_c1"] == 88.63);
   CHECK(plan.points[1].swept_values == Lines{"\"zeng2019\""});
+}
+
+TEST_CASE("uavs alone is a scenario: per-UAV keys not given follow the UAV count",
+          "[job_file][per_uav]") {
+  const params::SweepPlan two = plan_of("uavs = 2");
+  REQUIRE(two.points.size() == 1);
+  const model::ScenarioParams& p = two.points[0].params;
+  CHECK(p.users_per_uav == std::vector<int>{3, 4});
+  CHECK(p.targets_per_uav == std::vector<int>{2, 3});
+  REQUIRE(p.cluster_centres.size() == 2);
+  CHECK(p.cluster_centres[0].x == Approx(500.0 / 3));
+  CHECK(p.cluster_centres[1].y == 400.0);
+
+  // One sweep over the UAV count, every point consistent.
+  const params::SweepPlan sweep = plan_of("uavs = [1, 2, 3, 4]");
+  REQUIRE(sweep.points.size() == 4);
+  for (const params::ParameterPoint& pt : sweep.points) {
+    const auto n = static_cast<std::size_t>(pt.params.uavs);
+    CHECK(pt.params.users_per_uav.size() == n);
+    CHECK(pt.params.targets_per_uav.size() == n);
+    CHECK(pt.params.cluster_centres.size() == n);
+  }
+  // At 3 UAVs the layout is the paper's defaults, bit for bit.
+  const model::ScenarioParams defaults;
+  const model::ScenarioParams& three = sweep.points[2].params;
+  CHECK(three.users_per_uav == std::vector<int>{3, 4, 5});
+  CHECK(three.targets_per_uav == std::vector<int>{2, 3, 4});
+  CHECK(plan_of("uavs = 3").points[0].json == plan_of("").points[0].json);
+  for (std::size_t u = 0; u < 3; ++u) {
+    CHECK(three.cluster_centres[u].x == defaults.cluster_centres[u].x);
+    CHECK(three.cluster_centres[u].y == defaults.cluster_centres[u].y);
+  }
+  CHECK(defaults.cluster_centres[0].x == 125.0);
+  CHECK(defaults.cluster_centres[1].x == 250.0);
+  CHECK(defaults.cluster_centres[1].y == 400.0);
+  CHECK(defaults.cluster_centres[2].x == 375.0);
+  CHECK(defaults.cluster_centres[2].y == 125.0);
+  // The straight-line baseline stacks the UAVs by separation_min and climbs
+  // in one slot: 5 UAVs need a longer first slot or a smaller spacing.
+  CHECK(problems_of("uavs = 5").size() == 1);
+  CHECK(problems_of("uavs = 5\nseparation_min = 3").empty());
+  // An explicit per-UAV count still expands to the point's UAVs.
+  CHECK(plan_of("uavs = [2, 4]\nusers_per_uav = 1").points[1].params.users_per_uav ==
+        std::vector<int>{1, 1, 1, 1});
 }
 
 TEST_CASE("a bad uavs raises no per-UAV length problems", "[job_file][errors]") {
