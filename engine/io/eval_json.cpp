@@ -212,7 +212,13 @@ nlohmann::json evaluate_json(const nlohmann::json& in, const std::string& where)
   if (in.contains("params")) {
     if (!in.at("params").is_object()) r.fail("params", "expected an object of job-file keys");
     try {
-      p = params::params_from_json(in.at("params"), where);
+      // The UAV count is the arrays' unless params says otherwise (then it
+      // must agree, below), so that a per-UAV integer expands to it.
+      json given = in.at("params");
+      if (!given.contains("uavs") && in.contains("uavs") && in.at("uavs").is_array() &&
+          !in.at("uavs").empty() && in.at("uavs").size() <= 1000)
+        given["uavs"] = in.at("uavs").size();
+      p = params::params_from_json(given, where, params::AcrossKeys::skipped);
     } catch (const params::ParamError& e) {
       throw EvalInputError(e.what());
     }
@@ -255,6 +261,20 @@ nlohmann::json evaluate_json(const nlohmann::json& in, const std::string& where)
   read_ground("users", "user_uav", nodes.users, nodes.user_uav);
   read_ground("targets", "target_uav", nodes.targets, nodes.target_uav);
   const std::size_t V = nodes.users.size(), K = nodes.targets.size();
+  // Per-UAV counts given in params must be those of the arrays.
+  const auto check_counts = [&](const char* key, const std::vector<int>& owner,
+                                const std::vector<int>& counts) {
+    if (!in.contains("params") || !in.at("params").contains(key)) return;
+    std::vector<int> actual(U, 0);
+    for (int o : owner) ++actual[static_cast<std::size_t>(o)];
+    if (counts != actual) {
+      std::string listed;
+      for (int c : actual) listed += (listed.empty() ? "" : ", ") + std::to_string(c);
+      r.fail(std::string("params.") + key, "does not match the arrays, which give [" + listed + "]");
+    }
+  };
+  check_counts("users_per_uav", nodes.user_uav, p.users_per_uav);
+  check_counts("targets_per_uav", nodes.target_uav, p.targets_per_uav);
 
   const std::size_t M = antenna_count(r, in);
   if (M == 0) r.fail("g", "antenna count M must be >= 1");

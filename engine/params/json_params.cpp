@@ -13,17 +13,21 @@ namespace isac::params {
 
 namespace {
 
+constexpr std::size_t kListed = 20;  // problems spelt out; one line stays readable
+
 [[noreturn]] void fail(const std::string& where, const std::vector<Problem>& problems) {
-  std::string message =
-      where + ": " + key_text(problems.front().key) + ": " + problems.front().message;
-  if (problems.size() > 1)
-    message += " (and " + std::to_string(problems.size() - 1) + " more problems)";
+  std::string message = where + ": ";
+  for (std::size_t i = 0; i < problems.size() && i < kListed; ++i)
+    message += (i ? "; " : "") + key_text(problems[i].key) + ": " + problems[i].message;
+  if (problems.size() > kListed)
+    message += " (and " + std::to_string(problems.size() - kListed) + " more problems)";
   throw ParamError(message);
 }
 
 }  // namespace
 
-model::ScenarioParams params_from_json(const nlohmann::json& params, const std::string& where) {
+model::ScenarioParams params_from_json(const nlohmann::json& params, const std::string& where,
+                                       AcrossKeys across) {
   if (!params.is_object())
     throw ParamError(where + ": params: expected an object, got " + describe(from_json(params)));
   const auto& keys = scenario_keys();
@@ -35,7 +39,7 @@ model::ScenarioParams params_from_json(const nlohmann::json& params, const std::
     if (!index) {
       if (name == "realizations" || name == "seed" || name == "algorithms")
         problems.push_back({0, name, "is a job-file setting, not a scenario parameter"});
-      else if (!problems.empty())  // only the first is shown: spare the search
+      else if (problems.size() >= kListed)  // not shown: spare the search
         problems.push_back({0, name, "unknown key"});
       else
         problems.push_back(
@@ -56,6 +60,7 @@ model::ScenarioParams params_from_json(const nlohmann::json& params, const std::
   for (std::size_t i = 0; i < keys.size(); ++i)
     if (checked[i]) given[i] = &*checked[i];
   const model::ScenarioParams p = to_params(complete_point(given));
+  if (across == AcrossKeys::skipped) return p;
   for (const Contradiction& c : contradictions(p)) {
     const std::string& at =
         blamed_key(c, [&](const std::string& k) { return given[key_index(k)] != nullptr; });

@@ -16,10 +16,18 @@ class ParamError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// Which checks across keys apply: all of a job file's point, or none (an
+// input that gives its sizes and positions explicitly, as `isac eval` does,
+// flies no straight line and draws no clusters, so those rules do not
+// concern it; it checks its arrays against the keys itself).
+enum class AcrossKeys { checked, skipped };
+
 // The scenario of a JSON object of job-file keys, the others at their
 // defaults, after the same checks as a job file's point (each value, then
-// across keys). Throws ParamError whose what() is one line
-// `WHERE: key: message` (the first problem, and how many more).
-model::ScenarioParams params_from_json(const nlohmann::json& params, const std::string& where);
+// across keys unless skipped). Throws ParamError whose what() is one line
+// `WHERE: key: message; key: message; ...` listing every problem (the first
+// 20, then how many more).
+model::ScenarioParams params_from_json(const nlohmann::json& params, const std::string& where,
+                                       AcrossKeys across = AcrossKeys::checked);
 
 }  // namespace isac::params

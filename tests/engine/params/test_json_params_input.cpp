@@ -50,14 +50,18 @@ TEST_CASE("many unknown keys make one line that counts them", "[json_params][bad
   for (int i = 0; i < 200'000; ++i) params["unknown_" + std::to_string(i)] = i;
   const std::string message = error_of(params);
   CHECK(message.find('\n') == std::string::npos);
-  CHECK(message.find("(and 199999 more problems)") != std::string::npos);
+  CHECK(message.find("(and 199980 more problems)") != std::string::npos);
 }
 
 TEST_CASE("eval params pass the checks across keys of a job file", "[json_params]") {
   // 500 m from start to end cannot be flown in 10 s at 20 m/s.
+  // Every problem, on one line.
   CHECK(error_of({{"horizon", 10}}) ==
         "in.json: horizon: end is 500.0 m from start horizontally, farther than speed_max * "
-        "horizon = 20.0 * 10.0 = 200.0 m (and 2 more problems)");
+        "horizon = 20.0 * 10.0 = 200.0 m; horizon: end is 500.0 m from start, farther than "
+        "speed_max_3d * horizon = 20.0 * 10.0 = 200.0 m; horizon: the straight-line baseline "
+        "changes altitude by up to 10.0 m in its first or last slot, a 3D step of "
+        "14.142135623730951 m, more than speed_max_3d * horizon / slots = 4.0 m");
   CHECK(error_of({{"altitude_min", 210}}) ==
         "in.json: altitude_min: altitude_min = 210.0 exceeds altitude_max = 200.0");
   // The per-UAV keys not given follow uavs; those given must fit it.

@@ -288,7 +288,7 @@ TEST_CASE("JSON params report one line naming the key", "[param_keys][json]") {
         "in.json: seed: is a job-file setting, not a scenario parameter");
   CHECK(json_error(R"({"end": [1, 2, null]})") == "in.json: end: z: expected a number, got null");
   CHECK(json_error(R"({"slots": 0, "uavs": 0})") ==
-        "in.json: slots: must be in [2, 1000000], got 0 (and 1 more problems)");
+        "in.json: slots: must be in [2, 1000000], got 0; uavs: must be in [1, 1000], got 0");
   CHECK(json_error(R"([1, 2])") == "in.json: params: expected an object, got a list of 2 entries");
   CHECK(json_error(R"({"uavs": 18446744073709551615})") ==
         "in.json: uavs: expected an integer, got an integer too large (18446744073709551615)");
