@@ -65,8 +65,8 @@ void add_validate_command(CLI::App& app) {
                   << counted(static_cast<std::size_t>(plan.realizations), "realization") << " x "
                   << counted(plan.algorithms.size(), "algorithm") << " = "
                   << counted(plan.job_count(), "job") << "; results file about "
-                  << io::format_bytes(io::results_file_bytes(plan)) << "; "
-                  << expected_time(plan) << "\n";
+                  << io::format_bytes(io::results_file_bytes(plan)) << "; " << expected_time(plan)
+                  << "\n";
         if (*shards > 0) std::cout << sweep::describe_split(sweep::split_shards(plan, *shards));
       } catch (const sweep::JobFileError& e) {
         ++invalid;

@@ -270,7 +270,8 @@ nlohmann::json evaluate_json(const nlohmann::json& in, const std::string& where)
     if (counts != actual) {
       std::string listed;
       for (int c : actual) listed += (listed.empty() ? "" : ", ") + std::to_string(c);
-      r.fail(std::string("params.") + key, "does not match the arrays, which give [" + listed + "]");
+      r.fail(std::string("params.") + key,
+             "does not match the arrays, which give [" + listed + "]");
     }
   };
   check_counts("users_per_uav", nodes.user_uav, p.users_per_uav);

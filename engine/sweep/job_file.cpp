@@ -86,12 +86,14 @@ struct Entry {
   int column = 0;
   ParamValue value;
   bool table = false;  // a [name] table or name = { ... }
+  int group = -1;      // index of its [zip] group; -1: not zipped
 };
 
 // A scenario key given in the file, with its checked value(s).
 struct KeyInput {
   std::size_t key = 0;  // index into scenario_keys()
   int line = 0;
+  int group = -1;  // its [zip] group, swept in step with the group's other keys
   bool swept = false;
   std::size_t requested = 0;        // entries written (a sweep may have bad ones)
   std::vector<ParamValue> options;  // the entries that passed the checks
@@ -130,6 +132,8 @@ class JobFileReader {
   params::SweepPlan read(std::string_view text);
 
  private:
+  void read_zip(const toml::table& zip, int line, std::vector<Entry>& entries);
+  void check_zip_groups();
   void read_entry(const Entry& e);
   void read_run_key(const Entry& e);
   void read_algorithms(const Entry& e);
@@ -145,6 +149,7 @@ class JobFileReader {
   const std::vector<std::string>& known_algorithms_;
   std::vector<Problem> problems_;
   std::map<std::string, int> key_lines_;  // every key the file gives, with its line
+  std::vector<std::string> groups_;       // [zip] group names, in file order
   RunSettings run_;
   bool algorithms_given_ = false;
   std::vector<KeyInput> inputs_;  // in file order
@@ -166,7 +171,75 @@ int JobFileReader::line_of(std::string_view key) const {
   return it == key_lines_.end() ? 0 : it->second;
 }
 
+void JobFileReader::read_zip(const toml::table& zip, int line, std::vector<Entry>& entries) {
+  // [zip] holds the keys of one group, or [zip.NAME] tables of one group each.
+  std::size_t tables = 0;
+  for (auto&& [key, node] : zip) tables += node.is_table();
+  if (tables != 0 && tables != zip.size()) {
+    problems_.push_back({line, "zip",
+                         "holds either keys (one group) or [zip.NAME] tables (one group each), "
+                         "not both"});
+    return;
+  }
+  const auto add_group = [&](const std::string& name, const toml::table& keys, int at) {
+    const int group = static_cast<int>(groups_.size());
+    groups_.push_back(name);
+    if (keys.empty()) problems_.push_back({at, name, "an empty group zips no keys"});
+    for (auto&& [key, node] : keys)
+      entries.push_back({std::string(key.str()), static_cast<int>(key.source().begin.line),
+                         static_cast<int>(key.source().begin.column), from_toml(node),
+                         node.is_table(), group});
+  };
+  if (tables == 0) {
+    add_group("zip", zip, line);
+    return;
+  }
+  for (auto&& [key, node] : zip)
+    add_group("zip." + std::string(key.str()), *node.as_table(),
+              static_cast<int>(key.source().begin.line));
+}
+
+// Every key of a group sweeps the same number of values.
+void JobFileReader::check_zip_groups() {
+  for (int g = 0; g < static_cast<int>(groups_.size()); ++g) {
+    const KeyInput* first = nullptr;
+    for (const KeyInput& in : inputs_) {
+      if (in.group != g || !in.swept) continue;
+      if (!first) {
+        first = &in;
+      } else if (in.requested != first->requested) {
+        problems_.push_back({in.line, scenario_keys()[in.key].name,
+                             "[" + groups_[g] + "] sweeps its keys in step, but this one has " +
+                                 std::to_string(in.requested) + plural(in.requested, " value") +
+                                 " and " + scenario_keys()[first->key].name + " " +
+                                 std::to_string(first->requested)});
+      }
+    }
+  }
+}
+
 void JobFileReader::read_entry(const Entry& e) {
+  if (e.group >= 0 && !params::find_scenario_key(e.name)) {
+    const bool run_key =
+        std::find(run_keys().begin(), run_keys().end(), e.name) != run_keys().end();
+    problems_.push_back({e.line, e.name,
+                         run_key ? "only scenario keys can be zipped"
+                                 : "unknown key; did you mean \"" +
+                                       params::closest_name(e.name, params::scenario_key_names()) +
+                                       "\"?"});
+    return;
+  }
+  if (e.name == "zip") {
+    problems_.push_back({e.line, e.name,
+                         "expected a table of keys swept in step ([zip], docs/job-files.md), got " +
+                             describe(e.value)});
+    return;
+  }
+  if (key_lines_.count(e.name)) {
+    problems_.push_back(
+        {e.line, e.name, "is given twice (at line " + std::to_string(key_lines_[e.name]) + ")"});
+    return;
+  }
   key_lines_[e.name] = e.line;
   if (std::find(run_keys().begin(), run_keys().end(), e.name) != run_keys().end()) {
     read_run_key(e);
@@ -176,11 +249,11 @@ void JobFileReader::read_entry(const Entry& e) {
     problems_.push_back({e.line, e.name, e.table ? "tables are not supported" : "unknown key"});
   } else {
     const std::string meant = params::closest_name(e.name, all_key_names());
-    problems_.push_back(
-        {e.line, e.name,
-         e.table ? "tables are not supported: every key stands at the top level (did you mean \"" +
-                       meant + "\"?)"
-                 : "unknown key; did you mean \"" + meant + "\"?"});
+    problems_.push_back({e.line, e.name,
+                         e.table ? "tables are not supported: every key stands at the top level or "
+                                   "in [zip] (did you mean \"" +
+                                       meant + "\"?)"
+                                 : "unknown key; did you mean \"" + meant + "\"?"});
   }
 }
 
@@ -259,7 +332,15 @@ void JobFileReader::read_scenario_key(const Entry& e, std::size_t key) {
   KeyInput in;
   in.key = key;
   in.line = e.line;
+  in.group = e.group;
   in.swept = params::is_sweep(k, e.value);
+  if (e.group >= 0 && !in.swept) {
+    problems_.push_back({e.line, e.name,
+                         "a key of [" + groups_[static_cast<std::size_t>(e.group)] +
+                             "] takes a list of values, one per point of the group"});
+    broken_[key] = true;
+    return;
+  }
   if (in.swept) {
     in.requested = e.value.items.size();
     if (e.value.items.empty())
@@ -286,8 +367,15 @@ std::size_t saturating_product(std::size_t a, std::size_t b) {
 
 std::size_t JobFileReader::planned_points() const {
   std::size_t n = 1;
-  for (const KeyInput& in : inputs_)
-    if (in.swept) n = saturating_product(n, std::max<std::size_t>(in.requested, 1));
+  std::vector<bool> counted(groups_.size(), false);  // a group is one axis
+  for (const KeyInput& in : inputs_) {
+    if (!in.swept) continue;
+    if (in.group >= 0) {
+      if (counted[static_cast<std::size_t>(in.group)]) continue;
+      counted[static_cast<std::size_t>(in.group)] = true;
+    }
+    n = saturating_product(n, std::max<std::size_t>(in.requested, 1));
+  }
   return n;
 }
 
@@ -346,21 +434,40 @@ void JobFileReader::report(const std::vector<Contradiction>& found) {
 
 void JobFileReader::expand(params::SweepPlan& plan) {
   const auto& keys = scenario_keys();
+  // One axis per swept key outside [zip] and per [zip] group, in file order.
+  struct Axis {
+    std::vector<const KeyInput*> keys;
+    std::size_t size = 0;  // the values its keys step through together
+  };
+  std::vector<Axis> axes;
+  std::vector<int> axis_of_group(groups_.size(), -1);
   std::vector<const KeyInput*> swept;
   std::vector<const ParamValue*> given(keys.size(), nullptr);
   for (const KeyInput& in : inputs_) {
     if (in.options.empty()) continue;
-    if (in.swept) {
-      swept.push_back(&in);
-    } else {
+    if (!in.swept) {
       given[in.key] = &in.options.front();
+      continue;
     }
+    swept.push_back(&in);
+    const bool zipped = in.group >= 0;
+    int axis = zipped ? axis_of_group[static_cast<std::size_t>(in.group)] : -1;
+    if (axis < 0) {
+      axes.push_back({});
+      axis = static_cast<int>(axes.size()) - 1;
+      if (zipped) axis_of_group[static_cast<std::size_t>(in.group)] = axis;
+    }
+    Axis& a = axes[static_cast<std::size_t>(axis)];
+    // A bad entry leaves a group's keys with fewer values (and a problem).
+    a.size = a.keys.empty() ? in.options.size() : std::min(a.size, in.options.size());
+    a.keys.push_back(&in);
   }
   for (const KeyInput* in : swept) plan.swept_keys.push_back(keys[in->key].name);
-  // An odometer over the swept keys, the last one turning fastest.
-  std::vector<std::size_t> at(swept.size(), 0);
+  // An odometer over the axes, the last one turning fastest.
+  std::vector<std::size_t> at(axes.size(), 0);
   for (bool done = false; !done;) {
-    for (std::size_t s = 0; s < swept.size(); ++s) given[swept[s]->key] = &swept[s]->options[at[s]];
+    for (std::size_t s = 0; s < axes.size(); ++s)
+      for (const KeyInput* in : axes[s].keys) given[in->key] = &in->options[at[s]];
     const params::PointValues values = params::complete_point(given);
     params::ParameterPoint point;
     point.params = params::to_params(values);
@@ -378,8 +485,8 @@ void JobFileReader::expand(params::SweepPlan& plan) {
     }
     ++points_;
     done = true;
-    for (std::size_t s = swept.size(); s-- > 0;) {
-      if (++at[s] < swept[s]->options.size()) {
+    for (std::size_t s = axes.size(); s-- > 0;) {
+      if (++at[s] < axes[s].size) {
         done = false;
         break;
       }
@@ -411,6 +518,10 @@ params::SweepPlan JobFileReader::read(std::string_view text) {
   }
   std::vector<Entry> entries;
   for (auto&& [key, node] : root) {
+    if (key.str() == "zip" && node.is_table()) {
+      read_zip(*node.as_table(), static_cast<int>(key.source().begin.line), entries);
+      continue;
+    }
     entries.push_back({std::string(key.str()), static_cast<int>(key.source().begin.line),
                        static_cast<int>(key.source().begin.column), from_toml(node),
                        node.is_table()});
@@ -420,6 +531,7 @@ params::SweepPlan JobFileReader::read(std::string_view text) {
   });
   broken_.assign(scenario_keys().size(), false);
   for (const Entry& e : entries) read_entry(e);
+  check_zip_groups();
   if (!algorithms_given_) {
     const std::string fallback = "fixed";
     if (std::find(known_algorithms_.begin(), known_algorithms_.end(), fallback) ==

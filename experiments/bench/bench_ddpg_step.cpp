@@ -24,8 +24,8 @@
 #include <cstdlib>
 #include <ctime>
 #include <functional>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "engine/algorithms/bcd.hpp"
 #include "engine/algorithms/learned_bcd.hpp"
@@ -126,8 +126,8 @@ int main(int argc, char** argv) {
   std::printf(
       "DDPG step, seed %llu, realizations %d..%d, crb %.3g, episodes %d, sigma %.2f, "
       "gamma %.2f, ou %.2f, hidden %d\n",
-      static_cast<unsigned long long>(o.seed), o.first, o.first + o.jobs - 1, o.p.crb_threshold, o.s.episodes, o.s.noise_sigma,
-      o.s.gamma, o.s.noise_theta, o.s.hidden);
+      static_cast<unsigned long long>(o.seed), o.first, o.first + o.jobs - 1, o.p.crb_threshold,
+      o.s.episodes, o.s.noise_sigma, o.s.gamma, o.s.noise_theta, o.s.hidden);
   std::printf("%5s %8s %10s %10s %10s %8s %10s\n", "real", "step s", "return", "bfwot", "learned",
               "gain %", "offset m");
   const model::Trajectory line = trajectory::straight_line(o.p);

@@ -21,8 +21,8 @@ struct JobRange {
 // or --jobs, and `value()` to take its argument; returns false for an
 // option it does not know. std::stod and std::stoi may throw in it: a value
 // they refuse ends the program like a bad option.
-using OptionParser = std::function<bool(const std::string& option,
-                                        const std::function<std::string()>& value)>;
+using OptionParser =
+    std::function<bool(const std::string& option, const std::function<std::string()>& value)>;
 
 // argv[1] is the job file; --first R and --jobs N select realizations (by
 // default all of the job file's). A bad job file, option or range ends the

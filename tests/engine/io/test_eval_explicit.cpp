@@ -58,8 +58,8 @@ std::string error_of(const json& in) {
 TEST_CASE("eval takes 1, 2 and 4 UAVs with only uavs and antennas in params", "[eval]") {
   for (const int uavs : {1, 2, 4}) {
     INFO(uavs << " UAVs");
-    const json out = io::evaluate_json(
-        explicit_input(uavs, 2, {{"uavs", uavs}, {"antennas", 2}}), "in.json");
+    const json out =
+        io::evaluate_json(explicit_input(uavs, 2, {{"uavs", uavs}, {"antennas", 2}}), "in.json");
     REQUIRE(out["rate"].size() == static_cast<std::size_t>(uavs));
     REQUIRE(out["crb"].size() == static_cast<std::size_t>(uavs));
     for (const auto& r : out["rate"]) CHECK(std::isfinite(r.get<double>()));

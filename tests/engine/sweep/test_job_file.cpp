@@ -202,11 +202,12 @@ TEST_CASE("unknown keys get the closest key", "[job_file][errors]") {
   CHECK(problems_of("uavz = 3") == Lines{"job.toml:1: uavz: unknown key; did you mean \"uavs\"?"});
   CHECK(problems_of("\n\nrealisations = 3") ==
         Lines{"job.toml:3: realisations: unknown key; did you mean \"realizations\"?"});
-  CHECK(problems_of("[energy]\nc0 = 3") ==
-        Lines{"job.toml:1: energy: tables are not supported: every key stands at the top level "
-              "(did you mean \"energy_c0\"?)"});
+  CHECK(problems_of("[energy]\nc0 = 3") == Lines{"job.toml:1: energy: tables are not supported: "
+                                                 "every key stands at the top level or in [zip] "
+                                                 "(did you mean \"energy_c0\"?)"});
   CHECK(problems_of("scenario = { uavs = 3 }") ==
         Lines{"job.toml:1: scenario: tables are not supported: every key stands at the top level "
+              "or in [zip] "
               "(did you mean \"start\"?)"});
   // The names of the paper and the figures, and any case.
   CHECK(problems_of("p_max = 1") ==
@@ -568,4 +569,63 @@ TEST_CASE("uavs alone is a scenario: per-UAV keys not given follow the UAV count
 TEST_CASE("a bad uavs raises no per-UAV length problems", "[job_file][errors]") {
   CHECK(problems_of("uavs = 2.0\nusers_per_uav = [3, 4]") ==
         Lines{"job.toml:1: uavs: expected an integer, got a float (2.0)"});
+}
+
+TEST_CASE("[zip]: keys swept in step, one axis of the product", "[job_file][zip]") {
+  const params::SweepPlan plan = plan_of(
+      "crb_threshold = [1e-6, 5e-6]\n"
+      "[zip]\nuavs = [2, 3, 4]\np_max_dbm = [20, 25, 30]\n");
+  // 2 x 3 points, not 2 x 3 x 3; the group turns fastest (it comes last).
+  REQUIRE(plan.points.size() == 6);
+  CHECK(plan.swept_keys == Lines{"crb_threshold", "uavs", "p_max_dbm"});
+  const int uavs[] = {2, 3, 4, 2, 3, 4};
+  const double dbm[] = {20, 25, 30, 20, 25, 30};
+  for (std::size_t i = 0; i < 6; ++i) {
+    INFO("point " << i);
+    const model::ScenarioParams& p = plan.points[i].params;
+    CHECK(p.crb_threshold == (i < 3 ? 1e-6 : 5e-6));
+    CHECK(p.uavs == uavs[i]);
+    CHECK(p.p_max == Approx(std::pow(10.0, dbm[i] / 10.0) / 1000.0));
+    CHECK(p.users_per_uav.size() == static_cast<std::size_t>(uavs[i]));
+  }
+  CHECK(plan.points[4].swept_values == Lines{"5e-06", "3", "25.0"});
+
+  // Named groups are one axis each, in file order.
+  const params::SweepPlan two = plan_of(
+      "[zip.a]\nuavs = [2, 3]\np_max_dbm = [20, 30]\n"
+      "[zip.b]\nslots = [20, 30, 50]\nhorizon = [40, 45, 50]\n");
+  REQUIRE(two.points.size() == 6);
+  CHECK(two.points[1].params.uavs == 2);
+  CHECK(two.points[1].params.slots == 30);
+  CHECK(two.points[1].params.horizon == 45);
+  CHECK(two.points[3].params.uavs == 3);
+  CHECK(two.points[3].params.slots == 20);
+}
+
+TEST_CASE("[zip]: what a group refuses", "[job_file][zip][errors]") {
+  CHECK(problems_of("[zip]\nuavs = [2, 3]\np_max_dbm = [20, 25, 30]") ==
+        Lines{"job.toml:3: p_max_dbm: [zip] sweeps its keys in step, but this one has 3 values "
+              "and uavs 2"});
+  CHECK(problems_of("[zip]\nuavs = 2") ==
+        Lines{"job.toml:2: uavs: a key of [zip] takes a list of values, one per point of the "
+              "group"});
+  CHECK(problems_of("[zip]\nrealizations = [2]") ==
+        Lines{"job.toml:2: realizations: only scenario keys can be zipped"});
+  CHECK(problems_of("uavs = 3\n[zip]\nuavs = [2, 3]") ==
+        Lines{"job.toml:3: uavs: is given twice (at line 1)"});
+  CHECK(problems_of("[zip]\nuavz = [2]") ==
+        Lines{"job.toml:2: uavz: unknown key; did you mean \"uavs\"?"});
+  CHECK(problems_of("[zip]\nuavs = [2, 3]\n[zip.b]\nslots = [20]") ==
+        Lines{"job.toml:1: zip: holds either keys (one group) or [zip.NAME] tables (one group "
+              "each), not both"});
+  CHECK(problems_of("[zip]") == Lines{"job.toml:1: zip: an empty group zips no keys"});
+  CHECK(problems_of("zip = 3") ==
+        Lines{"job.toml:1: zip: expected a table of keys swept in step ([zip], "
+              "docs/job-files.md), got an integer (3)"});
+  // A contradiction at some zipped points names the group's values there.
+  CHECK(problems_of("[zip]\nuavs = [2, 5]\nslots = [50, 50]") ==
+        Lines{"job.toml:3: slots: the straight-line baseline changes altitude by up to 20.0 m "
+              "in its first or last slot, a 3D step of 22.360679774997898 m, more than "
+              "speed_max_3d * horizon / slots = 20.0 m (at 1 of 2 points, first where uavs = 5, "
+              "slots = 50)"});
 }
