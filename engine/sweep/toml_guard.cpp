@@ -1,5 +1,7 @@
 #include "engine/sweep/toml_guard.hpp"
 
+#include <vector>
+
 namespace isac::sweep {
 
 namespace {
@@ -13,13 +15,78 @@ bool is_bare_key_char(char c) {
 // something whose content toml++ reads without its whitespace test.
 enum class State { code, comment, basic, literal, multi_basic, multi_literal };
 
+// How deep the value being read sits: toml++ builds (and destroys) a dotted
+// key or table header one recursive call per segment and an inline table or
+// array one per level, so 40 000 of them overflow its stack. Every segment,
+// array and inline table counts one level.
+class Nesting {
+ public:
+  // A key/value line at the top level, under the last table header.
+  // A line ends a header too (an unclosed one is toml++'s to report).
+  void start_line() {
+    levels_ = header_levels_ + 1;
+    in_key_ = true;
+    in_header_ = false;
+  }
+  void start_header() {
+    levels_ = 1;
+    in_key_ = in_header_ = true;
+  }
+  bool top_level() const { return open_.empty(); }
+  // Each returns false once the value is nested deeper than kTomlMaxNesting.
+  bool dot() {
+    if (in_key_) ++levels_;
+    return levels_ <= kTomlMaxNesting;
+  }
+  void equals() {
+    if (!in_header_) in_key_ = false;
+  }
+  bool open(char c) {
+    open_.push_back({c, levels_});
+    ++levels_;
+    in_key_ = c == '{';
+    return levels_ <= kTomlMaxNesting;
+  }
+  void comma() {
+    if (open_.empty()) return;
+    levels_ = open_.back().levels + 1;
+    in_key_ = open_.back().bracket == '{';
+  }
+  void close() {
+    if (in_header_ && open_.empty()) {
+      header_levels_ = levels_;
+      in_header_ = in_key_ = false;
+      return;
+    }
+    if (open_.empty()) return;
+    levels_ = open_.back().levels;
+    open_.pop_back();
+    in_key_ = false;
+  }
+
+ private:
+  struct Open {
+    char bracket;
+    int levels;  // of the key the array or inline table is the value of
+  };
+  std::vector<Open> open_;  // at most kTomlMaxNesting: deeper is refused
+  int levels_ = 1;
+  int header_levels_ = 0;
+  bool in_key_ = true;
+  bool in_header_ = false;
+};
+
+static_assert(kTomlMaxNesting == 128, "kTooDeep names the bound");
+constexpr const char* kTooDeep =
+    "nested deeper than 128 levels (key segments, tables, arrays and inline tables together)";
+
 }  // namespace
 
 std::optional<TomlGuardProblem> toml_guard(std::string_view text) {
   State state = State::code;
   int line = 1;
   bool line_start = true;  // only whitespace so far on this line (code state)
-  int depth = 0;           // open brackets and braces of a value
+  Nesting nesting;
   const auto run_of = [&](std::size_t i, char q) {
     std::size_t n = 0;
     while (i + n < text.size() && text[i + n] == q) ++n;
@@ -33,6 +100,7 @@ std::optional<TomlGuardProblem> toml_guard(std::string_view text) {
       // A single-line string cannot span lines; toml++ reports that itself.
       if (state == State::basic || state == State::literal) state = State::code;
       line_start = state == State::code;
+      if (line_start && nesting.top_level()) nesting.start_line();
       continue;
     }
     switch (state) {
@@ -90,7 +158,7 @@ std::optional<TomlGuardProblem> toml_guard(std::string_view text) {
           } else {
             state = State::literal;
           }
-        } else if (c == '[' && was_line_start && depth == 0) {
+        } else if (c == '[' && was_line_start && nesting.top_level()) {
           // A table header: `[` or `[[`, then optional blanks, then a key.
           std::size_t j = i + 1;
           if (j < text.size() && text[j] == '[') ++j;
@@ -98,10 +166,17 @@ std::optional<TomlGuardProblem> toml_guard(std::string_view text) {
           if (j == text.size() || !(is_bare_key_char(text[j]) || text[j] == '"' || text[j] == '\''))
             return TomlGuardProblem{line, "a table header `[` must be followed by a key"};
           i = j - 1;
+          nesting.start_header();
         } else if (c == '[' || c == '{') {
-          ++depth;
-        } else if ((c == ']' || c == '}') && depth > 0) {
-          --depth;
+          if (!nesting.open(c)) return TomlGuardProblem{line, kTooDeep};
+        } else if (c == ']' || c == '}') {
+          nesting.close();
+        } else if (c == '.') {
+          if (!nesting.dot()) return TomlGuardProblem{line, kTooDeep};
+        } else if (c == '=') {
+          nesting.equals();
+        } else if (c == ',') {
+          nesting.comma();
         }
         break;
       }

@@ -4,10 +4,17 @@
 // strings and comments (e.g. U+00E9, U+FD3F), and its key parser assumes a
 // table header `[` is followed by a key (`[#x` breaks that assumption). Both
 // are invalid TOML 1.0, so refusing them here changes no valid file.
+//
+// It also bounds nesting, which TOML does not: toml++ recurses once per
+// segment of a dotted key or table header and once per nested array or
+// inline table, so `a.a.a...= 1` with 40 000 segments overflows its stack.
+// kTomlMaxNesting levels (all of those together) is far beyond any job file.
 #include <optional>
 #include <string_view>
 
 namespace isac::sweep {
+
+inline constexpr int kTomlMaxNesting = 128;
 
 struct TomlGuardProblem {
   int line = 0;

@@ -1,6 +1,9 @@
 // Hostile job files, hand-made and from fuzzing toml++: each pins the one
 // clear message the reader gives for it.
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -93,4 +96,58 @@ TEST_CASE("non-ASCII text in strings and comments is still read", "[job_file][to
   CHECK(
       problems_of("cluster_centres = [\n  [125, 125],\n  [250, 400],\n  [375, 125],\n]\n").empty());
   CHECK(problems_of("x = [\n  {a = 1},\n  [ [1], [2] ],\n]\n").size() == 1);
+}
+
+// toml++ recurses once per key segment and per nesting level: 40 000 of
+// them overflowed its stack. The guard refuses more than kTomlMaxNesting.
+TEST_CASE("deep dotted keys, headers and nesting are refused, not a stack overflow",
+          "[job_file][bad_input][toml]") {
+  std::string dotted;
+  for (int i = 0; i < 40'000; ++i) dotted += "a.";
+  const std::string deep_key = "seed = 1\n" + dotted + "a = 1\n";
+  const std::string deep_header = "seed = 1\n[" + dotted + "a]\n";
+  const std::string deep_array_header = "seed = 1\n[[" + dotted + "a]]\n";
+  const std::string deep_arrays = "seed = 1\nx = " + std::string(40'000, '[');
+  std::string deep_tables = "seed = 1\nx = ";
+  for (int i = 0; i < 40'000; ++i) deep_tables += "{a = ";
+  for (const std::string& text :
+       {deep_key, deep_header, deep_array_header, deep_arrays, deep_tables}) {
+    CHECK(problems_of(text) ==
+          Lines{"job.toml:2: syntax: nested deeper than 128 levels (key segments, tables, "
+                "arrays and inline tables together)"});
+  }
+  // Levels add up: a header, a dotted key under it and an inline table.
+  std::string half;
+  for (int i = 0; i < 64; ++i) half += "b.";
+  CHECK(problems_of("[" + half + "a]\n" + half + "c = {d = 1}\n").size() == 1);
+  CHECK(problems_of("[" + half + "a]\n" + half + "c = {d = 1}\n")[0].rfind(
+            "job.toml:2: syntax: nested deeper", 0) == 0);
+  // Within the bound it is toml++ that reads the file (an unknown key here),
+  // and dots in values, strings and quoted keys are no segments.
+  CHECK(problems_of("[" + half + "a]\nc = 1\n").size() == 1);
+  CHECK(problems_of("[" + half + "a]\nc = 1\n")[0].find("nested") == std::string::npos);
+  std::string floats = "x = [";
+  for (int i = 0; i < 1000; ++i) floats += "1.5, ";
+  CHECK(
+      problems_of(floats + "2.5]\ny = {a = 1.5, b = \"" + dotted + "\"}\n\"" + dotted + "\" = 1\n")
+          .size() == 3);
+}
+
+// The fuzzer's crash regressions of the job reader, in every run of the suite
+// too (the fuzz build is not part of it): each is one syntax problem.
+TEST_CASE("every input under fuzz/crashes/job_file is a syntax problem", "[job_file][toml]") {
+  const std::filesystem::path dir =
+      std::filesystem::path(ISAC_SOURCE_DIR) / "fuzz/crashes/job_file";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    INFO(entry.path());
+    const Lines p = problems_of(text.str());
+    REQUIRE(p.size() == 1);
+    CHECK(p[0].find(": syntax: ") != std::string::npos);
+    ++files;
+  }
+  CHECK(files >= 4);
 }
