@@ -11,6 +11,7 @@
 
 #include "engine/cli/commands.hpp"
 #include "engine/cli/stop_signals.hpp"
+#include "engine/io/hdf5_error.hpp"
 
 int main(int argc, char** argv) {
   isac::cli::hold_stop_signals();
@@ -18,6 +19,9 @@ int main(int argc, char** argv) {
   // and on a file whose writes failed (a full disk) that close crashes in
   // H5F__close_cb. Every file is closed by its owner before exit anyway.
   H5dont_atexit();
+  // No command may let HDF5 print its error stack: failures are reported as
+  // one line each, through exceptions.
+  isac::io::silence_hdf5_errors();
   CLI::App app{"isac: multi-UAV integrated sensing and communication engine"};
   app.set_version_flag("--version", std::string("isac ") + ISAC_VERSION);
   app.require_subcommand(1);
@@ -31,7 +35,7 @@ int main(int argc, char** argv) {
   isac::cli::add_merge_command(app);
   isac::cli::add_validate_command(app);
   for (CLI::App* command : app.get_subcommands({})) {
-    if (command->get_name() != "run") {
+    if (command->get_name() != "run" && command->get_name() != "merge") {
       command->preparse_callback([](std::size_t) { isac::cli::release_stop_signals(); });
     }
   }

@@ -4,6 +4,7 @@
 
 #include "engine/algorithms/registry.hpp"
 #include "engine/cli/commands.hpp"
+#include "engine/cli/stop_signals.hpp"
 #include "engine/io/results_merge.hpp"
 #include "engine/sweep/job_file.hpp"
 
@@ -18,20 +19,28 @@ struct MergeArgs {
   bool quiet = false;
 };
 
-void merge(const MergeArgs& a) {
-  const io::MergePlan checked = io::check_shards(a.shards, a.options);
+int merge(const MergeArgs& a) {
+  const StopOnSignals signals;
+  io::MergeOptions options = a.options;
+  options.stop = signals.flag();
+  const io::MergePlan checked = io::check_shards(a.shards, options);
   const io::ShardHeader& first = checked.shards.front();
   // The job file as the shards stored it, expanded again by this build.
   const params::SweepPlan plan = sweep::parse_job_file(first.job_file_text, first.job_file_path,
                                                        algorithms::algorithm_names());
-  io::write_merged(a.output, checked, plan, ISAC_VERSION, a.options);
-  if (a.quiet) return;
+  if (!io::write_merged(a.output, checked, plan, ISAC_VERSION, options)) {
+    // Nothing to resume: the merge is simply run again.
+    std::cerr << "isac merge: interrupted; " << a.output << " was not written\n";
+    return 130;
+  }
+  if (a.quiet) return 0;
   std::cerr << "isac merge: " << a.shards.size() << " shard files, " << checked.done << "/"
             << checked.job_count << " jobs done, in " << a.output << "\n";
   if (!checked.missing.empty()) {
     std::cerr << "isac merge: missing " << checked.missing << "; complete with: isac run "
               << first.job_file_path << " -o " << a.output << " --resume\n";
   }
+  return 0;
 }
 
 }  // namespace
@@ -48,7 +57,10 @@ void add_merge_command(CLI::App& app) {
                 "Merge the jobs that are done; leave the rest for isac run --resume");
   cmd->add_flag("--force", a->options.force, "Overwrite an existing output file");
   cmd->add_flag("-q,--quiet", a->quiet, "No report on stderr");
-  cmd->callback([a] { merge(*a); });
+  cmd->callback([a] {
+    const int code = merge(*a);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
 }
 
 }  // namespace isac::cli

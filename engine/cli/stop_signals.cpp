@@ -9,7 +9,7 @@ namespace isac::cli {
 namespace {
 
 // A signal handler can only reach static storage: this flag is the one
-// process-wide state of `isac run`.
+// process-wide state of `isac run` and `isac merge`.
 std::atomic<bool> g_stop_requested{false};
 
 extern "C" void request_stop(int) {

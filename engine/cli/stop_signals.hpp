@@ -1,10 +1,11 @@
 #pragma once
-// SIGINT, SIGTERM and SIGHUP from the first instruction of `isac run`: main
-// holds (blocks) them before parsing the command line; `run` installs its
-// handler and then releases them, so a signal sent at any moment after exec
-// stops the sweep between jobs, with a complete, resumable file, instead of
-// killing the process. Every other command releases them before it starts and
-// keeps the default action (Ctrl-C ends it).
+// SIGINT, SIGTERM and SIGHUP from the first instruction of `isac run` and
+// `isac merge`: main holds (blocks) them before parsing the command line;
+// the command installs its handler and then releases them, so a signal sent
+// at any moment after exec stops it cleanly instead of killing the process:
+// `run` between jobs, with a complete, resumable file; `merge` between
+// blocks of rows, with no output at all. Every other command releases them
+// before it starts and keeps the default action (Ctrl-C ends it).
 #include <atomic>
 
 namespace isac::cli {
@@ -21,7 +22,8 @@ class StopOnSignals {
   StopOnSignals(const StopOnSignals&) = delete;
   StopOnSignals& operator=(const StopOnSignals&) = delete;
 
-  // Set once a stop signal arrived; read by the scheduler between jobs.
+  // Set once a stop signal arrived; read by the scheduler between jobs and
+  // by merge between blocks.
   const std::atomic<bool>* flag() const;
 };
 

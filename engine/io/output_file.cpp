@@ -2,12 +2,14 @@
 
 #include <sys/stat.h>
 #include <unistd.h>
+#include <ext/stdio_filebuf.h>
 
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <ostream>
+#include <utility>
 #include <vector>
 
 namespace isac::io {
@@ -30,30 +32,39 @@ void check_output_path(const std::string& path, const std::string& input) {
   }
 }
 
-// Removes the temporary unless it was renamed into place.
+// Removes the temporary unless it was renamed into place. It is written
+// through the descriptor mkstemp made (O_EXCL), never reopened by name: a
+// symbolic link put in its place meanwhile is not followed.
 class Temporary {
  public:
   explicit Temporary(const std::string& path) : name_(path + ".XXXXXX") {
     std::vector<char> pattern(name_.begin(), name_.end());
     pattern.push_back('\0');
-    const int fd = mkstemp(pattern.data());
-    if (fd < 0) {
+    fd_ = mkstemp(pattern.data());
+    if (fd_ < 0) {
       throw OutputFileError(path, std::string("cannot be created: ") + std::strerror(errno));
     }
-    close(fd);
     name_.assign(pattern.data());
+    // mkstemp makes the file 0600; an output is as readable as any other.
+    const mode_t mask = umask(0);
+    umask(mask);
+    fchmod(fd_, 0666 & ~mask);
   }
   ~Temporary() {
+    if (fd_ >= 0) close(fd_);
     if (!kept_) unlink(name_.c_str());
   }
   Temporary(const Temporary&) = delete;
   Temporary& operator=(const Temporary&) = delete;
 
   const std::string& name() const { return name_; }
+  // The descriptor, handed over to whoever closes it.
+  int release() { return std::exchange(fd_, -1); }
   void keep() { kept_ = true; }
 
  private:
   std::string name_;
+  int fd_ = -1;
   bool kept_ = false;
 };
 
@@ -64,15 +75,14 @@ void write_output_file(const std::string& path, const std::function<void(std::os
   check_output_path(path, input);
   Temporary temporary(path);
   {
-    std::ofstream out(temporary.name(), std::ios::binary | std::ios::trunc);
+    __gnu_cxx::stdio_filebuf<char> buffer(temporary.release(), std::ios::out | std::ios::binary);
+    std::ostream out(&buffer);
     write(out);
-    out.close();
-    if (!out) throw OutputFileError(path, "could not be written completely (is the disk full?)");
+    out.flush();
+    const bool closed = buffer.close() != nullptr;
+    if (!out || !closed)
+      throw OutputFileError(path, "could not be written completely (is the disk full?)");
   }
-  // mkstemp makes the file 0600; an output is as readable as any other.
-  const mode_t mask = umask(0);
-  umask(mask);
-  chmod(temporary.name().c_str(), 0666 & ~mask);
   if (std::rename(temporary.name().c_str(), path.c_str()) != 0) {
     throw OutputFileError(path, std::string("cannot be written: ") + std::strerror(errno));
   }

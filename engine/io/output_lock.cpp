@@ -40,9 +40,20 @@ bool still_named(int fd, const std::string& path) {
 OutputLock OutputLock::acquire(const std::string& path) {
   const std::string name = lock_path(path);
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const int fd = open(name.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    // Never through a symbolic link: the pid written below would truncate
+    // whatever file it points to. O_NONBLOCK keeps a FIFO from hanging us.
+    const int fd = open(name.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
+    if (fd < 0 && errno == ELOOP) {
+      throw ResultsFileError(path, "cannot be locked: " + name +
+                                       " is a symbolic link; remove it (isac never follows one)");
+    }
     if (fd < 0) {
       throw ResultsFileError(path, "cannot be locked: " + name + ": " + std::strerror(errno));
+    }
+    struct stat info {};
+    if (fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+      close(fd);
+      throw ResultsFileError(path, "cannot be locked: " + name + " is not a regular file");
     }
     if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int error = errno;

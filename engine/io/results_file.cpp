@@ -1,7 +1,12 @@
 #include "engine/io/results_file.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <numeric>
 #include <stdexcept>
@@ -71,6 +76,23 @@ void require_same_plan(const ResultsManifest& stored, const ResultsManifest& pla
   }
 }
 
+// The lock is held, so a temporary file left at `temporary` can only be from
+// a creation that died; it is removed. Anything else there is refused, a
+// symbolic link above all: H5Fcreate would follow it and truncate its target.
+void clear_temporary(const std::string& path, const std::string& temporary) {
+  struct stat info {};
+  if (lstat(temporary.c_str(), &info) != 0) return;
+  if (!S_ISREG(info.st_mode)) {
+    throw ResultsFileError(path, "cannot be created: " + temporary + " is " +
+                                     (S_ISLNK(info.st_mode) ? "a symbolic link" : "not a file") +
+                                     "; remove it (isac never follows one)");
+  }
+  if (unlink(temporary.c_str()) != 0) {
+    throw ResultsFileError(
+        path, "cannot be created: " + temporary + " cannot be removed: " + std::strerror(errno));
+  }
+}
+
 bool has_nan(const std::vector<double>& values) {
   return std::any_of(values.begin(), values.end(), [](double v) { return std::isnan(v); });
 }
@@ -113,6 +135,14 @@ ResultsFile ResultsFile::create(const std::string& path, const params::SweepPlan
   return create_locked(std::move(lock), path, plan, engine_version, force, origin);
 }
 
+ResultsFile ResultsFile::create_staged(const std::string& path, const params::SweepPlan& plan,
+                                       const std::string& engine_version, bool force,
+                                       const FileOrigin& origin) {
+  check_path(path);
+  OutputLock lock = OutputLock::acquire(path);
+  return create_locked(std::move(lock), path, plan, engine_version, force, origin, true);
+}
+
 ResultsFile ResultsFile::resume(const std::string& path, const params::SweepPlan& plan) {
   check_path(path);
   OutputLock lock = OutputLock::acquire(path);
@@ -132,21 +162,23 @@ ResultsFile ResultsFile::resume_or_create(const std::string& path, const params:
 ResultsFile ResultsFile::create_locked(OutputLock lock, const std::string& path,
                                        const params::SweepPlan& plan,
                                        const std::string& engine_version, bool force,
-                                       const FileOrigin& origin) {
+                                       const FileOrigin& origin, bool staged) {
   silence_hdf5_errors();
   check_creatable(path, force);
-  require_free_space(path, results_file_bytes(plan));
+  // A staged file is a merge, whose size the sweep already fixed.
+  require_free_space(
+      path, results_file_bytes(plan),
+      staged ? "free space or merge onto another file system" : "free space or lower realizations");
   const ResultsManifest manifest = manifest_from_plan(plan, engine_version);
   std::vector<params::JobShapes> shapes = plan_shapes(plan);
-  // The lock is held, so a temporary file left here can only be from a
-  // creation that died; it is rebuilt from scratch.
   const std::string temporary = temporary_path(path);
+  clear_temporary(path, temporary);
   try {
     const ShardRange shard =
         origin.shard.count > 0 ? origin.shard : ShardRange{0, 1, 0, plan.job_count()};
     build_temporary(temporary, manifest, shapes, origin, shard,
                     shard.whole(plan.job_count()) ? nullptr : &shard);
-    fs::rename(temporary, path);
+    if (!staged) fs::rename(temporary, path);
   } catch (const Hdf5Error& e) {
     std::error_code ignored;
     fs::remove(temporary, ignored);
@@ -159,6 +191,15 @@ ResultsFile ResultsFile::create_locked(OutputLock lock, const std::string& path,
     std::error_code ignored;
     fs::remove(temporary, ignored);
     throw;
+  }
+  if (staged) {
+    ResultsFile file(temporary, FileHandle(), std::move(shapes));
+    file.lock_ = std::move(lock);
+    file.staged_ = StagedFile(temporary);
+    file.published_path_ = path;
+    file.file_ = open_for_writing(temporary);
+    file.open_datasets();
+    return file;
   }
   ResultsFile file(path, open_for_writing(path), std::move(shapes));
   file.lock_ = std::move(lock);
@@ -173,7 +214,9 @@ void ResultsFile::build_temporary(const std::string& temporary, const ResultsMan
   // Default (earliest) file format on purpose: with the 1.10 "latest"
   // superblock, a writer killed with the file open leaves a flag that makes
   // every later open fail until `h5clear -s`.
-  const hid_t id = H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  // Exclusive (O_EXCL): whatever appeared at `temporary` since
+  // clear_temporary, a symbolic link included, makes this fail, not follow.
+  const hid_t id = H5Fcreate(temporary.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT);
   if (id < 0) throw Hdf5Error(temporary, "H5Fcreate");
   ResultsFile building(temporary, FileHandle(id, temporary, "H5Fcreate"), shapes);
   try {
@@ -411,7 +454,26 @@ void ResultsFile::close() {
   flush();
   release_datasets();
   file_.close(path_, "H5Fclose");
+  if (staged_.pending()) {
+    std::error_code ec;
+    fs::rename(path_, published_path_, ec);
+    if (ec) throw ResultsFileError(published_path_, "cannot be written: " + ec.message());
+    staged_.published();
+    path_ = published_path_;
+  }
   lock_ = OutputLock();
+}
+
+ResultsFile::StagedFile& ResultsFile::StagedFile::operator=(StagedFile&& other) noexcept {
+  if (this != &other) {
+    if (pending()) unlink(temporary_.c_str());
+    temporary_ = std::exchange(other.temporary_, {});
+  }
+  return *this;
+}
+
+ResultsFile::StagedFile::~StagedFile() {
+  if (pending()) unlink(temporary_.c_str());
 }
 
 void ResultsFile::abandon() noexcept {

@@ -53,6 +53,14 @@ class ResultsFile {
                                       const std::string& engine_version,
                                       const FileOrigin& origin = FileOrigin());
 
+  // create() for a file that must not exist until complete (isac merge): it
+  // stays at temporary_path(path), written there, and close() renames it to
+  // `path`. Destroyed without close() (a failure, a stop signal), it leaves
+  // neither, and an existing `path` (with force) as it was.
+  static ResultsFile create_staged(const std::string& path, const params::SweepPlan& plan,
+                                   const std::string& engine_version, bool force,
+                                   const FileOrigin& origin);
+
   // The name a file is built under before it is renamed to `path`.
   static std::string temporary_path(const std::string& path);
 
@@ -77,7 +85,7 @@ class ResultsFile {
   void write(std::span<const JobRecord> batch);
 
   // Flushes and closes, reporting a failure (the destructor closes silently),
-  // then releases the lock.
+  // renames a staged file into place, then releases the lock.
   void close();
 
  private:
@@ -86,10 +94,27 @@ class ResultsFile {
     std::vector<std::int64_t> offsets;  // job_count + 1 entries
   };
 
+  // Removes a staged file that was never renamed into place.
+  class StagedFile {
+   public:
+    StagedFile() = default;
+    explicit StagedFile(std::string temporary) : temporary_(std::move(temporary)) {}
+    StagedFile(StagedFile&& other) noexcept : temporary_(std::exchange(other.temporary_, {})) {}
+    StagedFile& operator=(StagedFile&& other) noexcept;
+    StagedFile(const StagedFile&) = delete;
+    StagedFile& operator=(const StagedFile&) = delete;
+    ~StagedFile();
+    bool pending() const { return !temporary_.empty(); }
+    void published() { temporary_.clear(); }
+
+   private:
+    std::string temporary_;
+  };
+
   ResultsFile(std::string path, FileHandle file, std::vector<params::JobShapes> shapes);
   static ResultsFile create_locked(OutputLock lock, const std::string& path,
                                    const params::SweepPlan& plan, const std::string& engine_version,
-                                   bool force, const FileOrigin& origin);
+                                   bool force, const FileOrigin& origin, bool staged = false);
   static ResultsFile resume_locked(OutputLock lock, const std::string& path,
                                    const params::SweepPlan& plan);
   static void build_temporary(const std::string& temporary, const ResultsManifest& manifest,
@@ -107,6 +132,11 @@ class ResultsFile {
   void write_done(std::size_t first, std::size_t count);
   void flush();
 
+  // Destroyed last to first: the file is closed, then a staged file that was
+  // not published is removed, then the lock released.
+  OutputLock lock_;
+  StagedFile staged_;
+  std::string published_path_;  // where close() renames a staged file
   std::string path_;
   FileHandle file_;
   std::vector<params::JobShapes> shapes_;
@@ -117,7 +147,6 @@ class ResultsFile {
   DatasetHandle done_dataset_;
   std::vector<ArrayStore> arrays_;  // parallel to layout::array_fields()
   std::vector<std::uint8_t> done_;
-  OutputLock lock_;  // last: released after the file is closed
 };
 
 }  // namespace isac::io

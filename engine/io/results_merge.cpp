@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <map>
 
-#include "engine/io/hdf5_attributes.hpp"
 #include "engine/io/hdf5_datasets.hpp"
 #include "engine/io/results_error.hpp"
 #include "engine/io/results_file.hpp"
@@ -12,6 +11,7 @@
 #include "engine/io/results_manifest.hpp"
 #include "engine/io/results_reader.hpp"
 #include "engine/io/results_rows.hpp"
+#include "engine/io/results_validation.hpp"
 
 namespace isac::io {
 
@@ -20,25 +20,27 @@ namespace {
 constexpr std::size_t kCopyBlock = 1024;  // jobs per read and write
 constexpr std::size_t kListedRanges = 4;  // missing ranges named in the message
 
+// Every check `isac summary` makes (ResultsReader: layout, shapes, offsets,
+// done flags, statuses, history lengths; then NaN in the per-job columns),
+// so a damaged shard is refused naming it before anything is written.
 ShardHeader read_header(const std::string& path) {
-  const FileHandle file = open_results_for_reading(path);
-  const hid_t id = file.get();
+  const ResultsReader reader(path);
+  const ResultsManifest& m = reader.manifest();
   ShardHeader h;
   h.path = path;
+  h.job_file_path = m.job_file_path;
+  h.job_file_hash = m.job_file_hash;
+  h.seed = m.seed;
+  h.job_count = m.job_count();
+  h.job_file_text = m.job_file_text;
+  for (const layout::ScalarField& f : layout::scalar_fields()) reader.scalar(f.name);
+  check_no_nan(reader.wall_time(), layout::kWallTime, path);
   try {
-    if (!has_attribute(id, layout::kFormatAttr, path) ||
-        read_string_attribute(id, layout::kFormatAttr, path) != layout::kFormatName) {
-      throw ResultsFileError(path, "is not an isac results file");
-    }
-    h.job_file_path = read_string_attribute(id, layout::kJobFilePathAttr, path);
-    h.job_file_hash = read_uint64_attribute(id, layout::kJobFileHashAttr, path);
-    h.seed = read_uint64_attribute(id, layout::kSeedAttr, path);
-    h.job_count = read_uint64_attribute(id, layout::kJobCountAttr, path);
-    h.job_file_text = read_string_scalar(id, layout::kJobFileText, path);
-    h.provenance = read_provenance(id, h.job_count, path);
-    h.done = read_done_rows(id, path, h.provenance.shard.begin, h.provenance.shard.size());
+    h.provenance = read_provenance(reader.hdf5_id(), h.job_count, path);
+    h.done =
+        read_done_rows(reader.hdf5_id(), path, h.provenance.shard.begin, h.provenance.shard.size());
   } catch (const Hdf5Error& e) {
-    throw ResultsFileError(path, std::string("is damaged: ") + e.what());
+    throw_damaged(path, e);
   }
   return h;
 }
@@ -127,35 +129,38 @@ std::string describe_gaps(const std::vector<Gap>& gaps) {
 }
 
 // The job table and array sizes this build expands the job file to must be
-// the ones stored in the shards, or the rows would land in the wrong places.
-void check_expansion(const params::SweepPlan& plan, const ShardHeader& first) {
-  const ResultsReader stored(first.path);
+// the ones stored in every shard, or the rows would land in the wrong places.
+void check_expansion(const params::SweepPlan& plan, const ShardHeader& shard) {
+  const ResultsReader stored(shard.path);
   const ResultsManifest& m = stored.manifest();
   const ResultsManifest planned = manifest_from_plan(plan, m.engine_version);
-  bool same = m.algorithms == planned.algorithms && m.job_point == planned.job_point &&
-              m.job_realization == planned.job_realization &&
-              m.job_algorithm == planned.job_algorithm;
+  std::string differs;
+  if (m.algorithms != planned.algorithms || m.job_point != planned.job_point ||
+      m.job_realization != planned.job_realization || m.job_algorithm != planned.job_algorithm)
+    differs = "a job table";
   for (const layout::ArrayField& f : layout::array_fields()) {
-    if (!same) break;
-    const auto offsets =
-        read_all<std::int64_t>(stored.hdf5_id(), layout::offset_path(f.name), first.path);
+    if (!differs.empty()) break;
+    const std::string name = layout::offset_path(f.name);
+    const auto offsets = read_all<std::int64_t>(stored.hdf5_id(), name, shard.path);
     std::int64_t at = 0;
-    same = offsets.size() == plan.job_count() + 1 && offsets[0] == 0;
-    for (std::size_t i = 0; same && i < plan.job_count(); ++i) {
+    for (std::size_t i = 0; differs.empty() && i < plan.job_count(); ++i) {
       at += layout::element_count(f.shape(plan.shapes(i)));
-      same = offsets[i + 1] == at;
+      if (offsets[i + 1] != at) differs = name + " (at job " + std::to_string(i) + ")";
     }
   }
-  if (!same) {
-    throw MergeError(first.path + " has a job table that differs from this build's expansion of " +
-                     first.job_file_path + "; merge with the build that ran the shards");
+  if (!differs.empty()) {
+    throw MergeError(shard.path + " has " + differs +
+                     " that differs from this build's expansion of " + shard.job_file_path +
+                     "; merge with the build that ran the shards");
   }
 }
 
-void copy_rows(const ShardHeader& shard, ResultsFile& out) {
+// False when `stop` was set before every row was copied.
+bool copy_rows(const ShardHeader& shard, ResultsFile& out, const std::atomic<bool>* stop) {
   const FileHandle file = open_results_for_reading(shard.path);
   const ShardRange& r = shard.provenance.shard;
   for (std::uint64_t at = 0; at < r.size(); at += kCopyBlock) {
+    if (stop && stop->load()) return false;
     const std::uint64_t n = std::min<std::uint64_t>(kCopyBlock, r.size() - at);
     const std::vector<std::uint8_t> done(shard.done.begin() + static_cast<std::ptrdiff_t>(at),
                                          shard.done.begin() + static_cast<std::ptrdiff_t>(at + n));
@@ -166,6 +171,7 @@ void copy_rows(const ShardHeader& shard, ResultsFile& out) {
       throw ResultsFileError(shard.path, std::string("is damaged: ") + e.what());
     }
   }
+  return true;
 }
 
 }  // namespace
@@ -197,10 +203,10 @@ MergePlan check_shards(const std::vector<std::string>& paths, const MergeOptions
   return merge;
 }
 
-void write_merged(const std::string& out, const MergePlan& merge, const params::SweepPlan& plan,
+bool write_merged(const std::string& out, const MergePlan& merge, const params::SweepPlan& plan,
                   const std::string& engine_version, const MergeOptions& options) {
   const ShardHeader& first = merge.shards.front();
-  check_expansion(plan, first);
+  for (const ShardHeader& s : merge.shards) check_expansion(plan, s);
   for (const ShardHeader& s : merge.shards) {
     if (std::filesystem::exists(out) && std::filesystem::equivalent(out, s.path)) {
       throw MergeError(out + " is also one of the shards; write the merge to a new file");
@@ -211,16 +217,14 @@ void write_merged(const std::string& out, const MergePlan& merge, const params::
   origin.shard = {0, 1, 0, merge.job_count};
   for (const ShardHeader& s : merge.shards)
     origin.runs.insert(origin.runs.end(), s.provenance.runs.begin(), s.provenance.runs.end());
-  ResultsFile file = ResultsFile::create(out, plan, engine_version, options.force, origin);
-  try {
-    for (const ShardHeader& s : merge.shards) copy_rows(s, file);
-    file.close();
-  } catch (...) {
-    // A merge that failed half-way must not pass for a partial one.
-    std::error_code ignored;
-    std::filesystem::remove(out, ignored);
-    throw;
+  // Staged: OUT appears only once every row is in, so a merge that fails or
+  // is stopped half-way leaves nothing that passes for a (partial) merge.
+  ResultsFile file = ResultsFile::create_staged(out, plan, engine_version, options.force, origin);
+  for (const ShardHeader& s : merge.shards) {
+    if (!copy_rows(s, file, options.stop)) return false;
   }
+  file.close();
+  return true;
 }
 
 }  // namespace isac::io

@@ -5,6 +5,7 @@
 // made before OUT is touched: shards of different job files, of different
 // builds (unless allowed), overlapping shards and missing jobs (unless
 // partial) are refused with a one-line MergeError (exit 2).
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -26,6 +27,9 @@ struct MergeOptions {
   // Merge what is done; the missing jobs stay not done, for `isac run --resume`.
   bool partial = false;
   bool force = false;  // overwrite OUT
+  // Set (by a signal handler) to stop between blocks of rows; OUT is then
+  // not written at all.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // What a shard says about itself, read without its job table.
@@ -51,8 +55,9 @@ struct MergePlan {
 MergePlan check_shards(const std::vector<std::string>& paths, const MergeOptions& options);
 
 // Writes OUT from checked shards; `plan` is their job file expanded by this
-// build (refused if it differs from the shards' job table).
-void write_merged(const std::string& out, const MergePlan& merge, const params::SweepPlan& plan,
+// build (refused if it differs from the shards' job table). OUT appears only
+// once complete; false (and no OUT) when options.stop ended it first.
+bool write_merged(const std::string& out, const MergePlan& merge, const params::SweepPlan& plan,
                   const std::string& engine_version, const MergeOptions& options);
 
 }  // namespace isac::io

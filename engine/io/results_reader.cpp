@@ -13,6 +13,7 @@
 namespace isac::io {
 
 FileHandle open_results_for_reading(const std::string& path) {
+  silence_hdf5_errors();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw ResultsFileError(path, "does not exist");
   if (std::filesystem::is_directory(path, ec)) throw ResultsFileError(path, "is a directory");

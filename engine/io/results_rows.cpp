@@ -5,6 +5,7 @@
 #include "engine/io/hdf5_datasets.hpp"
 #include "engine/io/results_error.hpp"
 #include "engine/io/results_layout.hpp"
+#include "engine/io/results_validation.hpp"
 
 namespace isac::io {
 
@@ -39,6 +40,7 @@ std::vector<JobRecord> read_job_records(hid_t file_id, const std::string& path, 
   const auto status = read_range<std::int32_t>(file_id, layout::kStatus, first, count, path);
   const auto length = read_range<std::int32_t>(file_id, layout::kHistoryLength, first, count, path);
   const auto wall = read_range<double>(file_id, layout::kWallTime, first, count, path);
+  check_no_nan(wall, layout::kWallTime, path, first);
   for (std::size_t k = 0; k < count; ++k) {
     records[k].second.status = static_cast<algorithms::JobStatus>(status[k]);
     records[k].second.wall_time_s = wall[k];
@@ -52,6 +54,8 @@ std::vector<JobRecord> read_job_records(hid_t file_id, const std::string& path, 
     const auto values = read_range<double>(
         file_id, layout::result_path(f.name), static_cast<std::size_t>(offsets[0]),
         static_cast<std::size_t>(offsets[count] - offsets[0]), path);
+    // The writer would refuse a NaN as a bug of ours; it is damage to the input.
+    check_no_nan(values, layout::result_path(f.name), path, static_cast<std::size_t>(offsets[0]));
     for (std::size_t k = 0; k < count; ++k) {
       auto begin = values.begin() + (offsets[k] - offsets[0]);
       auto end = values.begin() + (offsets[k + 1] - offsets[0]);

@@ -56,7 +56,7 @@ std::uint64_t results_file_bytes(const params::SweepPlan& plan) {
   return bytes;
 }
 
-void require_free_space(const std::string& path, std::uint64_t bytes) {
+void require_free_space(const std::string& path, std::uint64_t bytes, const std::string& remedy) {
   std::filesystem::path directory = std::filesystem::path(path).parent_path();
   if (directory.empty()) directory = ".";
   struct statvfs fs {};
@@ -69,8 +69,8 @@ void require_free_space(const std::string& path, std::uint64_t bytes) {
   if (bytes > available || available - bytes < reserve) {
     throw ResultsFileError(path, "needs about " + format_bytes(bytes) + " but " +
                                      directory.string() + " has " + format_bytes(available) +
-                                     " free, of which " + format_bytes(reserve) +
-                                     " stays free; free space or lower realizations");
+                                     " free, of which " + format_bytes(reserve) + " stays free; " +
+                                     remedy);
   }
 }
 

@@ -17,8 +17,8 @@ std::uint64_t results_file_bytes(const params::SweepPlan& plan);
 
 // Throws ResultsFileError naming `path`, the bytes needed and the bytes free
 // when the file system holding `path` cannot take `bytes` and still keep 5%
-// of its size (at most 10 GB) free.
-void require_free_space(const std::string& path, std::uint64_t bytes);
+// of its size (at most 10 GB) free; the message ends with `remedy`.
+void require_free_space(const std::string& path, std::uint64_t bytes, const std::string& remedy);
 
 // "89.1 GB", "312 kB": decimal units, three significant digits.
 std::string format_bytes(std::uint64_t bytes);

@@ -128,11 +128,12 @@ void check_history_lengths(const std::vector<std::int32_t>& length,
 }
 
 void check_no_nan(const std::vector<double>& values, const std::string& dataset,
-                  const std::string& path) {
+                  const std::string& path, std::size_t first) {
   const auto nan =
       std::find_if(values.begin(), values.end(), [](double v) { return std::isnan(v); });
   if (nan != values.end()) {
-    throw_damaged(path, dataset + " holds NaN at element " + std::to_string(nan - values.begin()));
+    throw_damaged(path, dataset + " holds NaN at element " +
+                            std::to_string(first + static_cast<std::size_t>(nan - values.begin())));
   }
 }
 

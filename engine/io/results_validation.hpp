@@ -32,8 +32,9 @@ void check_history_lengths(const std::vector<std::int32_t>& length,
                            const std::string& path);
 
 // The writer refuses NaN, so a NaN in a file was put there by hand.
+// `values` are the dataset's elements from `first` on.
 void check_no_nan(const std::vector<double>& values, const std::string& dataset,
-                  const std::string& path);
+                  const std::string& path, std::size_t first = 0);
 
 // "<path>: is damaged: <problem>", the message of every check above; also
 // used to report an HDF5 failure on a file that is ours.

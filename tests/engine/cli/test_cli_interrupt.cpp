@@ -26,17 +26,16 @@ namespace {
 const char* kJob =
     "realizations = 1500\nseed = 11\nslots = 20\nhorizon = 20\nend = [300, 250, 150]\n";
 
-// Starts `isac run JOB -o OUT --quiet --threads 2 [--force]` and returns
-// once the process runs the isac binary (after exec), so that a signal sent
-// next reaches isac and not the forked test process.
-pid_t start_run(const std::string& job, const std::string& out, bool force = false) {
+// Starts `isac ARGS` and returns once the process runs the isac binary
+// (after exec), so that a signal sent next reaches isac and not the forked
+// test process.
+pid_t start_isac(const std::vector<std::string>& arguments) {
+  std::vector<const char*> args = {ISAC_BINARY};
+  for (const std::string& a : arguments) args.push_back(a.c_str());
+  args.push_back(nullptr);
   const pid_t pid = fork();
   REQUIRE(pid >= 0);
   if (pid == 0) {
-    std::vector<const char*> args = {ISAC_BINARY, "run",     job.c_str(), "-o",
-                                     out.c_str(), "--quiet", "--threads", "2"};
-    if (force) args.push_back("--force");
-    args.push_back(nullptr);
     if (freopen("/dev/null", "w", stderr) == nullptr) _exit(126);
     execv(ISAC_BINARY, const_cast<char* const*>(args.data()));
     _exit(127);
@@ -49,6 +48,13 @@ pid_t start_run(const std::string& job, const std::string& out, bool force = fal
     std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
   return pid;
+}
+
+// `isac run JOB -o OUT --quiet --threads 2 [--force]`.
+pid_t start_run(const std::string& job, const std::string& out, bool force = false) {
+  std::vector<std::string> args = {"run", job, "-o", out, "--quiet", "--threads", "2"};
+  if (force) args.push_back("--force");
+  return start_isac(args);
 }
 
 // Whether isac's main has taken over the stop signals (blocked or caught,
@@ -68,8 +74,8 @@ bool signals_taken(pid_t pid) {
   return taken || !status.is_open();
 }
 
-pid_t start_run_with_signals_taken(const std::string& job, const std::string& out) {
-  const pid_t pid = start_run(job, out);
+pid_t start_with_signals_taken(const std::vector<std::string>& args) {
+  const pid_t pid = start_isac(args);
   for (int i = 0; i < 20000 && !signals_taken(pid); ++i)
     std::this_thread::sleep_for(std::chrono::microseconds(50));
   return pid;
@@ -116,7 +122,8 @@ TEST_CASE("SIGINT, SIGTERM and SIGHUP from the first instant stop the run resuma
     for (const int delay_ms : {0, 20, 100}) {
       const std::string cut =
           d.file("sig_" + std::to_string(sig) + "_" + std::to_string(delay_ms) + ".h5");
-      const pid_t pid = start_run_with_signals_taken(job, cut);
+      const pid_t pid =
+          start_with_signals_taken({"run", job, "-o", cut, "--quiet", "--threads", "2"});
       std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
       kill(pid, sig);
       const int status = wait_status(pid);
@@ -168,4 +175,52 @@ TEST_CASE(
     CHECK(forced.err.find("another isac run") != std::string::npos);
   }
   require_same_results(full, out);
+}
+
+TEST_CASE("SIGINT, SIGTERM and SIGHUP stop a merge with no output, lock or temporary left") {
+  TempDir d;
+  const std::string job = d.file("job.toml", kJob);
+  const std::string full = full_run(d, job);
+  const std::string a = d.file("a.h5"), b = d.file("b.h5");
+  REQUIRE(run_isac("run " + job + " -o " + a + " --shard 0/2 --quiet").code == 0);
+  REQUIRE(run_isac("run " + job + " -o " + b + " --shard 1/2 --quiet").code == 0);
+  // With --force over an older file, which an interrupted merge leaves as it was.
+  const std::string old = d.file("old.h5");
+  REQUIRE(run_isac("run " + job + " -o " + old + " --shard 0/2 --quiet").code == 0);
+  std::string old_bytes = file_bytes(old);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    for (const int delay_ms : {0, 10, 50}) {
+      for (const bool force : {false, true}) {
+        const std::string out =
+            force ? old
+                  : d.file("m_" + std::to_string(sig) + "_" + std::to_string(delay_ms) + ".h5");
+        std::vector<std::string> args = {"merge", out, a, b, "--quiet"};
+        if (force) args.push_back("--force");
+        const pid_t pid = start_with_signals_taken(args);
+        std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+        kill(pid, sig);
+        const int status = wait_status(pid);
+        INFO("signal " << sig << " after " << delay_ms << " ms, force " << force);
+        REQUIRE(WIFEXITED(status));  // never killed by the signal
+        const int code = WEXITSTATUS(status);
+        // A signal pending from the first instant stops it before any row.
+        if (delay_ms == 0) CHECK(code == 130);
+        CHECK_FALSE(fs::exists(out + ".isac-lock"));
+        CHECK_FALSE(fs::exists(out + ".isac-tmp"));
+        if (code == 130) {
+          if (force) {
+            CHECK(file_bytes(old) == old_bytes);
+          } else {
+            CHECK_FALSE(fs::exists(out));
+          }
+        } else {
+          REQUIRE(code == 0);
+          require_same_results(full, out);
+          if (!force) continue;
+          REQUIRE(run_isac("run " + job + " -o " + old + " --shard 0/2 --quiet --force").code == 0);
+          old_bytes = file_bytes(old);
+        }
+      }
+    }
+  }
 }
