@@ -35,16 +35,18 @@ struct RunOptions {
   bool resume = false;
   bool force = false;
   bool quiet = false;
-  std::string shard;    // "I/N", empty for the whole job file
-  bool strict = false;  // --resume refuses a file of another build
+  std::string shard;         // "I/N"
+  bool shard_given = false;  // else the whole job file
+  bool strict = false;       // --resume refuses a file of another build
 };
 
 int run(const RunOptions& o) {
   const StopOnSignals signals;
   if (o.resume && o.force)
     throw std::invalid_argument("--resume and --force contradict each other: pick one");
+  // Given but empty (`--shard ""`) is refused by the parser, not taken as none.
   const std::optional<sweep::ShardSpec> shard =
-      o.shard.empty() ? std::nullopt : std::optional(sweep::parse_shard_spec(o.shard, "--shard"));
+      o.shard_given ? std::optional(sweep::parse_shard_spec(o.shard, "--shard")) : std::nullopt;
   const params::SweepPlan plan = sweep::load_job_file(o.job_file, algorithms::algorithm_names());
   io::FileOrigin origin;
   if (shard) origin.shard = shard_range(plan, shard);
@@ -98,12 +100,14 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--resume", o->resume,
                 "Complete an interrupted results file (starts the run if there is none yet)");
   cmd->add_flag("--force", o->force, "Overwrite an existing results file");
-  cmd->add_option("--shard", o->shard,
-                  "Run only shard I of N (0-based; cost-balanced split, see isac validate "
-                  "--shards N) into a shard file for isac merge");
+  const CLI::Option* shard =
+      cmd->add_option("--shard", o->shard,
+                      "Run only shard I of N (0-based; cost-balanced split, see isac validate "
+                      "--shards N) into a shard file for isac merge");
   cmd->add_flag("--strict", o->strict, "With --resume: refuse a file written by another build");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
-  cmd->callback([o] {
+  cmd->callback([o, shard] {
+    o->shard_given = shard->count() > 0;
     const int code = run(*o);
     if (code != 0) throw CLI::RuntimeError(code);
   });

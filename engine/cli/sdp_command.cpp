@@ -2,12 +2,16 @@
 // an SDPA sparse file with the project's conic solver, after the partial
 // facial reduction of facial_reduction.hpp.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "engine/cli/commands.hpp"
+#include "engine/io/bounded_input.hpp"
 #include "solvers/conic/sdpa_format.hpp"
 #include "solvers/conic/sdpa_solve.hpp"
 
@@ -22,6 +26,19 @@ struct SdpOptions {
   bool json = false;
   bool no_reduce = false;
 };
+
+// The most `isac sdp` reads: SDPLIB's largest files are a few MB; the bound
+// keeps /dev/zero or an endless pipe from taking all memory.
+constexpr std::size_t kMaxSdpaBytes = 256'000'000;
+
+conic::SdpaProblem read_bounded_sdpa(const std::string& path) {
+  std::error_code ec;
+  std::ifstream in(path);
+  // read_sdpa has the messages for what cannot be read at all.
+  if (std::filesystem::is_directory(path, ec) || !in) return conic::read_sdpa(path);
+  std::istringstream text(io::read_at_most(in, kMaxSdpaBytes, path + ":0", "isac sdp"));
+  return conic::parse_sdpa(text, path);
+}
 
 // The optimal value of (P) = (D) in the SDPA convention; +inf for an
 // infeasible (P), -inf for an unbounded one (printed as null in JSON).
@@ -39,7 +56,7 @@ void run_sdp(const SdpOptions& options) {
   if (!(options.eps > 0.0) || !std::isfinite(options.eps))
     throw std::invalid_argument("--eps must be a positive number");
   if (options.max_iters < 1) throw std::invalid_argument("--max-iters must be >= 1");
-  const conic::SdpaProblem sdpa = conic::read_sdpa(options.file);
+  const conic::SdpaProblem sdpa = read_bounded_sdpa(options.file);
   conic::Settings settings;
   settings.eps_abs = options.eps;
   settings.eps_rel = options.eps;

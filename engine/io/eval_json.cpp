@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "engine/io/bounded_input.hpp"
 #include "engine/model/energy.hpp"
 #include "engine/model/slot.hpp"
 #include "engine/model/trajectory.hpp"
@@ -55,6 +56,14 @@ class Reader {
     if (!j.is_number()) fail(key, "expected a number, got " + type_of(j));
     const double x = j.get<double>();
     if (!std::isfinite(x)) fail(key, "must be finite");
+    return x;
+  }
+
+  // A position in metres, small enough for the model's distances and gains.
+  double coordinate(const json& j, const std::string& key) const {
+    const double x = number(j, key);
+    if (std::abs(x) > kMaxEvalCoordinate)
+      fail(key, "coordinates must be within +-1e9 m (double precision overflows beyond)");
     return x;
   }
 
@@ -157,19 +166,15 @@ std::size_t antenna_count(const Reader& r, const json& in) {
 }  // namespace
 
 std::string read_eval_input(const std::string& file) {
-  std::stringstream text;
-  if (file == "-") {
-    text << std::cin.rdbuf();
-    return text.str();
-  }
+  if (file == "-") return read_at_most(std::cin, kMaxEvalInputBytes, "<stdin>", "isac eval");
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec))
     throw EvalInputError(file + ": cannot read: is a directory");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw EvalInputError(file + ": cannot open");
-  text << in.rdbuf();
+  std::string text = read_at_most(in, kMaxEvalInputBytes, file, "isac eval");
   if (in.bad()) throw EvalInputError(file + ": cannot read");
-  return text.str();
+  return text;
 }
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& where) {
@@ -228,8 +233,8 @@ nlohmann::json evaluate_json(const nlohmann::json& in, const std::string& where)
   for (std::size_t u = 0; u < U; ++u) {
     const std::string key = "uavs" + Reader::idx(u);
     r.array_of(uavs_j[u], key, 3, "x, y, H");
-    uavs[u] = {r.number(uavs_j[u][0], key), r.number(uavs_j[u][1], key),
-               r.number(uavs_j[u][2], key)};
+    uavs[u] = {r.coordinate(uavs_j[u][0], key), r.coordinate(uavs_j[u][1], key),
+               r.coordinate(uavs_j[u][2], key)};
     if (!(uavs[u].z > 0)) r.fail(key, "altitude H must be > 0");
   }
 
@@ -242,7 +247,7 @@ nlohmann::json evaluate_json(const nlohmann::json& in, const std::string& where)
     for (std::size_t i = 0; i < pj.size(); ++i) {
       const std::string key = pos_key + Reader::idx(i);
       r.array_of(pj[i], key, 2, "x, y");
-      pos.push_back({r.number(pj[i][0], key), r.number(pj[i][1], key)});
+      pos.push_back({r.coordinate(pj[i][0], key), r.coordinate(pj[i][1], key)});
       const std::string okey = owner_key + Reader::idx(i);
       if (!oj[i].is_number_integer()) r.fail(okey, "expected a UAV index (integer)");
       const auto o = oj[i].get<long long>();
@@ -290,6 +295,18 @@ nlohmann::json evaluate_json(const nlohmann::json& in, const std::string& where)
   const model::SlotMetrics m =
       model::evaluate_slot(ch, beams, nodes, static_cast<int>(U), p.noise_power, p.slot_duration());
 
+  // Inputs within their bounds can still overflow together (fading of 1e300):
+  // a metric that is not a number is refused, not printed as null. A CRB may
+  // be +inf (no sensing power on the target), printed as null.
+  const auto finite = [&](const std::vector<double>& values, const char* key) {
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (!std::isfinite(values[i]) && !(key == std::string("crb") && values[i] == INFINITY))
+        r.fail(key + Reader::idx(i), "is not finite: the inputs overflow double precision");
+  };
+  finite(m.sinr, "sinr");
+  finite(m.rate, "rate");
+  finite(m.crb, "crb");
+  finite(m.power, "power");
   json out;
   out["sinr"] = m.sinr;
   out["rate"] = m.rate;
@@ -309,11 +326,12 @@ nlohmann::json evaluate_json(const nlohmann::json& in, const std::string& where)
       for (std::size_t n = 0; n < tj[u].size(); ++n) {
         const std::string pk = key + Reader::idx(n);
         r.array_of(tj[u][n], pk, 3, "x, y, H");
-        path.push_back(
-            {r.number(tj[u][n][0], pk), r.number(tj[u][n][1], pk), r.number(tj[u][n][2], pk)});
+        path.push_back({r.coordinate(tj[u][n][0], pk), r.coordinate(tj[u][n][1], pk),
+                        r.coordinate(tj[u][n][2], pk)});
       }
       energy.push_back(model::path_flight_energy(path, p.slot_duration(), p.energy));
     }
+    finite(energy, "energy_flight");
     out["energy_flight"] = energy;
   }
   return out;

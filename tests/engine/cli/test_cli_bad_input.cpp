@@ -142,3 +142,42 @@ TEST_CASE("a run that cannot fit on its disk is refused before anything is writt
   CHECK_FALSE(fs::exists(out));
   CHECK_FALSE(fs::exists(isac::io::ResultsFile::temporary_path(out)));
 }
+
+TEST_CASE("eval and sdp read a bounded input: /dev/zero is refused, saying the limit") {
+  require_refused(run_isac("eval /dev/zero"), "/dev/zero: larger than 64 MB, the most isac eval");
+  require_refused(run_isac("sdp /dev/zero"), "/dev/zero:0: larger than 256 MB, the most isac sdp");
+}
+
+TEST_CASE("eval refuses coordinates whose distances overflow, naming the key") {
+  TempDir d;
+  const std::string tail =
+      R"("users": [[10, 0]], "user_uav": [0], "targets": [[20, 0]], "target_uav": [0],
+         "nlos_user": [[[[0, 0]]]], "nlos_echo": [[[[0, 0]]]], "g": [[[1, 0]]],
+         "isens": [[[[1, 0]]]]})";
+  const Output ok = run_isac("eval " + d.file("ok.json", R"({"uavs": [[0, 0, 100]], )" + tail));
+  INFO(ok.err);
+  REQUIRE(ok.code == 0);
+  CHECK(ok.out.find("null") == std::string::npos);
+  require_refused(run_isac("eval " + d.file("far.json", R"({"uavs": [[1e200, 0, 100]], )" + tail)),
+                  "far.json: uavs[0]: coordinates must be within +-1e9 m");
+}
+
+TEST_CASE("an empty --shard and --shards 0 are refused, and validate reports every file it cannot split") {
+  TempDir d;
+  const std::string job = d.file("small.toml", kSmall);
+  const std::string out = d.file("r.h5");
+  require_refused(run_isac("run " + job + " -o " + out + " --shard ''"), "--shard ''");
+  CHECK_FALSE(fs::exists(out));
+  const Output zero = run_isac("validate " + job + " --shards 0");
+  require_refused(zero, "--shards");
+  CHECK(zero.err.size() < 200);
+  const std::string other = d.file("other.toml", kSmall);
+  const Output both = run_isac("validate " + job + " " + other + " --shards 13");
+  INFO(both.err);
+  CHECK(both.code == 2);
+  CHECK(lines(both.err) == 3);
+  CHECK(both.err.find(job + ": cannot split 3 jobs into 13 shards") != std::string::npos);
+  CHECK(both.err.find(other + ": cannot split 3 jobs into 13 shards") != std::string::npos);
+  CHECK(both.err.find("2 job files of 2 cannot be split into 13 shards") != std::string::npos);
+  CHECK(lines(both.out) == 2);  // each file's summary line
+}
