@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "engine/io/hdf5_datasets.hpp"
+#include "engine/io/hdf5_structure.hpp"
 #include "engine/io/results_error.hpp"
 #include "engine/io/results_layout.hpp"
 #include "engine/io/results_validation.hpp"
@@ -18,6 +19,7 @@ FileHandle open_results_for_reading(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) throw ResultsFileError(path, "does not exist");
   if (std::filesystem::is_directory(path, ec)) throw ResultsFileError(path, "is a directory");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw ResultsFileError(path, "is not an HDF5 file");
+  check_hdf5_structure(path);
   PropertyListHandle fapl(H5Pcreate(H5P_FILE_ACCESS), path, "H5Pcreate(file access)");
   // A running sweep holds an exclusive lock; reading its finished rows is safe
   // because their metadata never changes after creation.

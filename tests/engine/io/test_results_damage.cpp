@@ -11,6 +11,7 @@
 #include "engine/io/results_csv.hpp"
 #include "engine/io/results_error.hpp"
 #include "engine/io/results_file.hpp"
+#include "engine/io/results_merge.hpp"
 #include "engine/io/results_reader.hpp"
 #include "engine/io/results_summary.hpp"
 #include "tests/engine/io/results_damage.hpp"
@@ -149,4 +150,80 @@ TEST_CASE("every single edit of every dataset is read or refused in one line", "
   }
   CHECK(cases > 200);
   CHECK(refused > cases / 3);
+}
+
+namespace {
+
+// What `isac merge` and `isac run --resume` make of the file: "" when both
+// accept it, else the first one-line error. A refused file is unchanged.
+std::string merge_and_resume(const std::string& path, const params::SweepPlan& plan) {
+  const std::string before = bytes_of(path);
+  std::string refusal;
+  for (const bool resume : {false, true}) {
+    try {
+      if (resume) {
+        ResultsFile file = ResultsFile::resume(path, plan);
+        file.close();
+      } else {
+        check_shards({path}, MergeOptions{});
+      }
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      REQUIRE(what.find('\n') == std::string::npos);
+      REQUIRE(bytes_of(path) == before);
+      if (refusal.empty()) refusal = what;
+    }
+  }
+  return refusal;
+}
+
+// Writes `bytes` at `at` of the file.
+void patch(const std::string& path, std::size_t at, const std::string& bytes) {
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(static_cast<std::streamoff>(at));
+  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+}  // namespace
+
+// Bytes of HDF5's own structures that HDF5 1.10 trusts: a global heap
+// object (where every string lives) of size 0 made it loop forever, a huge
+// one read gigabytes; a driver-information address in the superblock is
+// read only when a resume writes the file back, too late to refuse. Each is
+// now refused on open, by every reader, and the file is left as it was.
+TEST_CASE("damaged global heap objects and superblock addresses are refused on open",
+          "[results][damage][hdf5]") {
+  TempDir dir;
+  const params::SweepPlan plan = make_plan(2);  // finished_file's
+  const std::string path = finished_file(dir, "heap.h5");
+  const std::string original = bytes_of(path);
+  const std::size_t heap = original.find(std::string("GCOL\1\0\0\0", 8));
+  REQUIRE(heap != std::string::npos);
+  // The first object's size (after the collection's and the object's headers).
+  const std::size_t first_size = heap + 16 + 8;
+  struct Damage {
+    std::size_t at;
+    std::string bytes;
+    const char* expected;
+  };
+  const Damage damages[] = {
+      {first_size, std::string(8, '\0'), "global heap collection at byte"},
+      {first_size + 7, "\x7f", "global heap collection at byte"},
+      {heap + 8 + 7, "\x01", "global heap collection at byte"},  // its own size
+      {55, std::string(1, '\0'), "driver information address"},
+      {24, "\x08", "base address"},
+  };
+  for (const Damage& d : damages) {
+    { std::ofstream(path, std::ios::binary | std::ios::trunc) << original; }
+    patch(path, d.at, d.bytes);
+    INFO("byte " << d.at);
+    CHECK_THAT(read_everything(path), Catch::Contains(d.expected));
+    CHECK_THAT(merge_and_resume(path, plan), Catch::Contains(d.expected));
+  }
+  // Strings that quote the signature are data, not collections.
+  const params::SweepPlan quoting = make_plan(2, "seed = 7\n# GCOL\1\0\0\0 in a comment\n");
+  const std::string quoted = dir.file("quoted.h5");
+  ResultsFile file = ResultsFile::create(quoted, quoting, "test", false);
+  file.close();
+  CHECK(read_everything(quoted).empty());
 }
