@@ -145,7 +145,7 @@ void check_expansion(const params::SweepPlan& plan, const ShardHeader& shard) {
     std::int64_t at = 0;
     for (std::size_t i = 0; differs.empty() && i < plan.job_count(); ++i) {
       at += layout::element_count(f.shape(plan.shapes(i)));
-      if (offsets[i + 1] != at) differs = name + " (at job " + std::to_string(i) + ")";
+      if (offsets[i + 1] != at) differs = name + " (at job " + std::to_string(i) + ", or damaged)";
     }
   }
   if (!differs.empty()) {

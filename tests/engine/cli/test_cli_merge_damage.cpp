@@ -79,7 +79,7 @@ TEST_CASE("merge refuses a shard summary refuses, naming the shard") {
     const auto offsets = isac::io::ResultsReader(s.b).array_all("energy_per_uav").offsets;
     damage::set_value(s.b, "/results/energy_per_uav_offset", 6,
                       static_cast<double>(offsets[6] + 1));
-    require_shard_refused(s, "/results/energy_per_uav_offset (at job 5)");
+    require_shard_refused(s, "/results/energy_per_uav_offset (at job 5, or damaged)");
   }
   SECTION("an unknown status") {
     damage::set_value(s.b, "/results/status", 6, 9);
