@@ -1,6 +1,7 @@
 #include "engine/io/hdf5_datasets.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace isac::io {
 
@@ -191,6 +192,34 @@ void write_string_list(hid_t file_id, const std::string& path,
              "writing " + path);
 }
 
+namespace {
+
+// Variable-length strings are read into memory allocated through this,
+// bounded by the file's size: a damaged length in a string's heap reference
+// would otherwise make HDF5 allocate and copy gigabytes for one string.
+struct VlenBound {
+  hsize_t bytes = 0;
+};
+
+void* bounded_alloc(std::size_t size, void* info) {
+  return size <= static_cast<const VlenBound*>(info)->bytes ? std::malloc(size) : nullptr;
+}
+
+void plain_free(void* memory, void*) {
+  std::free(memory);
+}
+
+PropertyListHandle bounded_vlen_transfer(hid_t file_id, VlenBound& bound, const std::string& file) {
+  check_hdf5(H5Fget_filesize(file_id, &bound.bytes), file, "H5Fget_filesize");
+  ++bound.bytes;  // the terminating NUL
+  PropertyListHandle dxpl(H5Pcreate(H5P_DATASET_XFER), file, "H5Pcreate(dataset transfer)");
+  check_hdf5(H5Pset_vlen_mem_manager(dxpl.get(), bounded_alloc, &bound, plain_free, nullptr), file,
+             "H5Pset_vlen_mem_manager");
+  return dxpl;
+}
+
+}  // namespace
+
 std::vector<std::string> read_string_list(hid_t file_id, const std::string& path,
                                           const std::string& file) {
   const DatasetHandle dataset = open_dataset(file_id, path, file);
@@ -204,12 +233,14 @@ std::vector<std::string> read_string_list(hid_t file_id, const std::string& path
   if (texts.empty()) return {};
   const DatatypeHandle type = utf8_string_type(file);
   const DataspaceHandle space(H5Dget_space(dataset.get()), file, "H5Dget_space(" + path + ")");
-  check_hdf5(H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, texts.data()), file,
+  VlenBound bound;
+  const PropertyListHandle dxpl = bounded_vlen_transfer(file_id, bound, file);
+  check_hdf5(H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, dxpl.get(), texts.data()), file,
              "reading " + path);
   std::vector<std::string> values;
   values.reserve(texts.size());
   for (const char* t : texts) values.emplace_back(t != nullptr ? t : "");
-  H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, texts.data());
+  H5Dvlen_reclaim(type.get(), space.get(), dxpl.get(), texts.data());
   return values;
 }
 
@@ -233,10 +264,12 @@ std::string read_string_scalar(hid_t file_id, const std::string& path, const std
   }
   const DatatypeHandle type = utf8_string_type(file);
   char* text = nullptr;
-  check_hdf5(H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &text), file,
+  VlenBound bound;
+  const PropertyListHandle dxpl = bounded_vlen_transfer(file_id, bound, file);
+  check_hdf5(H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, dxpl.get(), &text), file,
              "reading " + path);
   std::string value = text != nullptr ? text : "";
-  H5free_memory(text);
+  plain_free(text, nullptr);
   return value;
 }
 

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "engine/io/results_error.hpp"
@@ -25,8 +27,11 @@ std::uint64_t little_endian(const unsigned char* p, int bytes) {
 // The problem of the collection starting at `at` (whose first 8 bytes are
 // "GCOL", 1, 0, 0, 0), or "" if it is sound. Mirrors how HDF5 walks it, so
 // that every step HDF5 takes stays inside the collection and moves forward.
+// The size of every heap object, by (collection address, object index).
+using HeapObjects = std::map<std::pair<std::uint64_t, std::uint64_t>, std::uint64_t>;
+
 std::string collection_problem(const std::vector<unsigned char>& bytes, std::uint64_t at,
-                               std::uint64_t file_size) {
+                               std::uint64_t file_size, HeapObjects& objects) {
   if (at + kHeaderBytes > bytes.size()) return "is cut off";
   const std::uint64_t size = little_endian(&bytes[at + 8], 8);
   if (size < kMinCollection || size > file_size - at) return "has an impossible size";
@@ -39,7 +44,73 @@ std::string collection_problem(const std::vector<unsigned char>& bytes, std::uin
         index > 0 ? kHeaderBytes + ((object + 7) & ~std::uint64_t{7}) : object;
     if (index > 0 && object > size) return "has an object larger than itself";
     if (need < kHeaderBytes || need > end - p) return "has objects that do not fit it";
+    if (index > 0) objects[{at, index}] = object;
     p += need;
+  }
+  return "";
+}
+
+bool isac_superblock(const std::vector<unsigned char>& bytes) {
+  static constexpr unsigned char kSignature[] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+  return bytes.size() >= 96 && std::memcmp(bytes.data(), kSignature, 8) == 0 && bytes[8] == 0 &&
+         bytes[13] == 8 && bytes[14] == 8;
+}
+
+// The problem of one attribute message (at `data`, `size` bytes) that holds
+// a variable-length string: its stored length must be that of the heap
+// object it names. HDF5 trusts it, and a damaged one makes H5Aread copy
+// gigabytes. Anything not recognised is left to HDF5.
+std::string attribute_problem(const std::vector<unsigned char>& bytes, std::uint64_t data,
+                              std::uint64_t size, const HeapObjects& objects) {
+  const unsigned version = bytes[data];
+  if (version < 1 || version > 3 || size < 9) return "";
+  const auto padded = [&](std::uint64_t n) { return version == 1 ? (n + 7) & ~7ull : n; };
+  const std::uint64_t name_size = little_endian(&bytes[data + 2], 2);
+  const std::uint64_t name_at = data + (version == 3 ? 9 : 8);
+  const std::uint64_t type_at = name_at + padded(name_size);
+  const std::uint64_t space_at = type_at + padded(little_endian(&bytes[data + 4], 2));
+  const std::uint64_t value_at = space_at + padded(little_endian(&bytes[data + 6], 2));
+  if (name_size == 0 || value_at + 16 > data + size) return "";
+  const bool vlen_string = (bytes[type_at] & 0x0F) == 9 && (bytes[type_at + 1] & 0x0F) == 1;
+  if (!vlen_string || bytes[space_at + 1] != 0) return "";  // a scalar string only
+  const std::uint64_t length = little_endian(&bytes[value_at], 4);
+  const std::uint64_t collection = little_endian(&bytes[value_at + 4], 8);
+  const std::uint64_t index = little_endian(&bytes[value_at + 12], 4);
+  const auto object = objects.find({collection, index});
+  if (length == 0 || object == objects.end() || object->second == length) return "";
+  const std::string name(reinterpret_cast<const char*>(&bytes[name_at]), name_size - 1);
+  return "its attribute " + name + " claims " + std::to_string(length) + " bytes for a string of " +
+         std::to_string(object->second);
+}
+
+// Walks the root group's object header (version 1, as isac writes it, with
+// its continuation blocks), where every attribute of a results file is.
+std::string root_attributes_problem(const std::vector<unsigned char>& bytes,
+                                    const HeapObjects& objects) {
+  if (!isac_superblock(bytes)) return "";
+  const std::uint64_t root = little_endian(&bytes[64], 8);  // root symbol table entry's header
+  if (root > bytes.size() - 16 || bytes[root] != 1) return "";
+  constexpr std::uint64_t kMessageHeader = 8;  // type, size, flags, reserved
+  constexpr std::uint16_t kAttribute = 0x0C, kContinuation = 0x10;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> blocks = {
+      {root + 16, root + 16 + little_endian(&bytes[root + 8], 4)}};
+  for (std::size_t b = 0; b < blocks.size() && b < 64; ++b) {
+    const std::uint64_t end = std::min<std::uint64_t>(blocks[b].second, bytes.size());
+    for (std::uint64_t p = blocks[b].first; p < end && end - p >= kMessageHeader;) {
+      const std::uint64_t type = little_endian(&bytes[p], 2);
+      const std::uint64_t size = little_endian(&bytes[p + 2], 2);
+      const std::uint64_t data = p + kMessageHeader;
+      if (size > end - data) break;
+      if (type == kContinuation && size >= 16) {
+        const std::uint64_t at = little_endian(&bytes[data], 8);
+        const std::uint64_t length = little_endian(&bytes[data + 8], 8);
+        if (at < bytes.size() && length <= bytes.size() - at) blocks.push_back({at, at + length});
+      } else if (type == kAttribute) {
+        if (std::string problem = attribute_problem(bytes, data, size, objects); !problem.empty())
+          return problem;
+      }
+      p = data + size;
+    }
   }
   return "";
 }
@@ -50,9 +121,7 @@ std::string collection_problem(const std::vector<unsigned char>& bytes, std::uin
 // back (a resume), too late to refuse: those must be "undefined" (all ones)
 // as isac leaves them, the base address 0.
 std::string superblock_problem(const std::vector<unsigned char>& bytes) {
-  static constexpr unsigned char kSignature[] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
-  if (bytes.size() < 96 || std::memcmp(bytes.data(), kSignature, 8) != 0) return "";
-  if (bytes[8] != 0 || bytes[13] != 8 || bytes[14] != 8) return "";
+  if (!isac_superblock(bytes)) return "";
   constexpr std::uint64_t kUndefined = ~std::uint64_t{0};
   if (little_endian(&bytes[24], 8) != 0) return "base address is not 0";
   if (little_endian(&bytes[32], 8) != kUndefined) return "free-space address is set";
@@ -74,19 +143,22 @@ void check_hdf5_structure(const std::string& path) {
   if (const std::string problem = superblock_problem(bytes); !problem.empty())
     throw_damaged(path, "its HDF5 superblock's " + problem);
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  // Signature, version 1 and zero reserved bytes: 8 bytes that data of ours
-  // does not hold by chance.
+  // Signature, version 1 and zero reserved bytes: 8 bytes that no string
+  // holds (they stop at a NUL) and numbers in the first rows hardly do.
   static constexpr char kStart[] = {'G', 'C', 'O', 'L', 1, 0, 0, 0};
   const std::string_view start(kStart, sizeof kStart);
+  HeapObjects objects;
   for (std::size_t at = text.find(start); at != std::string_view::npos;
        at = text.find(start, at + 1)) {
-    const std::string problem = collection_problem(bytes, at, file_size);
+    const std::string problem = collection_problem(bytes, at, file_size, objects);
     if (!problem.empty())
       throw_damaged(
           path, "the HDF5 global heap collection at byte " + std::to_string(at) + " " + problem);
-    // Its objects (the strings) may quote the signature: skip past them.
+    // Its objects are data, not collections: skip past them.
     at += static_cast<std::size_t>(little_endian(&bytes[at + 8], 8)) - 1;
   }
+  if (const std::string problem = root_attributes_problem(bytes, objects); !problem.empty())
+    throw_damaged(path, problem);
 }
 
 }  // namespace isac::io

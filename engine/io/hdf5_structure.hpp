@@ -21,9 +21,10 @@ namespace isac::io {
 inline constexpr std::uint64_t kGlobalHeapScanBytes = 64ull << 20;
 
 // Throws ResultsFileError("<path>: is damaged: ...") if the superblock has
-// an address isac never sets, or a collection in the first
+// an address isac never sets, a collection in the first
 // kGlobalHeapScanBytes of the file does not fit the file or its objects do
-// not tile it. Offsets are those of HDF5 file addresses with no
+// not tile it, or a string attribute of the root group (where isac puts
+// them all) stores a length other than its heap object's. Offsets are those of HDF5 file addresses with no
 // user block (what isac writes).
 void check_hdf5_structure(const std::string& path);
 

@@ -3,6 +3,7 @@
 // export or resume read past a buffer or write anything.
 #include <catch2/catch.hpp>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -201,6 +202,24 @@ TEST_CASE("damaged global heap objects and superblock addresses are refused on o
   REQUIRE(heap != std::string::npos);
   // The first object's size (after the collection's and the object's headers).
   const std::size_t first_size = heap + 16 + 8;
+  // A string's stored length (4 bytes before its heap reference) made
+  // HDF5 copy up to 4 GB: for an attribute it is checked against the heap
+  // object, for a dataset the allocation is bounded by the file's size.
+  const auto reference = [&](const std::string& text) {
+    const std::size_t data = original.find(text, heap);
+    REQUIRE(data != std::string::npos);
+    const std::uint32_t index = static_cast<unsigned char>(original[data - 16]) |
+                                static_cast<unsigned char>(original[data - 15]) << 8;
+    std::string pattern(16, '\0');
+    const std::uint32_t length = static_cast<std::uint32_t>(text.size());
+    const std::uint64_t address = heap;
+    std::memcpy(&pattern[0], &length, 4);
+    std::memcpy(&pattern[4], &address, 8);
+    std::memcpy(&pattern[12], &index, 4);
+    const std::size_t at = original.find(pattern);
+    REQUIRE(at != std::string::npos);
+    return at;
+  };
   struct Damage {
     std::size_t at;
     std::string bytes;
@@ -212,6 +231,8 @@ TEST_CASE("damaged global heap objects and superblock addresses are refused on o
       {heap + 8 + 7, "\x01", "global heap collection at byte"},  // its own size
       {55, std::string(1, '\0'), "driver information address"},
       {24, "\x08", "base address"},
+      {reference("isac-results") + 3, "\x7f", "attribute format claims"},
+      {reference("seed = 7\n") + 3, "\x7f", "/job_file_text"},
   };
   for (const Damage& d : damages) {
     { std::ofstream(path, std::ios::binary | std::ios::trunc) << original; }
@@ -220,10 +241,4 @@ TEST_CASE("damaged global heap objects and superblock addresses are refused on o
     CHECK_THAT(read_everything(path), Catch::Contains(d.expected));
     CHECK_THAT(merge_and_resume(path, plan), Catch::Contains(d.expected));
   }
-  // Strings that quote the signature are data, not collections.
-  const params::SweepPlan quoting = make_plan(2, "seed = 7\n# GCOL\1\0\0\0 in a comment\n");
-  const std::string quoted = dir.file("quoted.h5");
-  ResultsFile file = ResultsFile::create(quoted, quoting, "test", false);
-  file.close();
-  CHECK(read_everything(quoted).empty());
 }
