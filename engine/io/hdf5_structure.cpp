@@ -76,9 +76,18 @@ std::string attribute_problem(const std::vector<unsigned char>& bytes, std::uint
   const std::uint64_t length = little_endian(&bytes[value_at], 4);
   const std::uint64_t collection = little_endian(&bytes[value_at + 4], 8);
   const std::uint64_t index = little_endian(&bytes[value_at + 12], 4);
-  const auto object = objects.find({collection, index});
-  if (length == 0 || object == objects.end() || object->second == length) return "";
+  if (length == 0) return "";
   const std::string name(reinterpret_cast<const char*>(&bytes[name_at]), name_size - 1);
+  const auto object = objects.find({collection, index});
+  if (object == objects.end()) {
+    // HDF5 checks a collection's signature, not an object's index: one past
+    // its table is read out of bounds.
+    const auto known = objects.lower_bound({collection, 0});
+    if (known == objects.end() || known->first.first != collection) return "";
+    return "its attribute " + name + " names object " + std::to_string(index) +
+           ", which its global heap collection does not hold";
+  }
+  if (object->second == length) return "";
   return "its attribute " + name + " claims " + std::to_string(length) + " bytes for a string of " +
          std::to_string(object->second);
 }

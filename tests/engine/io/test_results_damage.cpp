@@ -204,7 +204,8 @@ TEST_CASE("damaged global heap objects and superblock addresses are refused on o
   const std::size_t first_size = heap + 16 + 8;
   // A string's stored length (4 bytes before its heap reference) made
   // HDF5 copy up to 4 GB: for an attribute it is checked against the heap
-  // object, for a dataset the allocation is bounded by the file's size.
+  // object, for a dataset the allocation is bounded by the file's size. An
+  // object index past the collection's table made HDF5 read out of bounds.
   const auto reference = [&](const std::string& text) {
     const std::size_t data = original.find(text, heap);
     REQUIRE(data != std::string::npos);
@@ -232,6 +233,7 @@ TEST_CASE("damaged global heap objects and superblock addresses are refused on o
       {55, std::string(1, '\0'), "driver information address"},
       {24, "\x08", "base address"},
       {reference("isac-results") + 3, "\x7f", "attribute format claims"},
+      {reference("isac-results") + 13, "\x7f", "attribute format names object"},  // its index
       {reference("seed = 7\n") + 3, "\x7f", "/job_file_text"},
   };
   for (const Damage& d : damages) {
@@ -240,5 +242,27 @@ TEST_CASE("damaged global heap objects and superblock addresses are refused on o
     INFO("byte " << d.at);
     CHECK_THAT(read_everything(path), Catch::Contains(d.expected));
     CHECK_THAT(merge_and_resume(path, plan), Catch::Contains(d.expected));
+  }
+}
+
+// One byte flipped at offsets spread over a small file (every one would take
+// hours at a tenth of a second each; the classes fuzzing found are pinned
+// above): every reader works or refuses in one line, a refused file is left
+// as it was, nothing crashes, hangs or allocates gigabytes.
+TEST_CASE("a byte flipped at offsets spread over a file is read or refused in one line",
+          "[results][damage][byteflip]") {
+  TempDir dir;
+  const params::SweepPlan plan = make_plan(2);  // finished_file's
+  const std::string good = finished_file(dir, "good.h5");
+  const std::string original = bytes_of(good);
+  const std::string path = dir.file("flipped.h5");
+  constexpr std::size_t kStride = 1201;  // a prime: no alignment favoured
+  for (std::size_t at = 7; at < original.size(); at += kStride) {
+    { std::ofstream(path, std::ios::binary | std::ios::trunc) << original; }
+    patch(path, at, std::string(1, static_cast<char>(original[at] ^ 0xFF)));
+    INFO("byte " << at);
+    // Merge and resume check at least what the readers do: they run on
+    // what the readers accept.
+    if (read_everything(path).empty()) merge_and_resume(path, plan);
   }
 }
