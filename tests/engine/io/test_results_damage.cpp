@@ -185,6 +185,19 @@ void patch(const std::string& path, std::size_t at, const std::string& bytes) {
   f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
+// A finished file of make_plan(2), and a copy of it to damage.
+struct DamagedCopy {
+  TempDir dir;
+  params::SweepPlan plan = make_plan(2);  // finished_file's
+  std::string original = bytes_of(finished_file(dir, "good.h5"));
+  std::string path = dir.file("damaged.h5");
+  // `path` made the original with `bytes` written at `at`.
+  void damage(std::size_t at, const std::string& bytes) const {
+    { std::ofstream(path, std::ios::binary | std::ios::trunc) << original; }
+    patch(path, at, bytes);
+  }
+};
+
 }  // namespace
 
 // Bytes of HDF5's own structures that HDF5 1.10 trusts: a global heap
@@ -194,10 +207,8 @@ void patch(const std::string& path, std::size_t at, const std::string& bytes) {
 // now refused on open, by every reader, and the file is left as it was.
 TEST_CASE("damaged global heap objects and superblock addresses are refused on open",
           "[results][damage][hdf5]") {
-  TempDir dir;
-  const params::SweepPlan plan = make_plan(2);  // finished_file's
-  const std::string path = finished_file(dir, "heap.h5");
-  const std::string original = bytes_of(path);
+  const DamagedCopy copy;
+  const std::string& original = copy.original;
   const std::size_t heap = original.find(std::string("GCOL\1\0\0\0", 8));
   REQUIRE(heap != std::string::npos);
   // The first object's size (after the collection's and the object's headers).
@@ -237,11 +248,10 @@ TEST_CASE("damaged global heap objects and superblock addresses are refused on o
       {reference("seed = 7\n") + 3, "\x7f", "/job_file_text"},
   };
   for (const Damage& d : damages) {
-    { std::ofstream(path, std::ios::binary | std::ios::trunc) << original; }
-    patch(path, d.at, d.bytes);
+    copy.damage(d.at, d.bytes);
     INFO("byte " << d.at);
-    CHECK_THAT(read_everything(path), Catch::Contains(d.expected));
-    CHECK_THAT(merge_and_resume(path, plan), Catch::Contains(d.expected));
+    CHECK_THAT(read_everything(copy.path), Catch::Contains(d.expected));
+    CHECK_THAT(merge_and_resume(copy.path, copy.plan), Catch::Contains(d.expected));
   }
 }
 
@@ -251,18 +261,13 @@ TEST_CASE("damaged global heap objects and superblock addresses are refused on o
 // as it was, nothing crashes, hangs or allocates gigabytes.
 TEST_CASE("a byte flipped at offsets spread over a file is read or refused in one line",
           "[results][damage][byteflip]") {
-  TempDir dir;
-  const params::SweepPlan plan = make_plan(2);  // finished_file's
-  const std::string good = finished_file(dir, "good.h5");
-  const std::string original = bytes_of(good);
-  const std::string path = dir.file("flipped.h5");
+  const DamagedCopy copy;
   constexpr std::size_t kStride = 1201;  // a prime: no alignment favoured
-  for (std::size_t at = 7; at < original.size(); at += kStride) {
-    { std::ofstream(path, std::ios::binary | std::ios::trunc) << original; }
-    patch(path, at, std::string(1, static_cast<char>(original[at] ^ 0xFF)));
+  for (std::size_t at = 7; at < copy.original.size(); at += kStride) {
+    copy.damage(at, std::string(1, static_cast<char>(copy.original[at] ^ 0xFF)));
     INFO("byte " << at);
     // Merge and resume check at least what the readers do: they run on
     // what the readers accept.
-    if (read_everything(path).empty()) merge_and_resume(path, plan);
+    if (read_everything(copy.path).empty()) merge_and_resume(copy.path, copy.plan);
   }
 }
