@@ -114,7 +114,7 @@ std::string root_attributes_problem(const std::vector<unsigned char>& bytes,
         const std::uint64_t at = little_endian(&bytes[data], 8);
         const std::uint64_t length = little_endian(&bytes[data + 8], 8);
         if (at < bytes.size() && length <= bytes.size() - at) blocks.push_back({at, at + length});
-      } else if (type == kAttribute) {
+      } else if (type == kAttribute && (bytes[p + 4] & 0x02) == 0) {  // not a shared message
         if (std::string problem = attribute_problem(bytes, data, size, objects); !problem.empty())
           return problem;
       }
