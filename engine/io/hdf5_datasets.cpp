@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "engine/io/hdf5_structure.hpp"
+
 namespace isac::io {
 
 namespace {
@@ -209,6 +211,14 @@ void plain_free(void* memory, void*) {
   std::free(memory);
 }
 
+// See check_string_lengths; a dataset not stored contiguously is left to
+// the allocation bound.
+void check_stored_lengths(const DatasetHandle& dataset, std::uint64_t count,
+                          const std::string& path, const std::string& file) {
+  const haddr_t offset = H5Dget_offset(dataset.get());
+  if (offset != HADDR_UNDEF) check_string_lengths(file, offset, count, path);
+}
+
 PropertyListHandle bounded_vlen_transfer(hid_t file_id, VlenBound& bound, const std::string& file) {
   check_hdf5(H5Fget_filesize(file_id, &bound.bytes), file, "H5Fget_filesize");
   ++bound.bytes;  // the terminating NUL
@@ -233,6 +243,7 @@ std::vector<std::string> read_string_list(hid_t file_id, const std::string& path
   if (texts.empty()) return {};
   const DatatypeHandle type = utf8_string_type(file);
   const DataspaceHandle space(H5Dget_space(dataset.get()), file, "H5Dget_space(" + path + ")");
+  check_stored_lengths(dataset, texts.size(), path, file);
   VlenBound bound;
   const PropertyListHandle dxpl = bounded_vlen_transfer(file_id, bound, file);
   check_hdf5(H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, dxpl.get(), texts.data()), file,
@@ -263,6 +274,7 @@ std::string read_string_scalar(hid_t file_id, const std::string& path, const std
     throw Hdf5Error(file, "reading " + path + " as one string");
   }
   const DatatypeHandle type = utf8_string_type(file);
+  check_stored_lengths(dataset, 1, path, file);
   char* text = nullptr;
   VlenBound bound;
   const PropertyListHandle dxpl = bounded_vlen_transfer(file_id, bound, file);

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -70,6 +71,9 @@ std::string attribute_problem(const std::vector<unsigned char>& bytes, std::uint
   const std::uint64_t type_at = name_at + padded(name_size);
   const std::uint64_t space_at = type_at + padded(little_endian(&bytes[data + 4], 2));
   const std::uint64_t value_at = space_at + padded(little_endian(&bytes[data + 6], 2));
+  // Its parts must fit in it; HDF5 reads past them otherwise (gigabytes).
+  if (value_at > data + size)
+    return "its attribute message at byte " + std::to_string(data) + " overruns its own size";
   if (name_size == 0 || value_at + 16 > data + size) return "";
   const bool vlen_string = (bytes[type_at] & 0x0F) == 9 && (bytes[type_at + 1] & 0x0F) == 1;
   if (!vlen_string || bytes[space_at + 1] != 0) return "";  // a scalar string only
@@ -168,6 +172,58 @@ void check_hdf5_structure(const std::string& path) {
   }
   if (const std::string problem = root_attributes_problem(bytes, objects); !problem.empty())
     throw_damaged(path, problem);
+}
+
+void check_string_lengths(const std::string& path, std::uint64_t offset, std::uint64_t count,
+                          const std::string& dataset) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;  // the opener reports what cannot be read
+  in.seekg(0, std::ios::end);
+  const auto file_size = static_cast<std::uint64_t>(std::max<std::streamoff>(in.tellg(), 0));
+  const auto read_at = [&](std::uint64_t at, std::vector<unsigned char>& out) {
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(at));
+    in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(out.size()));
+    return static_cast<std::size_t>(in.gcount()) == out.size();
+  };
+  HeapObjects objects;
+  std::map<std::uint64_t, bool> sound;  // collections read so far, by address
+  std::set<std::uint64_t> unchecked;
+  std::vector<unsigned char> element(16);
+  for (std::uint64_t k = 0; k < count; ++k) {
+    if (!read_at(offset + 16 * k, element)) return;  // HDF5 reports it
+    const std::uint64_t length = little_endian(element.data(), 4);
+    if (length == 0) continue;
+    const std::uint64_t address = little_endian(element.data() + 4, 8);
+    const std::uint64_t index = little_endian(element.data() + 12, 4);
+    if (!sound.count(address)) {
+      // The whole collection, walked as check_hdf5_structure does; not one
+      // (a damaged address) counts as unsound: HDF5 would refuse it by its
+      // signature, but only after zero-filling `length` bytes.
+      std::vector<unsigned char> header(kHeaderBytes);
+      bool ok = read_at(address, header) && std::memcmp(header.data(), "GCOL", 4) == 0;
+      const std::uint64_t size = ok ? little_endian(header.data() + 8, 8) : 0;
+      if (ok && size > kGlobalHeapScanBytes && size <= file_size - address) {
+        unchecked.insert(address);  // too large to read here; HDF5 alone judges it
+        sound[address] = true;
+        continue;
+      }
+      std::vector<unsigned char> whole(ok && size <= std::min(file_size, kGlobalHeapScanBytes)
+                                           ? static_cast<std::size_t>(size)
+                                           : 0);
+      HeapObjects found;
+      ok = !whole.empty() && read_at(address, whole) &&
+           collection_problem(whole, 0, file_size - address, found).empty();
+      for (const auto& [key, bytes] : found) objects[{address, key.second}] = bytes;
+      sound[address] = ok;
+    }
+    if (unchecked.count(address)) continue;
+    const auto object = objects.find({address, index});
+    if (!sound[address] || object == objects.end() || object->second != length)
+      throw_damaged(path, dataset + " holds a reference to a string (" + std::to_string(length) +
+                              " bytes, object " + std::to_string(index) + " at byte " +
+                              std::to_string(address) + ") that its global heap does not hold");
+  }
 }
 
 }  // namespace isac::io

@@ -24,8 +24,16 @@ inline constexpr std::uint64_t kGlobalHeapScanBytes = 64ull << 20;
 // an address isac never sets, a collection in the first
 // kGlobalHeapScanBytes of the file does not fit the file or its objects do
 // not tile it, or a string attribute of the root group (where isac puts
-// them all) stores a length other than its heap object's. Offsets are those of HDF5 file addresses with no
-// user block (what isac writes).
+// them all) stores a length other than its heap object's. Offsets are those of HDF5 file addresses
+// with no user block (what isac writes).
 void check_hdf5_structure(const std::string& path);
+
+// The stored length of each of the `count` variable-length strings at
+// `offset` of the file (a contiguous string dataset's elements: length, heap
+// collection address, object index) must fit in its heap collection: HDF5
+// zero-fills a buffer of that length before it reads the string, gigabytes
+// for one damaged byte. Throws ResultsFileError naming `dataset` otherwise.
+void check_string_lengths(const std::string& path, std::uint64_t offset, std::uint64_t count,
+                          const std::string& dataset);
 
 }  // namespace isac::io

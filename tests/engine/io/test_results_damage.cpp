@@ -245,7 +245,8 @@ TEST_CASE("damaged global heap objects and superblock addresses are refused on o
       {24, "\x08", "base address"},
       {reference("isac-results") + 3, "\x7f", "attribute format claims"},
       {reference("isac-results") + 13, "\x7f", "attribute format names object"},  // its index
-      {reference("seed = 7\n") + 3, "\x7f", "/job_file_text"},
+      {reference("seed = 7\n") + 3, "\x7f", "/job_file_text holds a reference"},
+      {reference("seed = 7\n") + 13, "\x7f", "/job_file_text holds a reference"},
   };
   for (const Damage& d : damages) {
     copy.damage(d.at, d.bytes);
