@@ -1,6 +1,9 @@
 #include "engine/io/hdf5_datasets.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+
+#include "engine/io/hdf5_structure.hpp"
 
 namespace isac::io {
 
@@ -191,6 +194,42 @@ void write_string_list(hid_t file_id, const std::string& path,
              "writing " + path);
 }
 
+namespace {
+
+// Variable-length strings are read into memory allocated through this,
+// bounded by the file's size: a damaged length in a string's heap reference
+// would otherwise make HDF5 allocate and copy gigabytes for one string.
+struct VlenBound {
+  hsize_t bytes = 0;
+};
+
+void* bounded_alloc(std::size_t size, void* info) {
+  return size <= static_cast<const VlenBound*>(info)->bytes ? std::malloc(size) : nullptr;
+}
+
+void plain_free(void* memory, void*) {
+  std::free(memory);
+}
+
+// See check_string_lengths; a dataset not stored contiguously is left to
+// the allocation bound.
+void check_stored_lengths(const DatasetHandle& dataset, std::uint64_t count,
+                          const std::string& path, const std::string& file) {
+  const haddr_t offset = H5Dget_offset(dataset.get());
+  if (offset != HADDR_UNDEF) check_string_lengths(file, offset, count, path);
+}
+
+PropertyListHandle bounded_vlen_transfer(hid_t file_id, VlenBound& bound, const std::string& file) {
+  check_hdf5(H5Fget_filesize(file_id, &bound.bytes), file, "H5Fget_filesize");
+  ++bound.bytes;  // the terminating NUL
+  PropertyListHandle dxpl(H5Pcreate(H5P_DATASET_XFER), file, "H5Pcreate(dataset transfer)");
+  check_hdf5(H5Pset_vlen_mem_manager(dxpl.get(), bounded_alloc, &bound, plain_free, nullptr), file,
+             "H5Pset_vlen_mem_manager");
+  return dxpl;
+}
+
+}  // namespace
+
 std::vector<std::string> read_string_list(hid_t file_id, const std::string& path,
                                           const std::string& file) {
   const DatasetHandle dataset = open_dataset(file_id, path, file);
@@ -204,12 +243,15 @@ std::vector<std::string> read_string_list(hid_t file_id, const std::string& path
   if (texts.empty()) return {};
   const DatatypeHandle type = utf8_string_type(file);
   const DataspaceHandle space(H5Dget_space(dataset.get()), file, "H5Dget_space(" + path + ")");
-  check_hdf5(H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, texts.data()), file,
+  check_stored_lengths(dataset, texts.size(), path, file);
+  VlenBound bound;
+  const PropertyListHandle dxpl = bounded_vlen_transfer(file_id, bound, file);
+  check_hdf5(H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, dxpl.get(), texts.data()), file,
              "reading " + path);
   std::vector<std::string> values;
   values.reserve(texts.size());
   for (const char* t : texts) values.emplace_back(t != nullptr ? t : "");
-  H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, texts.data());
+  H5Dvlen_reclaim(type.get(), space.get(), dxpl.get(), texts.data());
   return values;
 }
 
@@ -232,11 +274,14 @@ std::string read_string_scalar(hid_t file_id, const std::string& path, const std
     throw Hdf5Error(file, "reading " + path + " as one string");
   }
   const DatatypeHandle type = utf8_string_type(file);
+  check_stored_lengths(dataset, 1, path, file);
   char* text = nullptr;
-  check_hdf5(H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &text), file,
+  VlenBound bound;
+  const PropertyListHandle dxpl = bounded_vlen_transfer(file_id, bound, file);
+  check_hdf5(H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, dxpl.get(), &text), file,
              "reading " + path);
   std::string value = text != nullptr ? text : "";
-  H5free_memory(text);
+  plain_free(text, nullptr);
   return value;
 }
 

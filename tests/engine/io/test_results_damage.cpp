@@ -3,6 +3,7 @@
 // export or resume read past a buffer or write anything.
 #include <catch2/catch.hpp>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -11,6 +12,7 @@
 #include "engine/io/results_csv.hpp"
 #include "engine/io/results_error.hpp"
 #include "engine/io/results_file.hpp"
+#include "engine/io/results_merge.hpp"
 #include "engine/io/results_reader.hpp"
 #include "engine/io/results_summary.hpp"
 #include "tests/engine/io/results_damage.hpp"
@@ -149,4 +151,124 @@ TEST_CASE("every single edit of every dataset is read or refused in one line", "
   }
   CHECK(cases > 200);
   CHECK(refused > cases / 3);
+}
+
+namespace {
+
+// What `isac merge` and `isac run --resume` make of the file: "" when both
+// accept it, else the first one-line error. A refused file is unchanged.
+std::string merge_and_resume(const std::string& path, const params::SweepPlan& plan) {
+  const std::string before = bytes_of(path);
+  std::string refusal;
+  for (const bool resume : {false, true}) {
+    try {
+      if (resume) {
+        ResultsFile file = ResultsFile::resume(path, plan);
+        file.close();
+      } else {
+        check_shards({path}, MergeOptions{});
+      }
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      REQUIRE(what.find('\n') == std::string::npos);
+      REQUIRE(bytes_of(path) == before);
+      if (refusal.empty()) refusal = what;
+    }
+  }
+  return refusal;
+}
+
+// Writes `bytes` at `at` of the file.
+void patch(const std::string& path, std::size_t at, const std::string& bytes) {
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(static_cast<std::streamoff>(at));
+  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// A finished file of make_plan(2), and a copy of it to damage.
+struct DamagedCopy {
+  TempDir dir;
+  params::SweepPlan plan = make_plan(2);  // finished_file's
+  std::string original = bytes_of(finished_file(dir, "good.h5"));
+  std::string path = dir.file("damaged.h5");
+  // `path` made the original with `bytes` written at `at`.
+  void damage(std::size_t at, const std::string& bytes) const {
+    { std::ofstream(path, std::ios::binary | std::ios::trunc) << original; }
+    patch(path, at, bytes);
+  }
+};
+
+}  // namespace
+
+// Bytes of HDF5's own structures that HDF5 1.10 trusts: a global heap
+// object (where every string lives) of size 0 made it loop forever, a huge
+// one read gigabytes; a driver-information address in the superblock is
+// read only when a resume writes the file back, too late to refuse. Each is
+// now refused on open, by every reader, and the file is left as it was.
+TEST_CASE("damaged global heap objects and superblock addresses are refused on open",
+          "[results][damage][hdf5]") {
+  const DamagedCopy copy;
+  const std::string& original = copy.original;
+  const std::size_t heap = original.find(std::string("GCOL\1\0\0\0", 8));
+  REQUIRE(heap != std::string::npos);
+  // The first object's size (after the collection's and the object's headers).
+  const std::size_t first_size = heap + 16 + 8;
+  // A string's stored length (4 bytes before its heap reference) made
+  // HDF5 copy up to 4 GB: for an attribute it is checked against the heap
+  // object, for a dataset the allocation is bounded by the file's size. An
+  // object index past the collection's table made HDF5 read out of bounds.
+  const auto reference = [&](const std::string& text) {
+    const std::size_t data = original.find(text, heap);
+    REQUIRE(data != std::string::npos);
+    const std::uint32_t index = static_cast<unsigned char>(original[data - 16]) |
+                                static_cast<unsigned char>(original[data - 15]) << 8;
+    std::string pattern(16, '\0');
+    const std::uint32_t length = static_cast<std::uint32_t>(text.size());
+    const std::uint64_t address = heap;
+    std::memcpy(&pattern[0], &length, 4);
+    std::memcpy(&pattern[4], &address, 8);
+    std::memcpy(&pattern[12], &index, 4);
+    const std::size_t at = original.find(pattern);
+    REQUIRE(at != std::string::npos);
+    return at;
+  };
+  struct Damage {
+    std::size_t at;
+    std::string bytes;
+    const char* expected;
+  };
+  const Damage damages[] = {
+      {first_size, std::string(8, '\0'), "global heap collection at byte"},
+      {first_size + 7, "\x7f", "global heap collection at byte"},
+      {heap + 8 + 7, "\x01", "global heap collection at byte"},  // its own size
+      {55, std::string(1, '\0'), "driver information address"},
+      {24, "\x08", "base address"},
+      {reference("isac-results") + 3, "\x7f", "attribute format claims"},
+      {reference("isac-results") + 13, "\x7f", "attribute format names object"},  // its index
+      {reference("seed = 7\n") + 3, "\x7f", "/job_file_text holds a reference"},
+      {reference("seed = 7\n") + 13, "\x7f", "/job_file_text holds a reference"},
+  };
+  for (const Damage& d : damages) {
+    copy.damage(d.at, d.bytes);
+    INFO("byte " << d.at);
+    CHECK_THAT(read_everything(copy.path), Catch::Contains(d.expected));
+    CHECK_THAT(merge_and_resume(copy.path, copy.plan), Catch::Contains(d.expected));
+  }
+}
+
+// One byte flipped at offsets spread over a small file (every one would take
+// hours at a tenth of a second each; the classes fuzzing found are pinned
+// above): every reader works or refuses in one line, a refused file is left
+// as it was, nothing crashes, hangs or allocates gigabytes.
+TEST_CASE("a byte flipped at offsets spread over a file is read or refused in one line",
+          "[results][damage][byteflip]") {
+  const DamagedCopy copy;
+  constexpr std::size_t kStride = 1201;  // a prime: no alignment favoured
+  for (std::size_t at = 7; at < copy.original.size(); at += kStride) {
+    copy.damage(at, std::string(1, static_cast<char>(copy.original[at] ^ 0xFF)));
+    INFO("byte " << at);
+    // Merge and resume check at least what the readers do: they run on
+    // what the readers accept.
+    if (read_everything(copy.path).empty()) merge_and_resume(copy.path, copy.plan);
+  }
 }
