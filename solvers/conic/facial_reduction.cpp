@@ -259,7 +259,7 @@ class Reduction {
     // Z as the difference of much larger terms: the relation tr(Z Y) =
     // c'lambda then holds only up to their size times the solver's tolerance,
     // far from 0 (SDPLIB's hinf1 has such a lambda, of order 1e8, after its
-    // first face; facial_reduction_test.cpp).
+    // first face; test_facial_reduction.cpp).
     if (terms_norm > kMaxCancellation * std::sqrt(z_norm)) return Search::unknown;
     std::vector<Sparse> faces(nblocks);
     std::vector<const Sparse*> bases(nblocks, nullptr);

@@ -1,4 +1,4 @@
-// The quick SDPLIB problems; the longer ones are in sdplib_slow.cpp.
+// The quick SDPLIB problems; the longer ones are in test_sdplib_slow.cpp.
 #include "sdplib_cases.hpp"
 
 using isac::conic::test::SdplibCase;
@@ -15,7 +15,7 @@ TEST_CASE("SDPLIB quick problems reach the published optimum", "[sdplib]") {
       // The table's value, not the README's CSDP column (-381.430267): CSDP
       // ended qap6 with a gap (its objectives -381.4253 and -381.4319); on
       // the facially reduced problem CSDP and this solver agree on -381.4384
-      // (facial_reduction_test.cpp), within the table's five digits.
+      // (test_facial_reduction.cpp), within the table's five digits.
       {"qap6", -381.44, 0.005 / 381.44},
   };
   for (const SdplibCase& c : cases) isac::conic::test::solve_sdplib(c);
