@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/catalog/job_result.hpp"
 #include "engine/beamforming/beamforming.hpp"
+#include "engine/catalog/job_result.hpp"
 #include "engine/scenario/realization.hpp"
 
 namespace isac::algorithms {
@@ -102,7 +102,6 @@ struct BcdTrace {
   double seconds(double RoundTrace::*phase) const;
   double phase_seconds(const std::string& name) const;  // summed over the rounds
 };
-
 
 JobResult run_bcd(const model::ScenarioParams& p, const scenario::Realization& r,
                   const BcdRules& rules, const BeamStep& beam_step,

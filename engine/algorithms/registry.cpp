@@ -25,10 +25,8 @@ constexpr std::array kAlgorithms{
     Entry{"twobf", run_twobf},
     Entry{"proposed", run_proposed},
     Entry{"a2c", run_a2c},
-    Entry{"sca",
-          [](const model::ScenarioParams& p, const scenario::Realization& r) {
-            return run_sca(p, r);
-          }},
+    Entry{"sca", [](const model::ScenarioParams& p,
+                    const scenario::Realization& r) { return run_sca(p, r); }},
 };
 
 }  // namespace

@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/algorithms/solution_metrics.hpp"
 #include "engine/beamforming/sdp_export.hpp"
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/cli/commands.hpp"
 #include "engine/io/output_file.hpp"
 #include "engine/scenario/realization.hpp"

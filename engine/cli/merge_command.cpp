@@ -26,8 +26,8 @@ int merge(const MergeArgs& a) {
   const io::MergePlan checked = io::check_shards(a.shards, options);
   const io::ShardHeader& first = checked.shards.front();
   // The job file as the shards stored it, expanded again by this build.
-  const params::SweepPlan plan = sweep::parse_job_file(first.job_file_text, first.job_file_path,
-                                                       catalog::algorithm_names());
+  const params::SweepPlan plan =
+      sweep::parse_job_file(first.job_file_text, first.job_file_path, catalog::algorithm_names());
   if (!io::write_merged(a.output, checked, plan, ISAC_VERSION, options)) {
     // Nothing to resume: the merge is simply run again.
     std::cerr << "isac merge: interrupted; " << a.output << " was not written\n";

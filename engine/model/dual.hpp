@@ -196,7 +196,8 @@ template <typename T>
 // A real scalar times a complex number; the result has the scalar type of
 // the product (a constant times a Complex<Dual> is a Complex<Dual>).
 template <typename T, typename S>
-[[gnu::always_inline]] inline auto operator*(const S& s, const Complex<T>& a) -> Complex<decltype(a.re * s)> {
+[[gnu::always_inline]] inline auto operator*(const S& s, const Complex<T>& a)
+    -> Complex<decltype(a.re * s)> {
   return {a.re * s, a.im * s};
 }
 template <typename T>

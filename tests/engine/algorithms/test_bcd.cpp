@@ -9,11 +9,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/algorithms/bcd.hpp"
 #include "engine/algorithms/fixed.hpp"
 #include "engine/algorithms/registry.hpp"
 #include "engine/algorithms/solution_metrics.hpp"
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/trajectory/straight_line.hpp"
 
 using namespace isac;

@@ -5,8 +5,8 @@
 // slow test programs each compile it.
 #include <catch2/catch.hpp>
 
-#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/algorithms/registry.hpp"
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/scenario/realization.hpp"
 #include "engine/sweep/job_file.hpp"
 

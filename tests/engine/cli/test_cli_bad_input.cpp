@@ -162,7 +162,9 @@ TEST_CASE("eval refuses coordinates whose distances overflow, naming the key") {
                   "far.json: uavs[0]: coordinates must be within +-1e9 m");
 }
 
-TEST_CASE("an empty --shard and --shards 0 are refused, and validate reports every file it cannot split") {
+TEST_CASE(
+    "an empty --shard and --shards 0 are refused, and validate reports every file it cannot "
+    "split") {
   TempDir d;
   const std::string job = d.file("small.toml", kSmall);
   const std::string out = d.file("r.h5");

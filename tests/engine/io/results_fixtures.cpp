@@ -1,5 +1,5 @@
-#include "engine/catalog/algorithm_catalog.hpp"
 #include "tests/engine/io/results_fixtures.hpp"
+#include "engine/catalog/algorithm_catalog.hpp"
 
 #include <numeric>
 

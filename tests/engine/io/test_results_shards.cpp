@@ -82,7 +82,7 @@ TEST_CASE("shards are contiguous and cut where the expected cost crosses k/N") {
   for (std::size_t i = 0; i < cost.size(); ++i) {
     const params::JobSpec j = plan.job(i);
     cost[i] = catalog::expected_cost(plan.algorithms[static_cast<std::size_t>(j.algorithm)],
-                                        plan.points[j.point].params);
+                                     plan.points[j.point].params);
   }
   const double total = std::accumulate(cost.begin(), cost.end(), 0.0);
   const double largest = *std::max_element(cost.begin(), cost.end());
