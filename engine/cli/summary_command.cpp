@@ -43,13 +43,16 @@ void add_summary_command(CLI::App& app) {
   cmd->callback([file, json, status] {
     const io::ResultsReader reader(*file);
     const io::ResultsSummary summary = io::summarize(reader, status_named(*status));
+    const io::ResultsManifest& m = reader.manifest();
+    const io::Provenance provenance =
+        io::read_provenance(reader.hdf5_id(), reader.job_count(), *file);
     if (*json) {
-      std::cout << io::summary_to_json(summary, *file).dump(2) << "\n";
+      nlohmann::json j = io::summary_to_json(summary, *file);
+      j["provenance"] = io::provenance_json(provenance, m.job_file_hash);
+      std::cout << j.dump(2) << "\n";
     } else {
-      const io::ResultsManifest& m = reader.manifest();
-      std::cout << io::provenance_line(
-                       io::read_provenance(reader.hdf5_id(), reader.job_count(), *file),
-                       m.job_file_path, m.job_file_hash, m.job_count())
+      std::cout << io::provenance_line(provenance, m.job_file_path, m.job_file_hash, m.job_count(),
+                                       summary.done)
                 << "\n";
       std::cout << io::format_summary_table(summary, *file);
     }

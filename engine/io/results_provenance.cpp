@@ -18,16 +18,19 @@ namespace isac::io {
 
 namespace {
 
+nlohmann::json record_object(const RunRecord& r) {
+  return {{"host", r.host},
+          {"threads", r.threads},
+          {"start", r.start},
+          {"end", r.end},
+          {"build", r.build},
+          {"shard_index", r.shard_index},
+          {"shard_count", r.shard_count},
+          {"jobs_run", r.jobs_run}};
+}
+
 std::string record_json(const RunRecord& r) {
-  const nlohmann::json j = {{"host", r.host},
-                            {"threads", r.threads},
-                            {"start", r.start},
-                            {"end", r.end},
-                            {"build", r.build},
-                            {"shard_index", r.shard_index},
-                            {"shard_count", r.shard_count},
-                            {"jobs_run", r.jobs_run}};
-  return j.dump();
+  return record_object(r).dump();
 }
 
 RunRecord parse_record(const std::string& text, const std::string& path) {
@@ -65,16 +68,28 @@ bool has_run_log(hid_t file_id) {
          H5Lexists(file_id, layout::kRunLog, H5P_DEFAULT) > 0;
 }
 
-// The first start and the last end of a set of runs.
-std::string span_of(const std::vector<RunRecord>& runs) {
+// The first start and the last end of a set of runs. A run killed with
+// kill -9 leaves no end; once a later run completed the file, that is history
+// (counted as interrupted), not an unfinished file.
+std::string span_of(const std::vector<RunRecord>& runs, bool complete) {
   std::string first, last;
-  bool unfinished = false;
+  std::size_t interrupted = 0;
   for (const RunRecord& r : runs) {
     if (first.empty() || r.start < first) first = r.start;
-    if (r.end.empty()) unfinished = true;
+    if (r.end.empty()) ++interrupted;
     if (r.end > last) last = r.end;
   }
-  return first + " to " + (unfinished ? "(unfinished)" : last);
+  std::string span = first + " to ";
+  if (!complete && interrupted > 0)
+    span += "(unfinished)";
+  else if (last.empty())
+    span += "(no run recorded its end)";
+  else
+    span += last;
+  if (complete && interrupted > 0)
+    span += " (" + std::to_string(interrupted) + (interrupted == 1 ? " run" : " runs") +
+            " interrupted)";
+  return span;
 }
 
 }  // namespace
@@ -203,7 +218,8 @@ RunRecord start_record(int threads, const ShardRange& shard) {
 }
 
 std::string provenance_line(const Provenance& p, const std::string& job_file_path,
-                            std::uint64_t job_file_hash, std::uint64_t job_count) {
+                            std::uint64_t job_file_hash, std::uint64_t job_count,
+                            std::uint64_t done) {
   std::string line = "provenance: job file " + job_file_path + " (FNV-1a " +
                      hash_hex(job_file_hash) + "), " + p.shard.describe(job_count);
   if (!p.recorded) return line + "; build and runs not recorded";
@@ -222,9 +238,36 @@ std::string provenance_line(const Provenance& p, const std::string& job_file_pat
       least == most ? std::to_string(least) : std::to_string(least) + "-" + std::to_string(most);
   line += "; " + std::to_string(p.runs.size()) + (p.runs.size() == 1 ? " run" : " runs") + " on ";
   line += hosts.size() == 1 ? *hosts.begin() : std::to_string(hosts.size()) + " hosts";
-  line += ", " + threads + (most == 1 ? " thread, " : " threads, ") + span_of(p.runs);
+  line += ", " + threads + (most == 1 ? " thread, " : " threads, ") +
+          span_of(p.runs, done >= p.shard.size());
   if (builds.size() > 1) line += "; MIXED BUILDS (" + std::to_string(builds.size()) + ")";
   return line;
+}
+
+nlohmann::json provenance_json(const Provenance& p, std::uint64_t job_file_hash) {
+  nlohmann::json j;
+  j["job_file_hash"] = hash_hex(job_file_hash);
+  j["recorded"] = p.recorded;
+  j["shard"] = {{"index", p.shard.index},
+                {"count", p.shard.count},
+                {"begin", p.shard.begin},
+                {"end", p.shard.end}};
+  if (!p.recorded) {
+    j["build"] = nullptr;
+    j["runs"] = nlohmann::json::array();
+    return j;
+  }
+  j["build"] = {{"version", p.build.version},
+                {"dirty", p.build.dirty},
+                {"compiler", p.build.compiler},
+                {"flags", p.build.flags}};
+  j["runs"] = nlohmann::json::array();
+  for (const RunRecord& r : p.runs) {
+    nlohmann::json run = record_object(r);
+    if (r.end.empty()) run["end"] = nullptr;  // killed: no end, as JSON readers test it
+    j["runs"].push_back(run);
+  }
+  return j;
 }
 
 }  // namespace isac::io

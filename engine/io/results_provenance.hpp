@@ -13,6 +13,8 @@
 
 #include <hdf5.h>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/io/build_identity.hpp"
 #include "engine/io/hdf5_handle.hpp"
 
@@ -98,8 +100,14 @@ std::string hash_hex(std::uint64_t hash);
 RunRecord start_record(int threads, const ShardRange& shard);
 std::string utc_now();
 
-// Everything above in one line, for `isac summary`.
+// Everything above in one line, for `isac summary`. `done` counts the file's
+// done jobs: a file whose shard is complete is not "(unfinished)", whatever
+// runs were killed on the way.
 std::string provenance_line(const Provenance& provenance, const std::string& job_file_path,
-                            std::uint64_t job_file_hash, std::uint64_t job_count);
+                            std::uint64_t job_file_hash, std::uint64_t job_count,
+                            std::uint64_t done);
+
+// The same for `isac summary --json` (docs/results-format.md).
+nlohmann::json provenance_json(const Provenance& provenance, std::uint64_t job_file_hash);
 
 }  // namespace isac::io

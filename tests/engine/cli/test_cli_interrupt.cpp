@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
@@ -223,4 +224,37 @@ TEST_CASE("SIGINT, SIGTERM and SIGHUP stop a merge with no output, lock or tempo
       }
     }
   }
+}
+
+TEST_CASE("a file completed by --resume after kill -9 is not reported unfinished") {
+  TempDir d;
+  const std::string job = d.file("job.toml", kJob);
+  const std::string out = d.file("out.h5");
+  const bool killed =
+      run_isac_and_kill({"run", job, "-o", out, "--quiet", "--threads", "2"}, out, 150);
+  REQUIRE(fs::exists(out));
+  const Output partial = run_isac("summary " + out);
+  REQUIRE(partial.code == 0);
+  if (killed) CHECK(partial.out.find("(unfinished)") != std::string::npos);
+  REQUIRE(run_isac("run " + job + " -o " + out + " --resume --quiet").code == 0);
+
+  const Output table = run_isac("summary " + out);
+  REQUIRE(table.code == 0);
+  const std::string first_line = table.out.substr(0, table.out.find('\n'));
+  INFO(first_line);
+  CHECK(first_line.find("(unfinished)") == std::string::npos);
+  if (killed) CHECK(first_line.find("(1 run interrupted)") != std::string::npos);
+
+  const Output json = run_isac("summary " + out + " --json");
+  REQUIRE(json.code == 0);
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  const nlohmann::json& p = j.at("provenance");
+  CHECK(p.at("recorded") == true);
+  CHECK(p.at("job_file_hash").get<std::string>().size() == 16);
+  CHECK(p.at("shard") ==
+        nlohmann::json({{"index", 0}, {"count", 1}, {"begin", 0}, {"end", j.at("jobs")}}));
+  CHECK(p.at("build").at("version").is_string());
+  REQUIRE(p.at("runs").size() == 2);
+  CHECK(p.at("runs")[0].at("end").is_null() == killed);
+  CHECK(p.at("runs")[1].at("end").is_string());
 }
