@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void check_output_path(const std::string& path, const std::string& input) {
+void check_output_path(const std::string& path, const std::vector<std::string>& inputs) {
   if (path.empty()) throw OutputFileError(path, "is not a file name (the output path is empty)");
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw OutputFileError(path, "is a directory");
@@ -27,9 +27,9 @@ void check_output_path(const std::string& path, const std::string& input) {
     throw OutputFileError(path,
                           "cannot be created: directory " + parent.string() + " does not exist");
   }
-  if (!input.empty() && fs::exists(path, ec) && fs::equivalent(path, input, ec)) {
-    throw OutputFileError(path, "is the input file " + input + "; choose another output");
-  }
+  for (const std::string& input : inputs)
+    if (!input.empty() && fs::exists(path, ec) && fs::equivalent(path, input, ec))
+      throw OutputFileError(path, "is the input file " + input + "; choose another output");
 }
 
 // Removes the temporary unless it was renamed into place. It is written
@@ -72,7 +72,12 @@ class Temporary {
 
 void write_output_file(const std::string& path, const std::function<void(std::ostream&)>& write,
                        const std::string& input) {
-  check_output_path(path, input);
+  write_output_file(path, write, std::vector<std::string>{input});
+}
+
+void write_output_file(const std::string& path, const std::function<void(std::ostream&)>& write,
+                       const std::vector<std::string>& inputs) {
+  check_output_path(path, inputs);
   Temporary temporary(path);
   {
     __gnu_cxx::stdio_filebuf<char> buffer(temporary.release(), std::ios::out | std::ios::binary);

@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace isac::io {
 
@@ -23,5 +24,8 @@ class OutputFileError : public std::invalid_argument {
 // there would destroy what is being read.
 void write_output_file(const std::string& path, const std::function<void(std::ostream&)>& write,
                        const std::string& input = "");
+// The same with several inputs, none of which `path` may name.
+void write_output_file(const std::string& path, const std::function<void(std::ostream&)>& write,
+                       const std::vector<std::string>& inputs);
 
 }  // namespace isac::io

@@ -3,8 +3,10 @@
 // swept values and per-job scalars (RFC 4180 quoting, %.17g numbers).
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "engine/io/results_reader.hpp"
+#include "engine/io/results_stack.hpp"
 
 namespace isac::io {
 
@@ -17,5 +19,10 @@ std::string csv_number(double value);
 
 // Writes the header and one line per done job; returns the number of jobs.
 std::size_t write_results_csv(const ResultsReader& reader, std::ostream& out);
+
+// Several files in one table (results_stack.hpp): a first column with the
+// file's path, then the stacked keys instead of each file's swept keys.
+std::size_t write_stacked_csv(const std::vector<const ResultsReader*>& readers,
+                              const KeyColumns& keys, std::ostream& out);
 
 }  // namespace isac::io

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "engine/io/results_layout.hpp"
+#include "engine/io/results_stack.hpp"
 
 namespace isac::io {
 
@@ -53,6 +54,87 @@ std::size_t display_width(const std::string& s) {
   std::size_t w = 0;
   for (unsigned char c : s) w += (c & 0xC0) != 0x80;
   return w;
+}
+
+constexpr const char* kMeansOver = "means with 95% Student-t intervals over realizations";
+
+std::string header_line(const ResultsSummary& summary, const std::string& path) {
+  return path + ": " + std::to_string(summary.done) + " of " + std::to_string(summary.jobs) +
+         " jobs done";
+}
+
+std::string status_words(const ResultsSummary& summary) {
+  if (!summary.status) return "";
+  return std::string(" of the ") + algorithms::to_string(*summary.status) + " jobs only";
+}
+
+std::vector<std::string> statistics_header(std::vector<std::string> keys) {
+  for (const char* h :
+       {"algorithm", "n", "sum_rate (bit/Hz)", "crb_satisfaction", "energy_per_uav (J)", "not_ok"})
+    keys.emplace_back(h);
+  return keys;
+}
+
+void append_statistics(std::vector<std::string>& line, const SummaryRow& r,
+                       const ResultsManifest& m) {
+  line.push_back(m.algorithms[static_cast<std::size_t>(r.algorithm)]);
+  // "3/5" while a sweep is unfinished, "5" when every realization is done.
+  std::string count = std::to_string(r.n);
+  if (r.n < r.jobs) count.append("/").append(std::to_string(r.jobs));
+  line.push_back(count);
+  line.push_back(interval_text(r.sum_rate));
+  line.push_back(interval_text(r.crb_satisfaction));
+  line.push_back(interval_text(r.energy_per_uav));
+  line.push_back(std::to_string(r.not_ok));
+}
+
+// The cells as aligned lines: the first `keys` columns and the algorithm
+// read left to right, the numbers align right.
+std::string aligned(const std::vector<std::vector<std::string>>& cells, std::size_t keys) {
+  std::vector<std::size_t> width(cells.empty() ? 0 : cells[0].size(), 0);
+  for (const auto& line : cells)
+    for (std::size_t c = 0; c < line.size(); ++c)
+      width[c] = std::max(width[c], display_width(line[c]));
+  std::string out;
+  for (const auto& line : cells) {
+    std::string text;
+    for (std::size_t c = 0; c < line.size(); ++c) {
+      const std::string pad(width[c] - display_width(line[c]), ' ');
+      text += c <= keys ? line[c] + pad : pad + line[c];
+      if (c + 1 < line.size()) text += "  ";
+    }
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    out += text + "\n";
+  }
+  return out;
+}
+
+nlohmann::json file_json(const ResultsSummary& summary, const std::string& path) {
+  nlohmann::json j;
+  j["file"] = path;
+  j["job_file"] = summary.manifest.job_file_path;
+  j["jobs"] = summary.jobs;
+  j["done"] = summary.done;
+  return j;
+}
+
+nlohmann::json status_json(const ResultsSummary& summary) {
+  return summary.status ? nlohmann::json(algorithms::to_string(*summary.status))
+                        : nlohmann::json(nullptr);
+}
+
+nlohmann::json row_json(const SummaryRow& r, const ResultsManifest& m, nlohmann::json values) {
+  nlohmann::json row;
+  row["point"] = r.point;
+  row["values"] = std::move(values);
+  row["algorithm"] = m.algorithms[static_cast<std::size_t>(r.algorithm)];
+  row["jobs"] = r.jobs;
+  row["n"] = r.n;
+  row["sum_rate"] = interval_json(r.sum_rate);
+  row["crb_satisfaction"] = interval_json(r.crb_satisfaction);
+  row["energy_per_uav"] = interval_json(r.energy_per_uav);
+  row["not_ok"] = r.not_ok;
+  return row;
 }
 
 }  // namespace
@@ -125,78 +207,76 @@ std::string format_summary_table(const ResultsSummary& summary, const std::strin
   std::vector<std::string> header;
   for (const SweptColumn& c : m.swept) header.push_back(c.key);
   const std::size_t keys = header.size();
-  for (const char* h : {"algorithm", "n", "sum_rate (bit/Hz)", "crb_satisfaction",
-                        "energy_per_uav (J)", "not_ok"}) {
-    header.emplace_back(h);
-  }
-  std::vector<std::vector<std::string>> cells{header};
+  std::vector<std::vector<std::string>> cells{statistics_header(header)};
   for (const SummaryRow& r : summary.rows) {
     std::vector<std::string> line;
     for (const SweptColumn& c : m.swept) line.push_back(swept_text(c, r.point));
-    line.push_back(m.algorithms[static_cast<std::size_t>(r.algorithm)]);
-    // "3/5" while a sweep is unfinished, "5" when every realization is done.
-    std::string count = std::to_string(r.n);
-    if (r.n < r.jobs) count.append("/").append(std::to_string(r.jobs));
-    line.push_back(count);
-    line.push_back(interval_text(r.sum_rate));
-    line.push_back(interval_text(r.crb_satisfaction));
-    line.push_back(interval_text(r.energy_per_uav));
-    line.push_back(std::to_string(r.not_ok));
+    append_statistics(line, r, m);
     cells.push_back(std::move(line));
   }
-  std::vector<std::size_t> width(header.size(), 0);
-  for (const auto& line : cells) {
-    for (std::size_t c = 0; c < line.size(); ++c) {
-      width[c] = std::max(width[c], display_width(line[c]));
+  return header_line(summary, path) + "; " + kMeansOver + status_words(summary) + "\n" +
+         aligned(cells, keys);
+}
+
+std::string format_stacked_table(const std::vector<ResultsSummary>& summaries,
+                                 const std::vector<std::string>& paths,
+                                 const std::vector<std::string>& provenance,
+                                 const KeyColumns& keys) {
+  std::vector<std::string> header = {"file"};
+  for (const std::string& k : keys.keys()) header.push_back(k);
+  std::vector<std::vector<std::string>> cells{statistics_header(header)};
+  std::string out = std::to_string(summaries.size()) + " results files; " + kMeansOver +
+                    (summaries.empty() ? "" : status_words(summaries[0])) + "\n";
+  for (std::size_t f = 0; f < summaries.size(); ++f) {
+    // Appended piecewise: GCC 12 warns (-Wrestrict) on "[" + to_string(...).
+    out += '[';
+    out += std::to_string(f + 1);
+    out += "] " + header_line(summaries[f], paths[f]) + "\n";
+    out += "    " + provenance[f] + "\n";
+    for (const SummaryRow& r : summaries[f].rows) {
+      std::vector<std::string> line = {std::to_string(f + 1)};
+      for (std::size_t k = 0; k < keys.keys().size(); ++k)
+        line.push_back(key_cell(keys.value(f, r.point, k), 6));
+      append_statistics(line, r, summaries[f].manifest);
+      cells.push_back(std::move(line));
     }
   }
-  std::string out = path + ": " + std::to_string(summary.done) + " of " +
-                    std::to_string(summary.jobs) +
-                    " jobs done; means with 95% Student-t intervals over realizations";
-  if (summary.status)
-    out += std::string(" of the ") + algorithms::to_string(*summary.status) + " jobs only";
-  out += "\n";
-  for (const auto& line : cells) {
-    std::string text;
-    for (std::size_t c = 0; c < line.size(); ++c) {
-      const std::string pad(width[c] - display_width(line[c]), ' ');
-      // Swept values and algorithm names read left to right; numbers align right.
-      const bool left = c <= keys;
-      text += left ? line[c] + pad : pad + line[c];
-      if (c + 1 < line.size()) text += "  ";
-    }
-    while (!text.empty() && text.back() == ' ') text.pop_back();
-    out += text + "\n";
-  }
-  return out;
+  return out + aligned(cells, header.size());
 }
 
 nlohmann::json summary_to_json(const ResultsSummary& summary, const std::string& path) {
   const ResultsManifest& m = summary.manifest;
-  nlohmann::json j;
-  j["file"] = path;
-  j["job_file"] = m.job_file_path;
-  j["jobs"] = summary.jobs;
-  j["done"] = summary.done;
-  j["status"] = summary.status ? nlohmann::json(algorithms::to_string(*summary.status))
-                               : nlohmann::json(nullptr);
+  nlohmann::json j = file_json(summary, path);
+  j["status"] = status_json(summary);
   j["swept_keys"] = nlohmann::json::array();
   for (const SweptColumn& c : m.swept) j["swept_keys"].push_back(c.key);
   j["rows"] = nlohmann::json::array();
   for (const SummaryRow& r : summary.rows) {
-    nlohmann::json row;
-    row["point"] = r.point;
     nlohmann::json values = nlohmann::json::object();
     for (const SweptColumn& c : m.swept) values[c.key] = swept_json(c, r.point);
-    row["values"] = values;
-    row["algorithm"] = m.algorithms[static_cast<std::size_t>(r.algorithm)];
-    row["jobs"] = r.jobs;
-    row["n"] = r.n;
-    row["sum_rate"] = interval_json(r.sum_rate);
-    row["crb_satisfaction"] = interval_json(r.crb_satisfaction);
-    row["energy_per_uav"] = interval_json(r.energy_per_uav);
-    row["not_ok"] = r.not_ok;
-    j["rows"].push_back(row);
+    j["rows"].push_back(row_json(r, m, std::move(values)));
+  }
+  return j;
+}
+
+nlohmann::json stacked_summary_to_json(const std::vector<ResultsSummary>& summaries,
+                                       const std::vector<std::string>& paths,
+                                       const KeyColumns& keys) {
+  nlohmann::json j;
+  j["files"] = nlohmann::json::array();
+  j["status"] = summaries.empty() ? nlohmann::json(nullptr) : status_json(summaries[0]);
+  j["keys"] = keys.keys();
+  j["rows"] = nlohmann::json::array();
+  for (std::size_t f = 0; f < summaries.size(); ++f) {
+    j["files"].push_back(file_json(summaries[f], paths[f]));
+    for (const SummaryRow& r : summaries[f].rows) {
+      nlohmann::json values = nlohmann::json::object();
+      for (std::size_t k = 0; k < keys.keys().size(); ++k)
+        values[keys.keys()[k]] = keys.value(f, r.point, k);
+      nlohmann::json row = row_json(r, summaries[f].manifest, std::move(values));
+      row["file"] = f;
+      j["rows"].push_back(std::move(row));
+    }
   }
   return j;
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/io/results_reader.hpp"
+#include "engine/io/results_stack.hpp"
 #include "engine/io/results_statistics.hpp"
 
 namespace isac::io {
@@ -44,5 +45,16 @@ std::string format_summary_table(const ResultsSummary& summary, const std::strin
 // The same numbers for machines; swept values are JSON numbers for numeric
 // keys and the parsed TOML/JSON value (or its text) otherwise.
 nlohmann::json summary_to_json(const ResultsSummary& summary, const std::string& path);
+
+// Several files in one table (results_stack.hpp): a header line and the
+// provenance line (`provenance[f]`) of each file, then every file's rows
+// with its number and the stacked keys' values.
+std::string format_stacked_table(const std::vector<ResultsSummary>& summaries,
+                                 const std::vector<std::string>& paths,
+                                 const std::vector<std::string>& provenance,
+                                 const KeyColumns& keys);
+nlohmann::json stacked_summary_to_json(const std::vector<ResultsSummary>& summaries,
+                                       const std::vector<std::string>& paths,
+                                       const KeyColumns& keys);
 
 }  // namespace isac::io
