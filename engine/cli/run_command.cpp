@@ -9,6 +9,7 @@
 
 #include "engine/catalog/algorithm_catalog.hpp"
 #include "engine/cli/commands.hpp"
+#include "engine/cli/precision_run.hpp"
 #include "engine/cli/run_shard.hpp"
 #include "engine/cli/stop_signals.hpp"
 #include "engine/io/results_file.hpp"
@@ -69,8 +70,11 @@ int run(const RunOptions& o) {
   sweep::SchedulerOptions options;
   options.threads = o.threads;
   options.stop = signals.flag();
-  const sweep::SweepStats stats = sweep::run_sweep(plan, skip, sink, options, &progress);
+  const sweep::SweepStats stats = plan.precision.active()
+                                      ? run_to_precision(plan, file, sink, options, &progress)
+                                      : sweep::run_sweep(plan, skip, sink, options, &progress);
   if (record) record->end(stats.completed);
+  const std::size_t done_now = file.done_count();
   file.close();
 
   const std::string what = range.describe(plan.job_count());
@@ -81,7 +85,11 @@ int run(const RunOptions& o) {
               << " --resume\n";
     return 130;
   }
-  if (!o.quiet)
+  if (!o.quiet && plan.precision.active())
+    std::cerr << "isac run: every point has settled its realizations: " << done_now
+              << " of at most " << range.size() << " jobs in " << o.output << " ("
+              << stats.completed << " run now, " << already << " already done)\n";
+  else if (!o.quiet)
     std::cerr << "isac run: " << what << " in " << o.output << " (" << stats.completed
               << " run now, " << already << " already done)\n";
   return 0;

@@ -2,6 +2,7 @@
 // (parameter point, algorithm), means and 95% intervals over realizations;
 // several files stack into one table (engine/io/results_stack.hpp). Works on
 // an unfinished or running sweep: only rows marked done count.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -61,8 +62,14 @@ void add_summary_command(CLI::App& app) {
     }
     const auto line = [&](std::size_t f) {
       const io::ResultsManifest& m = *manifests[f];
+      // A precision-driven file is complete once every point is settled,
+      // with most of its planned jobs never run.
+      const auto& rows = summaries[f].rows;
+      const bool settled =
+          m.precision.active() && std::none_of(rows.begin(), rows.end(),
+                                               [](const auto& r) { return r.target == "running"; });
       return io::provenance_line(provenance[f], m.job_file_path, m.job_file_hash, m.job_count(),
-                                 summaries[f].done);
+                                 settled ? provenance[f].shard.size() : summaries[f].done);
     };
     if (files->size() == 1 && !*all_keys) {
       if (*json) {

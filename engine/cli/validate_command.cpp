@@ -3,6 +3,7 @@
 // will take and the time its jobs are expected to take); for an invalid one, every problem on
 // its own line (FILE:LINE: key: message), then fails with exit code 2.
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -26,6 +27,13 @@ namespace {
 
 std::string counted(std::size_t n, const std::string& noun) {
   return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+// 0.01 -> "1 %", 0.005 -> "0.5 %".
+std::string format_percent(double fraction) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g %%", 100 * fraction);
+  return text;
 }
 
 // The sweep's expected CPU time and its wall time on this machine's cores,
@@ -63,12 +71,18 @@ void add_validate_command(CLI::App& app) {
     for (const std::string& file : *files) {
       try {
         const params::SweepPlan plan = sweep::load_job_file(file, known);
+        const params::PrecisionTarget& t = plan.precision;
+        const std::string realizations =
+            t.active() ? std::to_string(t.min) + " to " + std::to_string(t.max) +
+                             " realizations (until every mean sum rate is within " +
+                             format_percent(t.ci_rel) + ", 95 %)"
+                       : counted(static_cast<std::size_t>(plan.realizations), "realization");
         std::cout << file << ": valid: " << counted(plan.points.size(), "point") << " x "
-                  << counted(static_cast<std::size_t>(plan.realizations), "realization") << " x "
-                  << counted(plan.algorithms.size(), "algorithm") << " = "
-                  << counted(plan.job_count(), "job") << "; results file about "
-                  << io::format_bytes(io::results_file_bytes(plan)) << "; " << expected_time(plan)
-                  << "\n";
+                  << realizations << " x " << counted(plan.algorithms.size(), "algorithm") << " = "
+                  << (t.active() ? "at most " : "") << counted(plan.job_count(), "job")
+                  << "; results file about " << io::format_bytes(io::results_file_bytes(plan))
+                  << "; " << (t.active() ? "if every point runs to the most, " : "")
+                  << expected_time(plan) << "\n";
         if (*shards > 0) {
           try {
             std::cout << sweep::describe_split(sweep::split_shards(plan, *shards));

@@ -46,6 +46,10 @@ void write_attribute(hid_t object, const std::string& name, std::int64_t value,
   write_scalar(object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &value, file);
 }
 
+void write_attribute(hid_t object, const std::string& name, double value, const std::string& file) {
+  write_scalar(object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, file);
+}
+
 bool has_attribute(hid_t object, const std::string& name, const std::string& file) {
   const htri_t exists = H5Aexists(object, name.c_str());
   check_hdf5(exists < 0 ? -1 : 0, file, "H5Aexists('" + name + "')");
@@ -74,6 +78,10 @@ std::uint64_t read_uint64_attribute(hid_t object, const std::string& name,
 
 std::int64_t read_int64_attribute(hid_t object, const std::string& name, const std::string& file) {
   return read_scalar<std::int64_t>(object, name, file);
+}
+
+double read_double_attribute(hid_t object, const std::string& name, const std::string& file) {
+  return read_scalar<double>(object, name, file);
 }
 
 }  // namespace isac::io

@@ -330,6 +330,10 @@ std::size_t ResultsFile::done_count() const {
   return static_cast<std::size_t>(std::count(done_.begin(), done_.end(), std::uint8_t{1}));
 }
 
+std::vector<double> ResultsFile::scalar(const std::string& name) const {
+  return read_all<double>(file_.get(), layout::result_path(name.c_str()), path_);
+}
+
 void ResultsFile::check(const JobRecord& record) const {
   const auto& [index, result] = record;
   const std::string job = path_ + ": job " + std::to_string(index);

@@ -73,6 +73,9 @@ class ResultsFile {
   // done()[i] == 1 when job i's results are in the file.
   const std::vector<std::uint8_t>& done() const { return done_; }
   std::size_t done_count() const;
+  // A per-job float64 column (layout::scalar_fields()) as it stands: what a
+  // precision-driven run decides from (precision_rule.hpp).
+  std::vector<double> scalar(const std::string& name) const;
   // For the provenance run log, which shares the open file.
   hid_t hdf5_id() const { return file_.get(); }
 

@@ -23,6 +23,11 @@ inline constexpr const char* kJobFilePathAttr = "job_file_path";
 inline constexpr const char* kJobFileHashAttr = "job_file_hash";
 inline constexpr const char* kSeedAttr = "seed";
 inline constexpr const char* kRealizationsAttr = "realizations";
+// Only in files of a precision-driven sweep (params::PrecisionTarget), whose
+// `realizations` is then the most per point.
+inline constexpr const char* kRealizationsMinAttr = "realizations_min";
+inline constexpr const char* kRealizationsBatchAttr = "realizations_batch";
+inline constexpr const char* kRealizationsCiRelAttr = "realizations_ci_rel";
 inline constexpr const char* kJobCountAttr = "job_count";
 // Provenance (results_provenance.hpp): the creating build and the shard.
 inline constexpr const char* kBuildVersionAttr = "build_version";

@@ -61,6 +61,17 @@ ResultsManifest read_checked(hid_t file_id, const std::string& path) {
   m.job_file_hash = read_uint64_attribute(file_id, layout::kJobFileHashAttr, path);
   m.seed = read_uint64_attribute(file_id, layout::kSeedAttr, path);
   m.realizations = static_cast<int>(read_int64_attribute(file_id, layout::kRealizationsAttr, path));
+  if (has_attribute(file_id, layout::kRealizationsMinAttr, path)) {
+    params::PrecisionTarget& t = m.precision;
+    t.max = m.realizations;
+    t.min = static_cast<int>(read_int64_attribute(file_id, layout::kRealizationsMinAttr, path));
+    t.batch = static_cast<int>(read_int64_attribute(file_id, layout::kRealizationsBatchAttr, path));
+    t.ci_rel = read_double_attribute(file_id, layout::kRealizationsCiRelAttr, path);
+    if (t.min < 2 || t.min > t.max || t.batch < 1 || !(t.ci_rel > 0 && t.ci_rel < 1))
+      throw ResultsFileError(path,
+                             "is damaged: its precision target (realizations_min, _batch, "
+                             "_ci_rel) does not fit its realizations");
+  }
   const auto job_count = read_uint64_attribute(file_id, layout::kJobCountAttr, path);
   m.job_file_text = read_string_scalar(file_id, layout::kJobFileText, path);
   m.algorithms = read_string_list(file_id, layout::kAlgorithms, path);
@@ -126,6 +137,7 @@ ResultsManifest manifest_from_plan(const params::SweepPlan& plan,
   m.job_file_hash = plan.job_file_hash;
   m.seed = plan.seed;
   m.realizations = plan.realizations;
+  m.precision = plan.precision;
   m.algorithms = plan.algorithms;
   for (std::size_t k = 0; k < plan.swept_keys.size(); ++k) m.swept.push_back(make_column(plan, k));
   for (const params::ParameterPoint& point : plan.points) m.point_json.push_back(point.json);
@@ -152,6 +164,13 @@ void write_manifest(hid_t file_id, const ResultsManifest& m, const std::string& 
   write_attribute(file_id, layout::kRealizationsAttr, static_cast<std::int64_t>(m.realizations),
                   path);
   write_attribute(file_id, layout::kJobCountAttr, static_cast<std::uint64_t>(m.job_count()), path);
+  if (m.precision.active()) {
+    write_attribute(file_id, layout::kRealizationsMinAttr,
+                    static_cast<std::int64_t>(m.precision.min), path);
+    write_attribute(file_id, layout::kRealizationsBatchAttr,
+                    static_cast<std::int64_t>(m.precision.batch), path);
+    write_attribute(file_id, layout::kRealizationsCiRelAttr, m.precision.ci_rel, path);
+  }
   // The job file can exceed the 64 KiB limit of an attribute, so it is a dataset.
   write_string_scalar(file_id, layout::kJobFileText, m.job_file_text, path);
   write_string_list(file_id, layout::kAlgorithms, m.algorithms, path);

@@ -31,6 +31,7 @@ struct ResultsManifest {
   std::uint64_t job_file_hash = 0;
   std::uint64_t seed = 0;
   int realizations = 1;
+  params::PrecisionTarget precision;  // inactive for a fixed number of realizations
   std::vector<std::string> algorithms;
   std::vector<SweptColumn> swept;
   std::vector<std::string> point_json;

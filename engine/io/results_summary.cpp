@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <map>
 
+#include "engine/io/precision_rule.hpp"
 #include "engine/io/results_layout.hpp"
 #include "engine/io/results_stack.hpp"
 
@@ -68,24 +69,27 @@ std::string status_words(const ResultsSummary& summary) {
   return std::string(" of the ") + algorithms::to_string(*summary.status) + " jobs only";
 }
 
-std::vector<std::string> statistics_header(std::vector<std::string> keys) {
+std::vector<std::string> statistics_header(std::vector<std::string> keys, bool precision) {
   for (const char* h :
        {"algorithm", "n", "sum_rate (bit/Hz)", "crb_satisfaction", "energy_per_uav (J)", "not_ok"})
     keys.emplace_back(h);
+  if (precision) keys.emplace_back("target");
   return keys;
 }
 
 void append_statistics(std::vector<std::string>& line, const SummaryRow& r,
                        const ResultsManifest& m) {
   line.push_back(m.algorithms[static_cast<std::size_t>(r.algorithm)]);
-  // "3/5" while a sweep is unfinished, "5" when every realization is done.
+  // "3/5" while a sweep is unfinished, "5" when every realization is done;
+  // a precision-driven point runs as many as its target needs.
   std::string count = std::to_string(r.n);
-  if (r.n < r.jobs) count.append("/").append(std::to_string(r.jobs));
+  if (r.n < r.jobs && !m.precision.active()) count.append("/").append(std::to_string(r.jobs));
   line.push_back(count);
   line.push_back(interval_text(r.sum_rate));
   line.push_back(interval_text(r.crb_satisfaction));
   line.push_back(interval_text(r.energy_per_uav));
   line.push_back(std::to_string(r.not_ok));
+  if (!r.target.empty()) line.push_back(r.target);
 }
 
 // The cells as aligned lines: the first `keys` columns and the algorithm
@@ -115,6 +119,9 @@ nlohmann::json file_json(const ResultsSummary& summary, const std::string& path)
   j["job_file"] = summary.manifest.job_file_path;
   j["jobs"] = summary.jobs;
   j["done"] = summary.done;
+  const params::PrecisionTarget& t = summary.manifest.precision;
+  if (t.active())
+    j["precision"] = {{"min", t.min}, {"max", t.max}, {"batch", t.batch}, {"ci_rel", t.ci_rel}};
   return j;
 }
 
@@ -134,6 +141,7 @@ nlohmann::json row_json(const SummaryRow& r, const ResultsManifest& m, nlohmann:
   row["crb_satisfaction"] = interval_json(r.crb_satisfaction);
   row["energy_per_uav"] = interval_json(r.energy_per_uav);
   row["not_ok"] = r.not_ok;
+  if (!r.target.empty()) row["target"] = r.target;
   return row;
 }
 
@@ -185,6 +193,14 @@ ResultsSummary summarize(const ResultsReader& reader,
     }
     return it->second;
   };
+  std::vector<std::string> targets(m.point_count());
+  if (m.precision.active()) {
+    const PrecisionGrid grid{m.precision, m.point_count(), m.realizations, algorithms};
+    for (std::size_t p = 0; p < targets.size(); ++p) {
+      const PointPrecision state = point_precision(grid, p, done, sum_rate);
+      targets[p] = state.met ? "met" : state.settled ? "max" : "running";
+    }
+  }
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const Samples& s = groups[g];
     SummaryRow row;
@@ -197,6 +213,7 @@ ResultsSummary summarize(const ResultsReader& reader,
     row.crb_satisfaction = mean_interval_with_t(s.crb, t);
     row.energy_per_uav = mean_interval_with_t(s.energy, t);
     row.not_ok = s.not_ok;
+    row.target = targets[row.point];
     out.rows.push_back(row);
   }
   return out;
@@ -207,7 +224,7 @@ std::string format_summary_table(const ResultsSummary& summary, const std::strin
   std::vector<std::string> header;
   for (const SweptColumn& c : m.swept) header.push_back(c.key);
   const std::size_t keys = header.size();
-  std::vector<std::vector<std::string>> cells{statistics_header(header)};
+  std::vector<std::vector<std::string>> cells{statistics_header(header, m.precision.active())};
   for (const SummaryRow& r : summary.rows) {
     std::vector<std::string> line;
     for (const SweptColumn& c : m.swept) line.push_back(swept_text(c, r.point));
@@ -224,7 +241,9 @@ std::string format_stacked_table(const std::vector<ResultsSummary>& summaries,
                                  const KeyColumns& keys) {
   std::vector<std::string> header = {"file"};
   for (const std::string& k : keys.keys()) header.push_back(k);
-  std::vector<std::vector<std::string>> cells{statistics_header(header)};
+  bool precision = false;
+  for (const ResultsSummary& s : summaries) precision = precision || s.manifest.precision.active();
+  std::vector<std::vector<std::string>> cells{statistics_header(header, precision)};
   std::string out = std::to_string(summaries.size()) + " results files; " + kMeansOver +
                     (summaries.empty() ? "" : status_words(summaries[0])) + "\n";
   for (std::size_t f = 0; f < summaries.size(); ++f) {
@@ -238,6 +257,7 @@ std::string format_stacked_table(const std::vector<ResultsSummary>& summaries,
       for (std::size_t k = 0; k < keys.keys().size(); ++k)
         line.push_back(key_cell(keys.value(f, r.point, k), 6));
       append_statistics(line, r, summaries[f].manifest);
+      if (precision && r.target.empty()) line.emplace_back("-");
       cells.push_back(std::move(line));
     }
   }

@@ -24,6 +24,9 @@ struct SummaryRow {
   MeanInterval crb_satisfaction;
   MeanInterval energy_per_uav;  // per job: mean over its UAVs of energy_per_uav (J)
   std::size_t not_ok = 0;       // done jobs whose status is not ok
+  // Of a precision-driven file (precision_rule.hpp) only: "met", "max"
+  // (the most realizations ran, the target not met) or "running".
+  std::string target;
 };
 
 struct ResultsSummary {

@@ -36,12 +36,28 @@ struct JobShapes {
   int history_capacity = 0;  // most entries JobResult::history may hold
 };
 
+// `realizations = { min, max, ci_rel, batch }` (docs/job-files.md,
+// "Precision-driven realizations"): each point runs its realizations in
+// batches, from `min`, until the 95 % Student-t half-width of every
+// algorithm's mean sum rate is at most `ci_rel` of that mean, or `max`. The
+// plan holds `max` realizations per point; the jobs a point never needs stay
+// not done.
+struct PrecisionTarget {
+  int min = 0;
+  int max = 0;  // 0: a fixed number of realizations
+  int batch = 0;
+  double ci_rel = 0;
+
+  bool active() const { return max > 0; }
+};
+
 struct SweepPlan {
   std::string job_file_path;
   std::string job_file_text;
   std::uint64_t job_file_hash = 0;  // FNV-1a 64 of job_file_text
   std::uint64_t seed = 0;
-  int realizations = 1;
+  int realizations = 1;  // per point; with a precision target, its max
+  PrecisionTarget precision;
   std::vector<std::string> algorithms;
   std::vector<std::string> swept_keys;
   std::vector<ParameterPoint> points;

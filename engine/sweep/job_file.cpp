@@ -101,6 +101,7 @@ struct KeyInput {
 
 struct RunSettings {
   int realizations = 1;
+  params::PrecisionTarget precision;
   std::uint64_t seed = 0;
   std::vector<std::string> algorithms;
 };
@@ -136,6 +137,7 @@ class JobFileReader {
   void check_zip_groups();
   void read_entry(const Entry& e);
   void read_run_key(const Entry& e);
+  void read_precision(const Entry& e);
   void read_algorithms(const Entry& e);
   void read_scenario_key(const Entry& e, std::size_t key);
   std::size_t planned_points() const;
@@ -158,6 +160,7 @@ class JobFileReader {
   std::size_t points_ = 0;
   std::vector<MergedProblem> merged_;
   std::size_t unknown_keys_ = 0;
+  const toml::table* precision_table_ = nullptr;  // realizations = { ... }, in the parsed root
 };
 
 std::string JobFileReader::format(const Problem& p) const {
@@ -262,6 +265,10 @@ void JobFileReader::read_run_key(const Entry& e) {
     read_algorithms(e);
     return;
   }
+  if (e.name == "realizations" && e.table) {
+    read_precision(e);
+    return;
+  }
   const bool is_seed = e.name == "seed";
   if (e.value.kind == ParamValue::Kind::array) {
     problems_.push_back({e.line, e.name,
@@ -289,6 +296,54 @@ void JobFileReader::read_run_key(const Entry& e) {
     else
       run_.realizations = static_cast<int>(v);
   }
+}
+
+void JobFileReader::read_precision(const Entry& e) {
+  params::PrecisionTarget t;
+  bool ok = true;
+  const auto problem = [&](const std::string& field, const std::string& message) {
+    problems_.push_back({e.line, "realizations." + field, message});
+    ok = false;
+  };
+  for (auto&& [key, node] : *precision_table_) {
+    const std::string field(key.str());
+    const ParamValue v = from_toml(node);
+    if (field == "ci_rel") {
+      const double x = v.kind == ParamValue::Kind::real      ? v.real
+                       : v.kind == ParamValue::Kind::integer ? static_cast<double>(v.integer)
+                                                             : -1;
+      if (v.kind != ParamValue::Kind::real && v.kind != ParamValue::Kind::integer)
+        problem(field, "expected a number, got " + describe(v));
+      else if (!(x > 0 && x < 1))
+        problem(field, "must be in (0, 1), a fraction of the mean, got " + to_toml_text(v));
+      else
+        t.ci_rel = x;
+    } else if (field == "min" || field == "max" || field == "batch") {
+      const std::int64_t least = field == "min" ? 2 : 1;  // an interval needs 2 samples
+      if (v.kind != ParamValue::Kind::integer)
+        problem(field, "expected an integer, got " + describe(v));
+      else if (v.integer < least || v.integer > static_cast<std::int64_t>(kMaxJobs))
+        problem(field, "must be in [" + std::to_string(least) + ", " + std::to_string(kMaxJobs) +
+                           "], got " + std::to_string(v.integer));
+      else
+        (field == "min" ? t.min : field == "max" ? t.max : t.batch) = static_cast<int>(v.integer);
+    } else {
+      problem(field,
+              "unknown field; realizations = { min = 20, max = 2000, ci_rel = 0.01 } "
+              "(and batch, by default min) or one integer");
+    }
+  }
+  for (const char* field : {"min", "max", "ci_rel"})
+    if (!precision_table_->contains(field)) problem(field, "is missing");
+  if (!ok) return;
+  if (t.max < t.min) {
+    problem("max",
+            "must be at least min (" + std::to_string(t.min) + "), got " + std::to_string(t.max));
+    return;
+  }
+  if (t.batch == 0) t.batch = t.min;
+  run_.precision = t;
+  run_.realizations = t.max;
 }
 
 void JobFileReader::read_algorithms(const Entry& e) {
@@ -522,6 +577,7 @@ params::SweepPlan JobFileReader::read(std::string_view text) {
       read_zip(*node.as_table(), static_cast<int>(key.source().begin.line), entries);
       continue;
     }
+    if (key.str() == "realizations" && node.is_table()) precision_table_ = node.as_table();
     entries.push_back({std::string(key.str()), static_cast<int>(key.source().begin.line),
                        static_cast<int>(key.source().begin.column), from_toml(node),
                        node.is_table()});
@@ -548,6 +604,7 @@ params::SweepPlan JobFileReader::read(std::string_view text) {
   plan.job_file_hash = fnv1a64(text);
   plan.seed = run_.seed;
   plan.realizations = run_.realizations;
+  plan.precision = run_.precision;
   plan.algorithms = run_.algorithms;
   if (!too_large_) expand(plan);
   if (!problems_.empty()) {

@@ -51,6 +51,11 @@ ShardSplit split_shards(const params::SweepPlan& plan, int count) {
                                 " jobs into " + std::to_string(count) +
                                 " shards (at least 1, at most one shard per job)");
   }
+  if (plan.precision.active() && count > 1)
+    throw std::invalid_argument(
+        plan.job_file_path +
+        ": realizations: a precision-driven sweep cannot be sharded: each point's stopping "
+        "rule needs all its realizations in one file (split the job file by points instead)");
   const JobCosts costs(plan);
   std::vector<double> prefix(jobs + 1, 0.0);
   for (std::size_t i = 0; i < jobs; ++i) prefix[i + 1] = prefix[i] + costs.of(i);

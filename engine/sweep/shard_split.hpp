@@ -28,7 +28,8 @@ struct ShardSplit {
   std::vector<double> costs;        // expected seconds on one core, per shard
 };
 
-// Throws std::invalid_argument when count < 1 or count exceeds the job count.
+// Throws std::invalid_argument when count < 1 or count exceeds the job count,
+// and for a precision-driven plan (params::PrecisionTarget) with count > 1.
 ShardSplit split_shards(const params::SweepPlan& plan, int count);
 
 // One line per shard: "shard 0/3: jobs 0-99 (100 jobs; expected 12.3 s on one core)".

@@ -8,6 +8,7 @@
 
 #include "engine/params/param_key.hpp"
 #include "engine/sweep/job_file.hpp"
+#include "engine/sweep/shard_split.hpp"
 
 using namespace isac;
 
@@ -628,4 +629,50 @@ TEST_CASE("[zip]: what a group refuses", "[job_file][zip][errors]") {
               "in its first or last slot, a 3D step of 22.360679774997898 m, more than "
               "speed_max_3d * horizon / slots = 20.0 m (at 1 of 2 points, first where uavs = 5, "
               "slots = 50)"});
+}
+
+// `realizations = { min, max, ci_rel, batch }`: the precision-driven form of
+// the key, its defaults, and one line per problem naming the field.
+TEST_CASE("a precision target plans its most realizations per point", "[job_file][precision]") {
+  const params::SweepPlan plan = plan_of(
+      "realizations = { min = 20, max = 200, ci_rel = 0.01 }\ncrb_threshold = [1e-6, 5e-6]\n"
+      "algorithms = [\"fixed\", \"bfwot\"]\n");
+  CHECK(plan.precision.active());
+  CHECK(plan.precision.min == 20);
+  CHECK(plan.precision.max == 200);
+  CHECK(plan.precision.batch == 20);  // by default one batch is min realizations
+  CHECK(plan.precision.ci_rel == 0.01);
+  CHECK(plan.realizations == 200);
+  CHECK(plan.job_count() == 2 * 200 * 2);
+
+  const params::SweepPlan fixed = plan_of("realizations = 7\n");
+  CHECK_FALSE(fixed.precision.active());
+  CHECK(fixed.realizations == 7);
+
+  CHECK(plan_of("realizations = { min = 2, max = 2, ci_rel = 0.5, batch = 3 }\n").precision.batch ==
+        3);
+}
+
+TEST_CASE("a bad precision target is refused field by field", "[job_file][precision]") {
+  CHECK(problems_of("realizations = { min = 20, max = 200 }\n") ==
+        Lines{"job.toml:1: realizations.ci_rel: is missing"});
+  CHECK(problems_of("realizations = { min = 1, max = 200, ci_rel = 0.1 }\n") ==
+        Lines{"job.toml:1: realizations.min: must be in [2, 10000000], got 1"});
+  CHECK(problems_of("realizations = { min = 20, max = 10, ci_rel = 0.1 }\n") ==
+        Lines{"job.toml:1: realizations.max: must be at least min (20), got 10"});
+  CHECK(problems_of("realizations = { min = 20, max = 30, ci_rel = 1.5 }\n") ==
+        Lines{"job.toml:1: realizations.ci_rel: must be in (0, 1), a fraction of the mean, got "
+              "1.5"});
+  CHECK(problems_of("realizations = { min = 20, max = 30, ci_rel = \"1%\" }\n") ==
+        Lines{"job.toml:1: realizations.ci_rel: expected a number, got a string (\"1%\")"});
+  const Lines unknown = problems_of("realizations = { min = 2, max = 3, ci_rel = 0.1, n = 4 }\n");
+  REQUIRE(unknown.size() == 1);
+  CHECK_THAT(unknown[0], Catch::StartsWith("job.toml:1: realizations.n: unknown field"));
+}
+
+TEST_CASE("a precision-driven sweep is not split into shards", "[job_file][precision]") {
+  const params::SweepPlan plan = plan_of("realizations = { min = 4, max = 40, ci_rel = 0.05 }\n");
+  CHECK(sweep::split_shards(plan, 1).bounds.back() == plan.job_count());
+  CHECK_THROWS_WITH(sweep::split_shards(plan, 2),
+                    Catch::Contains("a precision-driven sweep cannot be sharded"));
 }
