@@ -6,7 +6,9 @@
 # the tasks, e.g. --array=2 for task 2 alone). A task whose shard file exists
 # resumes it, so a failed, cancelled or preempted task is simply submitted
 # again. Threads: SLURM_CPUS_PER_TASK (--cpus-per-task), else 1. The isac
-# binary: $ISAC, else build/isac under the submission directory.
+# binary: $ISAC from the submitting environment (sbatch --export=ALL; a
+# path with a comma cannot go through --export=ALL,ISAC=...), else build/isac
+# under the submission directory.
 #SBATCH --job-name=isac-sweep
 #SBATCH --cpus-per-task=1
 set -euo pipefail
@@ -23,6 +25,7 @@ out=$outdir/shard_$index.h5
 mkdir -p "$outdir"
 resume=()
 [ -e "$out" ] && resume=(--resume)
-echo "isac-sweep: shard $index/$count of $job on $(hostname) with $threads threads -> $out" \
+echo "isac-sweep: shard $index/$count of $job as job ${SLURM_ARRAY_JOB_ID:-?}_$index on $(hostname)" \
+  "with $threads threads -> $out" \
   "${resume[*]}" >&2
 exec "$isac" run "$job" -o "$out" --shard "$index/$count" --threads "$threads" --quiet "${resume[@]}"
