@@ -70,4 +70,8 @@ if(ISAC_SYSTEM_PYTHON)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_slurm_sweep.sh $<TARGET_FILE:isac>)
   set_tests_properties("slurm: a sharded sweep on a local Slurm cluster equals the one-machine run"
                        PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
+  add_test(NAME "slurm: local-cluster.sh stop ends the running tasks before the daemons"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_slurm_stop.sh $<TARGET_FILE:isac>)
+  set_tests_properties("slurm: local-cluster.sh stop ends the running tasks before the daemons"
+                       PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
 endif()

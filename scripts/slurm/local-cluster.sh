@@ -3,7 +3,7 @@
 # against a real scheduler (docs/cluster.md):
 #   scripts/slurm/local-cluster.sh start    # munged + slurmctld + slurmd, then waits for the node
 #   scripts/slurm/local-cluster.sh status   # prints the SLURM_CONF to export and sinfo
-#   scripts/slurm/local-cluster.sh stop     # stops all three and removes the state folder
+#   scripts/slurm/local-cluster.sh stop     # ends the jobs, stops all three, removes the state folder
 # Everything lives in one state folder (ISAC_SLURM_DIR, default
 # ${TMPDIR:-/tmp}/isac-slurm-$(id -u)): munge key and socket, slurm.conf, spool,
 # logs. Cgroup-free (proctrack/linuxproc, task/none), no systemd, no
@@ -89,8 +89,9 @@ wait_for_node() {
 }
 
 start() {
-  command -v slurmctld >/dev/null && command -v munged >/dev/null && command -v sbatch >/dev/null ||
+  if ! command -v slurmctld >/dev/null || ! command -v munged >/dev/null || ! command -v sbatch >/dev/null; then
     "$root/scripts/install-deps.sh" slurm
+  fi
   mkdir -p "$state/ctld" "$state/spool"
   [ -s "$conf" ] || write_config
   start_munge
@@ -104,8 +105,79 @@ start() {
   echo "local-cluster: up; export SLURM_CONF=$conf"
 }
 
+# This script and its ancestors, which must survive a stop run from inside
+# one of the cluster's jobs.
+ancestors() {
+  local pid=$$ stat
+  while [ "$pid" -gt 1 ] 2>/dev/null; do
+    echo "$pid"
+    stat=$(cat "/proc/$pid/stat" 2>/dev/null) || return 0
+    stat=${stat##*) }
+    read -r _ pid _ <<<"$stat"
+  done
+}
+
+# The processes of this cluster's jobs: slurmstepd (it inherits slurmd's
+# SLURM_CONF=$conf) and the job's processes (slurmstepd sets SLURM_CONF and
+# SLURM_JOB_ID for them). Found by environment, since slurmstepd is not a
+# child of slurmd and a job may outlive both. The daemons themselves have no
+# SLURM_JOB_ID; a shell that exported SLURM_CONF has none either.
+cluster_processes() {
+  local p pid kv ours job comm
+  local -A skip=()
+  for pid in $(ancestors); do skip[$pid]=1; done
+  for p in /proc/[0-9]*; do
+    pid=${p#/proc/}
+    [ -z "${skip[$pid]:-}" ] || continue
+    ours=0 job=0
+    while IFS= read -r -d '' kv; do
+      case "$kv" in
+        "SLURM_CONF=$conf") ours=1 ;;
+        SLURM_JOB_ID=*) job=1 ;;
+      esac
+    done 2>/dev/null <"$p/environ" || continue
+    [ $ours -eq 1 ] || continue
+    comm=$(cat "$p/comm" 2>/dev/null) || continue
+    if [ $job -eq 1 ] || [ "$comm" = slurmstepd ]; then echo "$pid"; fi
+  done
+}
+
+# Ends every job before the daemons go: slurmstepd survives slurmd, so a job
+# left running would go on writing its shard file and hold its lock against
+# the task's next attempt. scancel lets the scheduler end them (SIGTERM, then
+# SIGKILL after KillWait); whatever is left after that is killed here.
+stop_jobs() {
+  local ids pids deadline=$((SECONDS + ${ISAC_SLURM_STOP_TIMEOUT:-30}))
+  if pid_alive "$state/slurmctld.pid"; then
+    ids=$(SLURM_CONF=$conf squeue -h -o %F 2>/dev/null | sort -u || true)
+    if [ -n "$ids" ]; then
+      # shellcheck disable=SC2086 # one job id per word
+      SLURM_CONF=$conf scancel $ids 2>/dev/null || true
+      while [ $SECONDS -lt $deadline ] && [ -n "$(SLURM_CONF=$conf squeue -h -o %i 2>/dev/null || true)" ]; do
+        sleep 0.5
+      done
+      # A step's slurmstepd ends shortly after its job.
+      deadline=$((SECONDS + 5))
+      while [ $SECONDS -lt $deadline ] && [ -n "$(cluster_processes)" ]; do sleep 0.2; done
+    fi
+  fi
+  # Without a controller (or past the timeout) nothing else will end them.
+  pids=$(cluster_processes)
+  [ -n "$pids" ] || return 0
+  echo "local-cluster: killing leftover job processes: $(tr '\n' ' ' <<<"$pids")" >&2
+  # shellcheck disable=SC2086 # one pid per word
+  kill -TERM $pids 2>/dev/null || true
+  for _ in $(seq 30); do [ -n "$(cluster_processes)" ] || return 0; sleep 0.1; done
+  pids=$(cluster_processes)
+  # shellcheck disable=SC2086 # one pid per word
+  [ -z "$pids" ] || kill -KILL $pids 2>/dev/null || true
+  for _ in $(seq 30); do [ -n "$(cluster_processes)" ] || return 0; sleep 0.1; done
+  echo "local-cluster: processes still running after SIGKILL: $(cluster_processes | tr '\n' ' ')" >&2
+}
+
 stop() {
   local f pid
+  stop_jobs
   for f in "$state/slurmd.pid" "$state/slurmctld.pid" "$state/munge/munged.pid"; do
     pid_alive "$f" || continue
     pid=$(cat "$f")
