@@ -75,3 +75,11 @@ if(ISAC_SYSTEM_PYTHON)
   set_tests_properties("slurm: local-cluster.sh stop ends the running tasks before the daemons"
                        PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
+
+# scripts/slurm/submit.sh against stand-ins for sbatch, squeue and scancel:
+# its refusals, the environment and log names of the tasks and a
+# resubmission's dependencies, without a cluster (fast, every preset).
+add_test(NAME "scripts: slurm/submit.sh refusals, ISAC, logs and resubmission dependencies"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_submit.sh $<TARGET_FILE:isac>)
+set_tests_properties("scripts: slurm/submit.sh refusals, ISAC, logs and resubmission dependencies"
+                     PROPERTIES LABELS scripts TIMEOUT 120)
