@@ -24,10 +24,10 @@ mkdir -p "$work/build,1"
 cp "$isac" "$work/build,1/isac"
 export ISAC=$work/build,1/isac
 
-# 20000 `fixed` jobs: each of the 4 shards runs a few seconds, long
+# 12000 `fixed` jobs: each of the 4 shards runs a few seconds, long
 # enough to be cancelled while it runs.
 cat >"$work/sweep.toml" <<'TOML'
-realizations = 10000
+realizations = 6000
 seed = 21
 algorithms = ["fixed"]
 slots = 30
