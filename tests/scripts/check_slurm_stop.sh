@@ -2,7 +2,8 @@
 # `scripts/slurm/local-cluster.sh stop` while tasks run: it must end the
 # jobs before the daemons, so that no slurmstepd or isac of the cluster is
 # left writing a shard file (and holding its lock). Then, on a cluster
-# started again, the resubmitted tasks resume their shards. Exit 77 (ctest: skipped) only when Slurm cannot start here.
+# started again, the resubmitted tasks resume their shards. Exit 77
+# (ctest: skipped) only when Slurm cannot start here.
 #   tests/scripts/check_slurm_stop.sh BUILD/isac
 set -euo pipefail
 isac=$(realpath "$1")
@@ -12,8 +13,10 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 start_cluster
 conf=$SLURM_CONF
 
-# 2 shards of about half a minute each: still running when the stop is
-# over, had it not ended them.
+# A shard per core, up to 2, of about half a minute each: all running at
+# once, and still running when the stop is over, had it not ended them.
+n=$(($(nproc) >= 2 ? 2 : 1))
+last=$((n - 1))
 cat >"$work/sweep.toml" <<'TOML'
 realizations = 15000
 seed = 5
@@ -22,14 +25,16 @@ slots = 30
 p_max_dbm = [25, 30]
 TOML
 
-read -r array merge < <("$root/scripts/slurm/submit.sh" "$work/sweep.toml" "$work/out" 2)
-echo "submitted array $array, merge $merge"
-both_running() { # the tasks of $array
-  not_failed "${array}_0" "${array}_1"
-  is_state "${array}_0" RUNNING && is_state "${array}_1" RUNNING &&
-    [ -e "$work/out/shard_0.h5" ] && [ -e "$work/out/shard_1.h5" ]
+read -r array merge < <("$root/scripts/slurm/submit.sh" "$work/sweep.toml" "$work/out" "$n")
+echo "submitted array $array of $n tasks, merge $merge"
+all_running() { # the tasks of $array
+  local i
+  for ((i = 0; i < n; i++)); do
+    not_failed "${array}_$i"
+    is_state "${array}_$i" RUNNING && [ -e "$work/out/shard_$i.h5" ] || return 1
+  done
 }
-wait_until "both tasks to run" both_running
+wait_until "every task to run" all_running
 
 # The processes the cluster started for its jobs (slurmstepd and what runs
 # under it carry the cluster's SLURM_CONF), by pid and name.
@@ -58,7 +63,7 @@ while read -r pid comm; do
 done <<<"$before"
 left=$(job_processes)
 [ -z "$left" ] || fail "processes of the stopped cluster still run: $left"
-for i in 0 1; do
+for ((i = 0; i < n; i++)); do
   flock -n "$work/out/shard_$i.h5.isac-lock" true || fail "shard_$i.h5 is still locked after the stop"
 done
 
@@ -66,13 +71,13 @@ done
 # tasks resume their shards, which they could not while the old attempts
 # held the locks.
 start_cluster
-read -r array2 merge2 < <("$root/scripts/slurm/submit.sh" "$work/sweep.toml" "$work/out" 2 0-1)
+read -r array2 merge2 < <("$root/scripts/slurm/submit.sh" "$work/sweep.toml" "$work/out" "$n" "0-$last")
 echo "resubmitted as array $array2, merge $merge2"
 array=$array2
-wait_until "both tasks to run again" both_running
+wait_until "every task to run again" all_running
 sleep 2
-not_failed "${array2}_0" "${array2}_1"
-for i in 0 1; do
+for ((i = 0; i < n; i++)); do
+  not_failed "${array2}_$i"
   grep -q -- '--resume' "$work/out/logs/shard_$i.$array2.out" || fail "task $i's new attempt did not resume its shard"
 done
 ! grep -l "being written by another" "$work"/out/logs/*.out || fail "a task found its shard still locked"
