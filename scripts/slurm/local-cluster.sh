@@ -105,8 +105,8 @@ start() {
   echo "local-cluster: up; export SLURM_CONF=$conf"
 }
 
-# This script and its ancestors, which must survive a stop run from inside
-# one of the cluster's jobs.
+# This script and its ancestors: never taken for a job's processes, even
+# where their environment would say so (a shell inside a job of the cluster).
 ancestors() {
   local pid=$$ stat
   while [ "$pid" -gt 1 ] 2>/dev/null; do
@@ -125,7 +125,7 @@ ancestors() {
 cluster_processes() {
   local p pid kv ours job comm
   local -A skip=()
-  for pid in $(ancestors); do skip[$pid]=1; done
+  for pid in $(ancestors) "$BASHPID"; do skip[$pid]=1; done
   for p in /proc/[0-9]*; do
     pid=${p#/proc/}
     [ -z "${skip[$pid]:-}" ] || continue
