@@ -70,4 +70,16 @@ if(ISAC_SYSTEM_PYTHON)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_slurm_sweep.sh $<TARGET_FILE:isac>)
   set_tests_properties("slurm: a sharded sweep on a local Slurm cluster equals the one-machine run"
                        PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
+  add_test(NAME "slurm: local-cluster.sh stop ends the running tasks before the daemons"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_slurm_stop.sh $<TARGET_FILE:isac>)
+  set_tests_properties("slurm: local-cluster.sh stop ends the running tasks before the daemons"
+                       PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
+
+# scripts/slurm/submit.sh against stand-ins for sbatch, squeue and scancel:
+# its refusals, the environment and log names of the tasks and a
+# resubmission's dependencies, without a cluster (fast, every preset).
+add_test(NAME "scripts: slurm/submit.sh refusals, ISAC, logs and resubmission dependencies"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_submit.sh $<TARGET_FILE:isac>)
+set_tests_properties("scripts: slurm/submit.sh refusals, ISAC, logs and resubmission dependencies"
+                     PROPERTIES LABELS scripts TIMEOUT 120)
