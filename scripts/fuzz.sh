@@ -6,14 +6,15 @@
 # sanitizer report, or input slower than 20 s; the input is saved under
 # build-fuzz/artifacts/<target>/ to add to fuzz/crashes/ once fixed.
 #   scripts/fuzz.sh 30            30 s per target (what .ci/run does)
-#   scripts/fuzz.sh 600 sdpa      one target (job_file, eval_json, sdpa, results_file)
+#   scripts/fuzz.sh 600 sdpa      one target (job_file, eval_json, sdpa, results_file,
+#                                 results_bytes, merge)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 seconds=${1:?usage: scripts/fuzz.sh SECONDS [TARGET...]}
 shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(job_file eval_json sdpa results_file)
+[ ${#targets[@]} -eq 0 ] && targets=(job_file eval_json sdpa results_file results_bytes merge)
 
 scripts/install-deps.sh --fuzz
 cmake --preset fuzz >/dev/null
@@ -25,6 +26,8 @@ for t in "${targets[@]}"; do
   mkdir -p "$work" "$artifacts" "fuzz/crashes/$t"
   max_len=8192
   [ "$t" = results_file ] && max_len=192  # 16 edits of 12 bytes
+  [ "$t" = results_bytes ] && max_len=320  # 64 byte edits of 5 bytes
+  [ "$t" = merge ] && max_len=321          # the shard's byte, then 64 byte edits
   echo "fuzz: $t for ${seconds} s" >&2
   start=$(date +%s)
   # UBSan reports abort (fatal) and carry a stack; ASan's leak check stays on.

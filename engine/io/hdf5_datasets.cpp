@@ -73,7 +73,7 @@ GroupHandle create_group(hid_t file_id, const std::string& path, const std::stri
 
 DatasetHandle create_row_dataset(hid_t file_id, const std::string& path, hid_t type,
                                  const std::vector<hsize_t>& dims, const std::string& file,
-                                 Allocation allocation) {
+                                 Allocation allocation, hsize_t chunk_limit) {
   std::vector<hsize_t> max_dims = dims;
   max_dims[0] = H5S_UNLIMITED;
   const DataspaceHandle space(
@@ -85,6 +85,7 @@ DatasetHandle create_row_dataset(hid_t file_id, const std::string& path, hid_t t
   std::vector<hsize_t> chunk = dims;
   for (hsize_t& c : chunk) c = std::max<hsize_t>(c, 1);
   chunk[0] = chunk_rows(dims[0], row_bytes);
+  if (chunk_limit > 0) chunk[0] = std::min(chunk[0], chunk_limit);
 
   const PropertyListHandle dcpl(H5Pcreate(H5P_DATASET_CREATE), file, "H5Pcreate(dataset)");
   check_hdf5(H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()), file,
@@ -92,6 +93,11 @@ DatasetHandle create_row_dataset(hid_t file_id, const std::string& path, hid_t t
   check_hdf5(H5Pset_alloc_time(dcpl.get(), allocation == Allocation::early ? H5D_ALLOC_TIME_EARLY
                                                                            : H5D_ALLOC_TIME_INCR),
              file, "H5Pset_alloc_time(" + path + ")");
+  if (allocation == Allocation::compressed) {
+    // Byte shuffling groups the equal high bytes of offsets and counts.
+    check_hdf5(H5Pset_shuffle(dcpl.get()), file, "H5Pset_shuffle(" + path + ")");
+    check_hdf5(H5Pset_deflate(dcpl.get(), 4), file, "H5Pset_deflate(" + path + ")");
+  }
   check_hdf5(H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_ALLOC), file,
              "H5Pset_fill_time(" + path + ")");
   const unsigned char zero[16] = {};

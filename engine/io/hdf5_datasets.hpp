@@ -18,20 +18,30 @@ GroupHandle create_group(hid_t file_id, const std::string& path, const std::stri
 // `early`: all space allocated and zero-filled at creation. `on_write`: a chunk
 // is allocated when first written (unwritten rows read as zeros); see
 // allocate_rows().
-enum class Allocation { early, on_write };
+// early: allocated and zero-filled now. on_write: allocated by the first
+// write of each chunk (a shard's rows, written at creation). compressed:
+// shuffled and deflated, for a table written once at creation and never
+// again (a shard file's copies of the sweep's job tables, mostly repeats).
+enum class Allocation { early, on_write, compressed };
 
 // Creates a dataset of `dims` whose rows are chunked, whose first dimension is
 // unlimited (so a plan can grow later), and whose space is allocated and
-// zero-filled now: afterwards writing rows changes raw data only, never HDF5
-// metadata, which is what lets a killed writer leave a readable file.
+// zero-filled now (Allocation::early): afterwards writing rows changes raw
+// data only, never HDF5 metadata, which is what lets a killed writer leave a
+// readable file.
+// `chunk_limit` > 0 caps the rows of a chunk: a shard file's rows are a
+// small range of a long dataset, and a chunk of the usual size would be
+// mostly padding there.
 DatasetHandle create_row_dataset(hid_t file_id, const std::string& path, hid_t type,
                                  const std::vector<hsize_t>& dims, const std::string& file,
-                                 Allocation allocation = Allocation::early);
+                                 Allocation allocation = Allocation::early,
+                                 hsize_t chunk_limit = 0);
 
 template <class T>
 DatasetHandle create_row_dataset(hid_t file_id, const std::string& path,
-                                 const std::vector<hsize_t>& dims, const std::string& file) {
-  return create_row_dataset(file_id, path, native_type<T>(), dims, file);
+                                 const std::vector<hsize_t>& dims, const std::string& file,
+                                 Allocation allocation = Allocation::early) {
+  return create_row_dataset(file_id, path, native_type<T>(), dims, file, allocation);
 }
 
 // Rows per chunk of a row dataset, and the bytes its chunks take on disk
@@ -91,8 +101,9 @@ std::vector<T> read_all(hid_t file_id, const std::string& path, const std::strin
 // A fully written row dataset in one call.
 template <class T>
 void write_row_table(hid_t file_id, const std::string& path, const std::vector<hsize_t>& dims,
-                     const std::vector<T>& values, const std::string& file) {
-  const DatasetHandle dataset = create_row_dataset<T>(file_id, path, dims, file);
+                     const std::vector<T>& values, const std::string& file,
+                     Allocation allocation = Allocation::early) {
+  const DatasetHandle dataset = create_row_dataset<T>(file_id, path, dims, file, allocation);
   if (dims[0] > 0) write_rows(dataset, 0, dims[0], values.data(), path, file);
 }
 

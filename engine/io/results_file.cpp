@@ -220,7 +220,8 @@ void ResultsFile::build_temporary(const std::string& temporary, const ResultsMan
   if (id < 0) throw Hdf5Error(temporary, "H5Fcreate");
   ResultsFile building(temporary, FileHandle(id, temporary, "H5Fcreate"), shapes);
   try {
-    write_manifest(building.file_.get(), manifest, temporary);
+    write_manifest(building.file_.get(), manifest, temporary,
+                   sparse ? Allocation::compressed : Allocation::early);
     write_provenance(building.file_.get(), origin.build, shard, origin.runs, temporary);
     building.create_datasets(sparse);
     building.close();
@@ -274,14 +275,19 @@ void ResultsFile::create_datasets(const ShardRange* sparse) {
   const hsize_t jobs = shapes_.size();
   // A shard file allocates the rows of its own jobs now, so that writing them
   // changes raw data only; the rows of other shards' jobs never take space.
+  // Its chunks are an eighth of its rows at most, so that the chunks at
+  // either end of its range pad it by a quarter at most.
   const auto make = [&](const std::string& name, hid_t type, hsize_t rows, hsize_t first,
                         hsize_t count) {
     const DatasetHandle dataset = create_row_dataset(
-        id, name, type, {rows}, path_, sparse ? Allocation::on_write : Allocation::early);
+        id, name, type, {rows}, path_, sparse ? Allocation::on_write : Allocation::early,
+        sparse ? std::max<hsize_t>(1, (count + 7) / 8) : 0);
     if (sparse) allocate_rows(dataset, type, first, count, name, path_);
   };
   const hsize_t first = sparse ? sparse->begin : 0;
   const hsize_t count = sparse ? sparse->size() : jobs;
+  // A shard's copies of the sweep-wide tables are written once, here.
+  const Allocation tables = sparse ? Allocation::compressed : Allocation::early;
   create_group(id, layout::kResultsGroup, path_);
   for (const layout::ScalarField& f : layout::scalar_fields()) {
     make(layout::result_path(f.name), native_type<double>(), jobs, first, count);
@@ -296,7 +302,7 @@ void ResultsFile::create_datasets(const ShardRange* sparse) {
     const auto at = [&](hsize_t job) { return static_cast<hsize_t>(offsets[job]); };
     make(layout::result_path(field.name), native_type<double>(), at(jobs), at(first),
          at(first + count) - at(first));
-    write_row_table(id, layout::offset_path(field.name), {jobs + 1}, offsets, path_);
+    write_row_table(id, layout::offset_path(field.name), {jobs + 1}, offsets, path_, tables);
     const auto rank = static_cast<std::size_t>(field.rank);
     std::vector<std::int64_t> shape_rows;
     shape_rows.reserve(shapes_.size() * rank);
@@ -304,7 +310,7 @@ void ResultsFile::create_datasets(const ShardRange* sparse) {
       const layout::ArrayShape shape = field.shape(s);
       shape_rows.insert(shape_rows.end(), shape.begin(), shape.begin() + field.rank);
     }
-    write_row_table(id, layout::shape_path(field.name), {jobs, rank}, shape_rows, path_);
+    write_row_table(id, layout::shape_path(field.name), {jobs, rank}, shape_rows, path_, tables);
   }
 }
 

@@ -154,7 +154,8 @@ ResultsManifest manifest_from_plan(const params::SweepPlan& plan,
   return m;
 }
 
-void write_manifest(hid_t file_id, const ResultsManifest& m, const std::string& path) {
+void write_manifest(hid_t file_id, const ResultsManifest& m, const std::string& path,
+                    Allocation job_tables) {
   write_attribute(file_id, layout::kFormatAttr, std::string(layout::kFormatName), path);
   write_attribute(file_id, layout::kFormatVersionAttr, m.format_version, path);
   write_attribute(file_id, layout::kEngineVersionAttr, m.engine_version, path);
@@ -187,9 +188,9 @@ void write_manifest(hid_t file_id, const ResultsManifest& m, const std::string& 
   }
   write_string_list(file_id, layout::kPointJson, m.point_json, path);
   const hsize_t n = m.job_count();
-  write_row_table(file_id, layout::kJobPoint, {n}, m.job_point, path);
-  write_row_table(file_id, layout::kJobRealization, {n}, m.job_realization, path);
-  write_row_table(file_id, layout::kJobAlgorithm, {n}, m.job_algorithm, path);
+  write_row_table(file_id, layout::kJobPoint, {n}, m.job_point, path, job_tables);
+  write_row_table(file_id, layout::kJobRealization, {n}, m.job_realization, path, job_tables);
+  write_row_table(file_id, layout::kJobAlgorithm, {n}, m.job_algorithm, path, job_tables);
 }
 
 ResultsManifest read_manifest(hid_t file_id, const std::string& path) {

@@ -9,6 +9,7 @@
 
 #include <hdf5.h>
 
+#include "engine/io/hdf5_datasets.hpp"
 #include "engine/params/sweep_plan.hpp"
 
 namespace isac::io {
@@ -48,7 +49,10 @@ struct ResultsManifest {
 ResultsManifest manifest_from_plan(const params::SweepPlan& plan,
                                    const std::string& engine_version);
 
-void write_manifest(hid_t file_id, const ResultsManifest& manifest, const std::string& path);
+// `job_tables`: how the per-job tables of /jobs are stored (compressed in a
+// shard file, hdf5_datasets.hpp).
+void write_manifest(hid_t file_id, const ResultsManifest& manifest, const std::string& path,
+                    Allocation job_tables = Allocation::early);
 
 // Throws ResultsFileError when the file is not an isac results file, was
 // written by a newer format, or its manifest is damaged.
