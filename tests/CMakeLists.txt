@@ -39,7 +39,7 @@ endfunction()
 
 isac_test(model engine/model isac_model)
 isac_test(scenario engine/scenario isac_scenario)
-isac_test(trajectory engine/trajectory isac_trajectory)
+isac_test(trajectory engine/trajectory isac_trajectory isac_algorithms)
 isac_test(beamforming engine/beamforming isac_beamforming isac_algorithms isac_sweep)
 isac_test(algorithms engine/algorithms isac_algorithms)
 isac_test(params engine/params isac_params isac_trajectory tomlplusplus::tomlplusplus)
