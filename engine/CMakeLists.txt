@@ -10,10 +10,13 @@ isac_library(isac_params params isac_catalog nlohmann_json::nlohmann_json)
 isac_library(isac_sweep sweep isac_params isac_algorithms tomlplusplus::tomlplusplus
              OpenMP::OpenMP_CXX)
 isac_library(isac_io io isac_params hdf5::hdf5 nlohmann_json::nlohmann_json)
+isac_library(isac_run run isac_sweep isac_io)
+target_compile_definitions(isac_run PRIVATE ISAC_VERSION="${PROJECT_VERSION}")
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(isac ${cli_srcs})
-target_link_libraries(isac PRIVATE isac_io isac_sweep isac_params isac_conic isac_rl CLI11::CLI11)
+target_link_libraries(isac PRIVATE isac_run isac_io isac_sweep isac_params isac_conic isac_rl
+                      CLI11::CLI11)
 target_compile_definitions(isac PRIVATE ISAC_VERSION="${PROJECT_VERSION}")
 set_target_properties(isac PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -14,7 +14,7 @@
 #include "engine/params/sweep_plan.hpp"
 #include "engine/sweep/shard_split.hpp"
 
-namespace isac::cli {
+namespace isac::run {
 
 // The jobs a new file owns: all of them, or shard `spec` of the cost-balanced split.
 io::ShardRange shard_range(const params::SweepPlan& plan,
@@ -35,4 +35,4 @@ std::size_t done_within(const std::vector<std::uint8_t>& done, const io::ShardRa
 std::optional<io::RunLog> begin_run_record(const io::ResultsFile& file, int threads,
                                            const io::ShardRange& range);
 
-}  // namespace isac::cli
+}  // namespace isac::run

@@ -1,11 +1,11 @@
-#include "engine/cli/run_shard.hpp"
+#include "engine/run/shard_run.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
 #include "engine/io/results_error.hpp"
 
-namespace isac::cli {
+namespace isac::run {
 
 io::ShardRange shard_range(const params::SweepPlan& plan,
                            const std::optional<sweep::ShardSpec>& spec) {
@@ -63,4 +63,4 @@ std::optional<io::RunLog> begin_run_record(const io::ResultsFile& file, int thre
   return log;
 }
 
-}  // namespace isac::cli
+}  // namespace isac::run
