@@ -13,6 +13,11 @@ option(ISAC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(ISAC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ISAC_BUILD_BENCH "Build the benchmark programs" ON)
 option(ISAC_FUZZ "Build the libFuzzer targets of fuzz/ (clang)" OFF)
+# The Python package links the engine's static libraries into a shared
+# module; a sanitized or fuzzing build could not be loaded by a plain python.
+include(CMakeDependentOption)
+cmake_dependent_option(ISAC_BUILD_PYTHON "Build the isac Python package (pybind11)" ON
+                       "NOT ISAC_SANITIZE;NOT ISAC_FUZZ" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(ISAC_SANITIZE)
@@ -38,6 +43,15 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(tomlplusplus REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 include(cmake/SuiteSparse.cmake)
+if(ISAC_BUILD_PYTHON)
+  # The static libraries end up inside the extension module too. Without
+  # -fno-semantic-interposition, -fPIC would stop GCC inlining and cloning
+  # the libraries' own exported functions, slowing the executable.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fno-semantic-interposition)
+  endif()
+endif()
 
 # Every library below takes its sources by glob so that adding a file needs no
 # CMake edit; CONFIGURE_DEPENDS re-globs at build time.
@@ -57,6 +71,9 @@ endfunction()
 add_subdirectory(solvers)
 add_subdirectory(rl)
 add_subdirectory(engine)
+if(ISAC_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(ISAC_BUILD_BENCH)
   add_subdirectory(experiments/bench)
 endif()

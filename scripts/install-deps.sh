@@ -15,6 +15,7 @@ else
     libcli11-dev catch2 libtomlplusplus-dev nlohmann-json3-dev
     coinor-csdp
     python3-matplotlib python3-h5py python3-numpy
+    pybind11-dev python3-dev python3-pytest python3-pandas python3-xarray
   )
   if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-dev libomp-dev); fi
 fi

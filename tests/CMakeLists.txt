@@ -64,6 +64,20 @@ if(ISAC_SYSTEM_PYTHON)
            COMMAND ${ISAC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_plots.py
                    $<TARGET_FILE:isac> proposed a2c bfwot twobf fixed)
   set_tests_properties("scripts: every figure script draws a small sweep" PROPERTIES LABELS scripts)
+  # The isac Python package's pytest suite (tests/python), one ctest per
+  # file so that its parts share the two cores with the other tests.
+  if(TARGET isac_python)
+    file(GLOB isac_pytest_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+    foreach(test_file ${isac_pytest_files})
+      get_filename_component(test_name ${test_file} NAME_WE)
+      add_test(NAME "python: ${test_name}"
+               COMMAND ${ISAC_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider
+                       --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${test_name} ${test_file}
+               WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+      set_tests_properties("python: ${test_name}" PROPERTIES LABELS python
+        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ISAC_BINARY=$<TARGET_FILE:isac>")
+    endforeach()
+  endif()
   # A sharded sweep on a real (one-node, local) Slurm: its own label, run by
   # its own stage of .ci/run, skipped (exit 77) only where Slurm cannot start.
   add_test(NAME "slurm: a sharded sweep on a local Slurm cluster equals the one-machine run"
