@@ -66,6 +66,22 @@ def order_key(algorithm):
     return ORDER.index(algorithm) if algorithm in ORDER else len(ORDER)
 
 
+def import_isac():
+    """The isac package (docs/python.md): from PYTHONPATH if it is there,
+    else from this checkout's build tree (build/python), which the figure
+    scripts use so that scripts/reproduce.sh needs no PYTHONPATH."""
+    import importlib
+    import os
+    import sys
+
+    try:
+        return importlib.import_module("isac")
+    except ImportError:
+        root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        sys.path.insert(0, os.path.join(root, "build", "python"))
+        return importlib.import_module("isac")
+
+
 def save_figure(fig, stem):
     """Writes STEM.png and STEM.pdf, the two formats every figure comes in."""
     fig.tight_layout()

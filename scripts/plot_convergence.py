@@ -21,22 +21,24 @@ from matplotlib.ticker import MaxNLocator  # noqa: E402
 import isac_results  # noqa: E402
 from isac_results import mean_ci  # noqa: E402
 
+isac = isac_results.import_isac()
+
 
 def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
     path, stem = sys.argv[1], sys.argv[2]
     wanted = sys.argv[3:] or ["proposed", "a2c", "sca"]
+    r = isac.load(path)
+    swept = list(r.swept_keys)
+    jobs = r.jobs[r.jobs["done"] & r.jobs["algorithm"].isin(wanted)]
+    histories = r.arrays("history") if len(jobs) else []
     curves = defaultdict(list)
-    with isac_results.Results(path) as r:
-        swept = list(r.swept_keys)
-        for row in r.jobs():
-            if row["algorithm"] not in wanted:
-                continue
-            history = [float(x) for x in r.array("history", row["job"])]
-            if history:
-                key = (isac_results.order_key(row["algorithm"]), row["algorithm"])
-                curves[key + tuple(row[k] for k in swept)].append(history)
+    for row in jobs.to_dict("records"):
+        history = [float(x) for x in histories[row["job"]]]
+        if history:
+            key = (isac_results.order_key(row["algorithm"]), row["algorithm"])
+            curves[key + tuple(row[k] for k in swept)].append(history)
     if not curves:
         sys.exit(f"{path}: no finished {', '.join(wanted)} jobs to plot")
     styles = ["-", "--", ":", "-."]

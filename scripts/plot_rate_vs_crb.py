@@ -1,13 +1,12 @@
 """Fig. 1(b) of the paper: sum rate against the CRB threshold, one line per
 algorithm (and per value of any other swept key), mean and 95% confidence
-interval over realizations; beside it, the share of (slot, target) pairs
-that meet their CRB.
+interval over realizations (isac summary's numbers); beside it, the share
+of (slot, target) pairs that meet their CRB.
 
 usage: /usr/bin/python3 scripts/plot_rate_vs_crb.py RESULTS.h5 OUT_STEM
 writes OUT_STEM.png and OUT_STEM.pdf"""
 import os
 import sys
-from collections import defaultdict
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
@@ -17,43 +16,42 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import isac_results  # noqa: E402
-from isac_results import mean_ci  # noqa: E402
+
+isac = isac_results.import_isac()
 
 
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     path, stem = sys.argv[1], sys.argv[2]
-    groups = defaultdict(lambda: defaultdict(lambda: ([], [])))
-    with isac_results.Results(path) as r:
-        rows = list(r.jobs())
-        swept = list(r.swept_keys)
-    if not rows:
+    r = isac.load(path)
+    if not r.done.any():
         sys.exit(f"{path}: no finished jobs to plot")
-    if "crb_threshold" not in swept:
+    if "crb_threshold" not in r.swept_keys:
         sys.exit(f"{path}: crb_threshold is not swept in this file")
-    others = [k for k in swept if k != "crb_threshold"]
-    for row in rows:
+    others = [k for k in r.swept_keys if k != "crb_threshold"]
+    s = r.summary(by=["algorithm", *others, "crb_threshold"],
+                  metrics=["sum_rate", "crb_satisfaction"])
+    s = s[s["n"] > 0].fillna({"sum_rate_ci95": 0.0, "crb_satisfaction_ci95": 0.0})
+    lines = {}
+    for row in s.to_dict("records"):
         key = (isac_results.order_key(row["algorithm"]), row["algorithm"],
                tuple(row[k] for k in others))
-        rate, sat = groups[key][float(row["crb_threshold"])]
-        rate.append(row["sum_rate"])
-        sat.append(row["crb_satisfaction"])
+        lines.setdefault(key, []).append(row)
 
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
-    for key in sorted(groups):
+    for key in sorted(lines):
         _, algorithm, values = key
-        by_gamma = groups[key]
+        points = sorted(lines[key], key=lambda row: row["crb_threshold"])
         name = isac_results.label(algorithm) + "".join(
             f", {k}={v}" for k, v in zip(others, values))
-        gammas = sorted(by_gamma)
-        stats = [mean_ci(by_gamma[g][0]) for g in gammas]
-        sats = [mean_ci(by_gamma[g][1]) for g in gammas]
-        n = len(by_gamma[gammas[0]][0])
-        ax1.errorbar(gammas, [s[0] for s in stats], yerr=[s[1] for s in stats], marker="o",
-                     capsize=3, label=f"{name} (n={n})")
-        ax2.errorbar(gammas, [s[0] for s in sats], yerr=[s[1] for s in sats], marker="o",
-                     capsize=3, label=name)
+        gammas = [p["crb_threshold"] for p in points]
+        ax1.errorbar(gammas, [p["sum_rate_mean"] for p in points],
+                     yerr=[p["sum_rate_ci95"] for p in points], marker="o", capsize=3,
+                     label=f"{name} (n={points[0]['n']})")
+        ax2.errorbar(gammas, [p["crb_satisfaction_mean"] for p in points],
+                     yerr=[p["crb_satisfaction_ci95"] for p in points], marker="o", capsize=3,
+                     label=name)
     ax1.set_xscale("log")
     ax1.set_xlabel("CRB threshold $\\Gamma$ (rad$^2$)")
     ax1.set_ylabel("sum rate over the horizon (bit/Hz)")

@@ -16,7 +16,6 @@ no such realization, realization 0.
 
 usage: /usr/bin/python3 scripts/plot_trajectories.py RESULTS.h5 OUT_STEM [REALIZATION]
 writes OUT_STEM.png and OUT_STEM.pdf"""
-import json
 import os
 import sys
 from collections import defaultdict
@@ -31,13 +30,14 @@ import numpy as np  # noqa: E402
 
 import isac_results  # noqa: E402
 
+isac = isac_results.import_isac()
+
 STYLES = ["-", "--", ":", "-."]
 
 
-def owners(point_json, key, count):
+def owners(per_uav, count):
     """Owner UAV of each user or target, from the point's users_per_uav or
     targets_per_uav (nodes are stored UAV by UAV)."""
-    per_uav = json.loads(point_json)[key]
     return np.array([u for u, c in enumerate(per_uav) for _ in range(c)][:count])
 
 
@@ -57,33 +57,35 @@ def main():
     path, stem = sys.argv[1], sys.argv[2]
     shown = {}
     distances = defaultdict(list)
-    with isac_results.Results(path) as r:
-        rows = list(r.jobs())
-        if len(sys.argv) == 4:
-            realization = int(sys.argv[3])
-        else:
-            realization = min((row["realization"] for row in rows
-                               if row["algorithm"] == "bfwot" and row["status"] == "ok"),
-                              default=0)
-        for row in rows:
-            job = row["job"]
-            algorithm = row["algorithm"]
-            traj = r.array("trajectory", job)
-            users = r.array("users", job)
-            point = r.point_json[r.point[job]]
-            user_uav = owners(point, "users_per_uav", len(users))
-            distances[algorithm].append(mean_user_distance(traj, users, user_uav))
-            learned = None
-            if algorithm in isac_results.LEARNED:
-                learned = r.array("learned_trajectory", job)
-                distances[algorithm + " (learner's flight)"].append(
-                    mean_user_distance(learned, users, user_uav))
-            if row["realization"] == realization and algorithm not in shown:
-                targets = r.array("targets", job)
-                rejected = learned is not None and not np.array_equal(learned, traj)
-                shown[algorithm] = (learned if learned is not None else traj, users, user_uav,
-                                    targets, owners(point, "targets_per_uav", len(targets)),
-                                    rejected)
+    r = isac.load(path)
+    jobs = r.jobs[r.jobs["done"]]
+    if len(sys.argv) == 4:
+        realization = int(sys.argv[3])
+    else:
+        ok = jobs[(jobs["algorithm"] == "bfwot") & (jobs["status"] == "ok")]
+        realization = int(ok["realization"].min()) if len(ok) else 0
+    arrays = {name: r.arrays(name) for name in ("trajectory", "users", "targets")}
+    learned_flights = r.arrays("learned_trajectory")
+    points = r.points
+    for row in jobs.to_dict("records"):
+        job = row["job"]
+        algorithm = row["algorithm"]
+        traj = arrays["trajectory"][job]
+        users = arrays["users"][job]
+        point = points.iloc[row["point"]]
+        user_uav = owners(point["users_per_uav"], len(users))
+        distances[algorithm].append(mean_user_distance(traj, users, user_uav))
+        learned = None
+        if algorithm in isac_results.LEARNED:
+            learned = learned_flights[job]
+            distances[algorithm + " (learner's flight)"].append(
+                mean_user_distance(learned, users, user_uav))
+        if row["realization"] == realization and algorithm not in shown:
+            targets = arrays["targets"][job]
+            rejected = learned is not None and not np.array_equal(learned, traj)
+            shown[algorithm] = (learned if learned is not None else traj, users, user_uav,
+                                targets, owners(point["targets_per_uav"], len(targets)),
+                                rejected)
     if not shown:
         sys.exit(f"{path}: no finished job of realization {realization} to plot")
 

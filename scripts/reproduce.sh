@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: reproduces Fig. 1 (a)-(c) of the paper. Installs what is
-# missing, builds `isac`, runs the figure job files of one preset and draws
+# missing, builds `isac` and its Python package (the figure scripts read
+# results with it), runs the figure job files of one preset and draws
 # the figures.
 #
 #   scripts/reproduce.sh           quick preset (minutes on 2 cores) -> results/
@@ -20,7 +21,7 @@ esac
 
 scripts/install-deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release --target isac
+cmake --build --preset release --target isac isac_python
 
 mkdir -p "$out"
 python=/usr/bin/python3
