@@ -16,6 +16,7 @@ else
     coinor-csdp
     python3-matplotlib python3-h5py python3-numpy
     pybind11-dev python3-dev python3-pytest python3-pandas python3-xarray
+    python3-nbclient python3-nbformat python3-ipykernel
   )
   if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-dev libomp-dev); fi
 fi
