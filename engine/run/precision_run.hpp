@@ -7,10 +7,10 @@
 #include "engine/params/sweep_plan.hpp"
 #include "engine/sweep/scheduler.hpp"
 
-namespace isac::cli {
+namespace isac::run {
 
 sweep::SweepStats run_to_precision(const params::SweepPlan& plan, io::ResultsFile& file,
                                    sweep::ResultSink& sink, const sweep::SchedulerOptions& options,
                                    sweep::ProgressMeter* progress);
 
-}  // namespace isac::cli
+}  // namespace isac::run

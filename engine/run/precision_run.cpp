@@ -1,10 +1,10 @@
-#include "engine/cli/precision_run.hpp"
+#include "engine/run/precision_run.hpp"
 
 #include <algorithm>
 
 #include "engine/io/precision_rule.hpp"
 
-namespace isac::cli {
+namespace isac::run {
 
 sweep::SweepStats run_to_precision(const params::SweepPlan& plan, io::ResultsFile& file,
                                    sweep::ResultSink& sink, const sweep::SchedulerOptions& options,
@@ -27,4 +27,4 @@ sweep::SweepStats run_to_precision(const params::SweepPlan& plan, io::ResultsFil
   return total;
 }
 
-}  // namespace isac::cli
+}  // namespace isac::run
