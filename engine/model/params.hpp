@@ -31,6 +31,11 @@ struct EnergyConstants {
 // How the optimizers run (job-file keys too, so a sweep can vary them).
 enum class CommStep { conic, closed_form };
 
+// The DDPG replay buffer and minibatch of the paper, defaults of the
+// scenario's replay_size and batch_size and of the learners' settings.
+inline constexpr int kPaperReplaySize = 1600;
+inline constexpr int kPaperBatchSize = 32;
+
 struct AlgorithmSettings {
   int bf_max_iterations = 100;  // FP iterations (communication + sensing step), a cap
   double bf_tolerance = 1e-4;   // stop when the relative objective gain is below
@@ -83,8 +88,8 @@ struct ScenarioParams {
   double crb_threshold = 1e-6;      // rad^2
   double energy_budget = 44e3;      // J per UAV
   EnergyConstants energy;
-  int replay_size = 1600;
-  int batch_size = 32;
+  int replay_size = kPaperReplaySize;
+  int batch_size = kPaperBatchSize;
   AlgorithmSettings algorithm;
   std::vector<Point2> cluster_centres = default_cluster_centres(3);
   double user_radius = 50.0;

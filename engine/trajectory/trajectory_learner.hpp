@@ -7,18 +7,22 @@
 #include <span>
 #include <vector>
 
+#include "engine/model/params.hpp"
 #include "engine/trajectory/uav_env.hpp"
 
 namespace isac::trajectory {
 
 // The values below the paper's are ours, measured on the UAV task
 // (docs/model.md §6.6; docs/rl.md).
+// The first five default to the job-file keys' defaults (rl_episodes,
+// rl_hidden, rl_agents, replay_size, batch_size), defined once in
+// engine/model/params.hpp.
 struct LearnerSettings {
-  int episodes = 70;            // training episodes of N steps each
-  int hidden = 64;              // width of both hidden layers of every network
-  int agents = 4;               // independent learners per step; the best greedy flight is kept
-  int replay_size = 1600;       // DDPG replay buffer (paper)
-  int batch_size = 32;          // DDPG minibatch (paper)
+  int episodes = model::AlgorithmSettings{}.rl_episodes;  // training episodes of N steps each
+  int hidden = model::AlgorithmSettings{}.rl_hidden;      // width of both hidden layers
+  int agents = model::AlgorithmSettings{}.rl_agents;      // independent learners per step
+  int replay_size = model::kPaperReplaySize;              // DDPG replay buffer
+  int batch_size = model::kPaperBatchSize;                // DDPG minibatch
   int warmup_episodes = 1;      // DDPG: the demonstration or random actions, no updates
   int imitation_steps = 200;    // DDPG: behaviour cloning of a demonstration after warm-up
   int evaluations = 20;         // greedy episodes spread over training; the best is kept
