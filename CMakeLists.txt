@@ -13,6 +13,8 @@ option(ISAC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(ISAC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ISAC_BUILD_BENCH "Build the benchmark programs" ON)
 option(ISAC_FUZZ "Build the libFuzzer targets of fuzz/ (clang)" OFF)
+option(ISAC_STATIC_CLI "Link the isac executable statically (no shared library to load at start)"
+       ON)
 
 add_compile_options(-Wall -Wextra)
 if(ISAC_SANITIZE)
@@ -37,6 +39,14 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(tomlplusplus REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
+# toml++ as headers only: Debian's compiled libtomlplusplus.so is a C++ shared
+# library, which the statically linked `isac` (validate) cannot use.
+add_library(isac_toml INTERFACE)
+target_include_directories(isac_toml SYSTEM INTERFACE
+  $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(isac_toml INTERFACE TOML_HEADER_ONLY=1)
+target_compile_features(isac_toml INTERFACE cxx_std_17)
+include(cmake/static_link.cmake)
 include(cmake/SuiteSparse.cmake)
 
 # Every library below takes its sources by glob so that adding a file needs no

@@ -29,4 +29,6 @@ if(ISAC_RL_NATIVE AND ISAC_HAVE_MARCH_NATIVE)
   endif()
 endif()
 
-isac_library(isac_rl . Eigen3::Eigen OpenMP::OpenMP_CXX isac_rl_kernels)
+# A statically linked target (cmake/static_link.cmake: `isac`, which trains
+# nothing) cannot take the kernels' shared object; it must not need it either.
+isac_library(isac_rl . Eigen3::Eigen ${isac_openmp} "$<${isac_if_shared}:isac_rl_kernels>")

@@ -12,6 +12,7 @@ else
   packages=(
     build-essential cmake
     libeigen3-dev libsuitesparse-dev liblapack-dev libhdf5-dev
+    gfortran  # libgfortran.a: LAPACK's runtime in the statically linked isac
     libcli11-dev catch2 libtomlplusplus-dev nlohmann-json3-dev
     coinor-csdp
     python3-matplotlib python3-h5py python3-numpy

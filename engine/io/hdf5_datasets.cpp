@@ -4,14 +4,11 @@
 #include <cstdlib>
 
 #include "engine/io/hdf5_structure.hpp"
+#include "engine/io/row_chunks.hpp"
 
 namespace isac::io {
 
 namespace {
-
-// About 256 KiB per chunk: large enough that a batch of rows is one or two
-// chunks, small enough that reading one job's arrays stays cheap.
-constexpr std::size_t kChunkBytes = 256 * 1024;
 
 PropertyListHandle link_properties(const std::string& file) {
   PropertyListHandle lcpl(H5Pcreate(H5P_LINK_CREATE), file, "H5Pcreate(link)");
@@ -54,16 +51,6 @@ hsize_t element_count(const DataspaceHandle& space, const std::string& path,
 }
 
 }  // namespace
-
-hsize_t chunk_rows(hsize_t rows, hsize_t row_bytes) {
-  return std::clamp<hsize_t>(kChunkBytes / std::max<hsize_t>(row_bytes, 1), 1,
-                             std::max<hsize_t>(rows, 1));
-}
-
-hsize_t allocated_bytes(hsize_t rows, hsize_t row_bytes) {
-  const hsize_t chunk = chunk_rows(rows, row_bytes);
-  return (std::max<hsize_t>(rows, 1) + chunk - 1) / chunk * chunk * std::max<hsize_t>(row_bytes, 1);
-}
 
 GroupHandle create_group(hid_t file_id, const std::string& path, const std::string& file) {
   const PropertyListHandle lcpl = link_properties(file);

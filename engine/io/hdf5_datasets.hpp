@@ -34,11 +34,6 @@ DatasetHandle create_row_dataset(hid_t file_id, const std::string& path,
   return create_row_dataset(file_id, path, native_type<T>(), dims, file);
 }
 
-// Rows per chunk of a row dataset, and the bytes its chunks take on disk
-// (whole chunks are allocated, so the last one may pass the last row).
-hsize_t chunk_rows(hsize_t rows, hsize_t row_bytes);
-hsize_t allocated_bytes(hsize_t rows, hsize_t row_bytes);
-
 // Writes zeros to rows [first, first + count) of an `on_write` dataset, which
 // allocates their chunks now: later writes to these rows then change raw data
 // only, as with `early`, while the other rows never take space.

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "engine/io/hdf5_datasets.hpp"
 #include "engine/io/results_error.hpp"
 #include "engine/io/results_layout.hpp"
+#include "engine/io/row_chunks.hpp"
 
 namespace isac::io {
 

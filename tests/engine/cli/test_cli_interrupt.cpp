@@ -27,8 +27,9 @@ const char* kJob =
     "realizations = 1500\nseed = 11\nslots = 20\nhorizon = 20\nend = [300, 250, 150]\n";
 
 // Starts `isac ARGS` and returns once the process runs the isac binary
-// (after exec), so that a signal sent next reaches isac and not the forked
-// test process.
+// (after exec), or already isac-results, which isac executes for `run` and
+// `merge`, so that a signal sent next reaches isac and not the forked test
+// process.
 pid_t start_isac(const std::vector<std::string>& arguments) {
   std::vector<const char*> args = {ISAC_BINARY};
   for (const std::string& a : arguments) args.push_back(a.c_str());
@@ -42,9 +43,11 @@ pid_t start_isac(const std::vector<std::string>& arguments) {
   }
   const std::string exe = "/proc/" + std::to_string(pid) + "/exe";
   const fs::path binary = fs::canonical(ISAC_BINARY);
+  const fs::path results_program = binary.parent_path() / "isac-results";
   for (int i = 0; i < 20000; ++i) {
     std::error_code ec;
-    if (fs::read_symlink(exe, ec) == binary) break;
+    const fs::path running = fs::read_symlink(exe, ec);
+    if (running == binary || running == results_program) break;
     std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
   return pid;
