@@ -1,6 +1,7 @@
 #include "solvers/conic/sdpa_format.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -63,11 +64,18 @@ bool parse_int(const std::string& token, long& value) {
   return end != token.c_str() && *end == '\0';
 }
 
+// Split at whitespace as `stream >> token` does in the classic locale, but
+// without a stream per line: constructing one (its locale) cost more than
+// the rest of reading a small file such as truss1.
 std::vector<std::string> tokens(const std::string& line) {
-  std::istringstream stream(line);
   std::vector<std::string> out;
-  std::string token;
-  while (stream >> token) out.push_back(token);
+  const auto space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  for (std::size_t i = 0; i < line.size();) {
+    while (i < line.size() && space(line[i])) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && !space(line[i])) ++i;
+    if (i > start) out.emplace_back(line, start, i - start);
+  }
   return out;
 }
 
