@@ -42,14 +42,15 @@ job_processes() {
   local p comm
   for p in /proc/[0-9]*; do
     comm=$(cat "$p/comm" 2>/dev/null) || continue
-    case "$comm" in slurmstepd | isac) ;; *) continue ;; esac
+    case "$comm" in slurmstepd | isac | isac-results) ;; *) continue ;; esac
     tr '\0' '\n' <"$p/environ" 2>/dev/null | grep -qxF "SLURM_CONF=$conf" && echo "${p#/proc/} $comm"
   done
   return 0
 }
 before=$(job_processes)
 echo "running before stop: $(tr "\n" " " <<<"$before")"
-grep -q ' isac$' <<<"$before" || fail "no isac process of the cluster found while both tasks run"
+# `isac run` is isac-results once isac has handed it over.
+grep -Eq ' isac(-results)?$' <<<"$before" || fail "no isac process of the cluster found while both tasks run"
 
 start=$SECONDS
 "$cluster" stop || fail "local-cluster.sh stop failed"

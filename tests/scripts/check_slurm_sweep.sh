@@ -22,6 +22,8 @@ start_cluster
 # the comma.
 mkdir -p "$work/build,1"
 cp "$isac" "$work/build,1/isac"
+# isac hands run, merge and summary to isac-results from its own directory.
+cp "$(dirname "$isac")/isac-results" "$work/build,1/isac-results"
 export ISAC=$work/build,1/isac
 
 # 12000 `fixed` jobs: each of the 4 shards runs a few seconds, long
