@@ -30,8 +30,10 @@ for t in "${targets[@]}"; do
   [ "$t" = merge ] && max_len=321          # the shard's byte, then 64 byte edits
   echo "fuzz: $t for ${seconds} s" >&2
   start=$(date +%s)
-  # UBSan reports abort (fatal) and carry a stack; ASan's leak check stays on.
+  # UBSan reports abort (fatal) and carry a stack; ASan's leak check stays on,
+  # but for libhdf5's own leaks on damaged files (fuzz/lsan_suppressions.txt).
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan_suppressions.txt \
     "build-fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
     -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$artifacts" \
     "$work" "fuzz/corpus/$t" "fuzz/crashes/$t" 2>"build-fuzz/fuzz_$t.log" ||
