@@ -14,7 +14,10 @@ cd "$(dirname "$0")/.."
 seconds=${1:?usage: scripts/fuzz.sh SECONDS [TARGET...]}
 shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(job_file eval_json sdpa results_file results_bytes merge)
+# results_bytes and merge are run by name only: they still find crashes
+# inside libhdf5 on damaged files within minutes (fuzz/README.md, "Open
+# findings"), so they would fail any run at random.
+[ ${#targets[@]} -eq 0 ] && targets=(job_file eval_json sdpa results_file)
 
 scripts/install-deps.sh --fuzz
 cmake --preset fuzz >/dev/null
