@@ -23,7 +23,7 @@ function(isac_test_program target label)
 endfunction()
 
 function(isac_test name dir)
-  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   set(fast ${srcs})
   set(slow ${srcs})
   list(FILTER fast EXCLUDE REGEX "_slow\\.cpp$")

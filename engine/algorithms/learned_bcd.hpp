@@ -5,7 +5,7 @@
 // the current beams tracked to the candidate (trajectory::BeamTracker), and
 // the UAV environment as the learner's task.
 #include "engine/algorithms/bcd.hpp"
-#include "engine/trajectory/trajectory_learner.hpp"
+#include "engine/trajectory/learned/trajectory_learner.hpp"
 
 namespace isac::algorithms {
 

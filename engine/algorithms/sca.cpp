@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "engine/trajectory/detour.hpp"
+#include "engine/trajectory/model_based/detour.hpp"
 
 namespace isac::algorithms {
 

@@ -1,10 +1,10 @@
 #pragma once
 // `sca`: block coordinate descent alternating the FP beamforming with
 // trajectory rounds, under run_bcd's acceptance rule (docs/model.md §6.7):
-// the first flies each UAV to its users (trajectory/detour.hpp), the others
-// take the successive-convex-approximation step (trajectory/sca_step.hpp).
+// the first flies each UAV to its users (trajectory/model_based/detour.hpp), the others
+// take the successive-convex-approximation step (trajectory/model_based/sca_step.hpp).
 #include "engine/algorithms/bcd.hpp"
-#include "engine/trajectory/sca_step.hpp"
+#include "engine/trajectory/model_based/sca_step.hpp"
 
 namespace isac::algorithms {
 

@@ -3,8 +3,8 @@
 #include "engine/algorithms/agent_seed.hpp"
 #include "engine/algorithms/fixed.hpp"
 #include "engine/algorithms/solution_metrics.hpp"
+#include "engine/trajectory/learned/trajectory_learner.hpp"
 #include "engine/trajectory/straight_line.hpp"
-#include "engine/trajectory/trajectory_learner.hpp"
 
 namespace isac::algorithms {
 

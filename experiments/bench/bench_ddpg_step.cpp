@@ -33,9 +33,9 @@
 #include "engine/algorithms/solution_metrics.hpp"
 #include "engine/beamforming/beamforming.hpp"
 #include "engine/model/geometry.hpp"
+#include "engine/trajectory/learned/trajectory_learner.hpp"
+#include "engine/trajectory/learned/uav_env_projection.hpp"
 #include "engine/trajectory/straight_line.hpp"
-#include "engine/trajectory/trajectory_learner.hpp"
-#include "engine/trajectory/uav_env_projection.hpp"
 #include "experiments/bench/job_range.hpp"
 
 using namespace isac;

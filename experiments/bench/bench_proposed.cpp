@@ -23,9 +23,9 @@
 #include "engine/algorithms/solution_metrics.hpp"
 #include "engine/io/results_file.hpp"
 #include "engine/sweep/scheduler.hpp"
+#include "engine/trajectory/learned/trajectory_learner.hpp"
+#include "engine/trajectory/learned/uav_env.hpp"
 #include "engine/trajectory/straight_line.hpp"
-#include "engine/trajectory/trajectory_learner.hpp"
-#include "engine/trajectory/uav_env.hpp"
 #include "experiments/bench/job_range.hpp"
 
 using namespace isac;

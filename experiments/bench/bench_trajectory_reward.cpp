@@ -20,10 +20,10 @@
 #include "engine/algorithms/solution_metrics.hpp"
 #include "engine/beamforming/beamforming.hpp"
 #include "engine/scenario/realization.hpp"
+#include "engine/trajectory/learned/trajectory_learner.hpp"
+#include "engine/trajectory/learned/uav_env.hpp"
+#include "engine/trajectory/learned/uav_env_projection.hpp"
 #include "engine/trajectory/straight_line.hpp"
-#include "engine/trajectory/trajectory_learner.hpp"
-#include "engine/trajectory/uav_env.hpp"
-#include "engine/trajectory/uav_env_projection.hpp"
 
 using namespace isac;
 

@@ -6,7 +6,7 @@
 
 #include "engine/algorithms/registry.hpp"
 #include "engine/algorithms/sca.hpp"
-#include "engine/trajectory/sca_step.hpp"
+#include "engine/trajectory/model_based/sca_step.hpp"
 #include "engine/trajectory/straight_line.hpp"
 #include "tests/engine/trajectory/flight_checks.hpp"
 

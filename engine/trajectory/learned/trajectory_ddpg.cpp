@@ -1,9 +1,9 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "engine/trajectory/greedy_record.hpp"
-#include "engine/trajectory/trajectory_learner.hpp"
-#include "engine/trajectory/uav_env_projection.hpp"
+#include "engine/trajectory/learned/greedy_record.hpp"
+#include "engine/trajectory/learned/trajectory_learner.hpp"
+#include "engine/trajectory/learned/uav_env_projection.hpp"
 #include "rl/ddpg/ddpg_agents.hpp"
 #include "rl/ddpg/ddpg_loop.hpp"
 #include "rl/evaluate.hpp"

@@ -1,4 +1,4 @@
-#include "engine/trajectory/uav_env_projection.hpp"
+#include "engine/trajectory/learned/uav_env_projection.hpp"
 
 #include <algorithm>
 #include <cmath>

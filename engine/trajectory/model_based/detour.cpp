@@ -1,4 +1,4 @@
-#include "engine/trajectory/detour.hpp"
+#include "engine/trajectory/model_based/detour.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "engine/model/trajectory.hpp"
-#include "engine/trajectory/uav_env_projection.hpp"
+#include "engine/trajectory/learned/uav_env_projection.hpp"
 #include "rl/nn/rng.hpp"
 
 TEST_CASE("10k random action sequences all give feasible trajectories ending exactly on o_f") {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/model/params.hpp"
-#include "engine/trajectory/uav_env.hpp"
+#include "engine/trajectory/learned/uav_env.hpp"
 
 namespace isac::trajectory {
 

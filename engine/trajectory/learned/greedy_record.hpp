@@ -8,7 +8,7 @@
 // result is the greedy policy's trajectory; evaluating the policy at a few
 // points of training and keeping the best of those episodes protects the
 // step from a policy that was good and then drifted.
-#include "engine/trajectory/uav_env.hpp"
+#include "engine/trajectory/learned/uav_env.hpp"
 
 namespace isac::trajectory {
 

@@ -1,4 +1,4 @@
-#include "engine/trajectory/uav_env.hpp"
+#include "engine/trajectory/learned/uav_env.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "engine/model/energy.hpp"
 #include "engine/model/fixed_beams.hpp"
 #include "engine/model/geometry.hpp"
-#include "engine/trajectory/uav_env_projection.hpp"
+#include "engine/trajectory/learned/uav_env_projection.hpp"
 
 namespace isac::trajectory {
 namespace {

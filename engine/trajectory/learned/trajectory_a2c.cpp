@@ -1,8 +1,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "engine/trajectory/greedy_record.hpp"
-#include "engine/trajectory/trajectory_learner.hpp"
+#include "engine/trajectory/learned/greedy_record.hpp"
+#include "engine/trajectory/learned/trajectory_learner.hpp"
 #include "rl/a2c/a2c_trainer.hpp"
 
 namespace isac::trajectory {

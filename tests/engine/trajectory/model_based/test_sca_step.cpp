@@ -2,7 +2,7 @@
 // (8d)-(8h) exactly and the step never lowers its merit.
 #include <catch2/catch.hpp>
 
-#include "engine/trajectory/sca_step.hpp"
+#include "engine/trajectory/model_based/sca_step.hpp"
 #include "engine/trajectory/straight_line.hpp"
 #include "tests/engine/trajectory/flight_checks.hpp"
 

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "engine/model/sensing.hpp"
-#include "engine/trajectory/detour.hpp"
+#include "engine/trajectory/model_based/detour.hpp"
 #include "engine/trajectory/straight_line.hpp"
 #include "tests/engine/trajectory/flight_checks.hpp"
 

@@ -1,4 +1,4 @@
-#include "engine/trajectory/sca_step.hpp"
+#include "engine/trajectory/model_based/sca_step.hpp"
 
 #include <algorithm>
 #include <chrono>

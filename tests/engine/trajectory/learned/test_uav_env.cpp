@@ -8,11 +8,11 @@
 #include "engine/model/energy.hpp"
 #include "engine/model/fixed_beams.hpp"
 #include "engine/model/geometry.hpp"
+#include "engine/trajectory/learned/uav_env.hpp"
+#include "engine/trajectory/learned/uav_env_projection.hpp"
 #include "engine/trajectory/straight_line.hpp"
-#include "engine/trajectory/uav_env.hpp"
-#include "engine/trajectory/uav_env_projection.hpp"
 #include "rl/ddpg/ddpg_trainer.hpp"
-#include "tests/engine/trajectory/uav_instance.hpp"
+#include "tests/engine/trajectory/learned/uav_instance.hpp"
 
 using isac::model::Vec3;
 using isac::test::Instance;

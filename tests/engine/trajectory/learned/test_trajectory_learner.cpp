@@ -8,11 +8,11 @@
 
 #include "engine/model/fixed_beams.hpp"
 #include "engine/model/trajectory.hpp"
-#include "engine/trajectory/greedy_record.hpp"
-#include "engine/trajectory/trajectory_learner.hpp"
-#include "engine/trajectory/uav_env_projection.hpp"
+#include "engine/trajectory/learned/greedy_record.hpp"
+#include "engine/trajectory/learned/trajectory_learner.hpp"
+#include "engine/trajectory/learned/uav_env_projection.hpp"
 #include "rl/evaluate.hpp"
-#include "tests/engine/trajectory/uav_instance.hpp"
+#include "tests/engine/trajectory/learned/uav_instance.hpp"
 
 using namespace isac;
 using isac::test::Instance;

@@ -1,4 +1,4 @@
-#include "engine/trajectory/greedy_record.hpp"
+#include "engine/trajectory/learned/greedy_record.hpp"
 
 namespace isac::trajectory {
 
