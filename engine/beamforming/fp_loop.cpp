@@ -22,7 +22,8 @@ conic::Settings default_conic_settings() {
   s.warm_start = true;
   s.max_iters = 20000;
   // The Newton refinement slows the FP's warm-started, loosely solved steps
-  // down (docs/model.md §6.5, measured in docs/performance.md).
+  // down (docs/model.md §6.5, measured in docs/experiments-log.md,
+  // "Beamforming (plain FP step, conic path)").
   s.refine_steps = 0;
   return s;
 }

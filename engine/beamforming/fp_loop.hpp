@@ -39,7 +39,8 @@ struct FpOptions {
 // of a converging slot are accurate well beyond the FP tolerance; every step
 // is checked on the true objective anyway), warm starts across FP iterations
 // (consecutive steps of a slot differ little, so a warm solve needs fewer
-// iterations; docs/performance.md, Beamforming), at most 20000 iterations.
+// iterations; docs/experiments-log.md, "Beamforming (plain FP step, conic
+// path)"), at most 20000 iterations.
 conic::Settings default_conic_settings();
 
 BeamformingResult run_fp(const model::ScenarioParams& p, const model::GroundNodes& nodes,

@@ -13,7 +13,8 @@ std::string read_at_most(std::istream& in, std::size_t limit, const std::string&
   // Read straight into the text, in blocks doubling from 4 KiB to 64 KiB: a
   // small input (most SDPA and JSON files) touches one fresh page, not 16,
   // and each page first touched costs a fault, which is a sizeable part of
-  // the whole run of `isac sdp` on a small problem (docs/performance.md).
+  // the whole run of `isac sdp` on a small problem (docs/experiments-log.md,
+  // "Start-up").
   std::size_t block = std::size_t{1} << 12;
   while (in) {
     const std::size_t room = limit - text.size();  // text.size() <= limit here

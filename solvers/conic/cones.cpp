@@ -132,8 +132,9 @@ void rebuild(const Values& lambda, const Vectors& v, const Mat& m, int n,
 
 // Orders 3 to kLapackMinOrder - 1 (SDPLIB's and exported problems' small
 // blocks): an eigen solver of fixed size for the orders where that is
-// measurably faster (bench_psd, docs/performance.md), one on stack matrices
-// bounded at kLapackMinOrder - 1 for the others. Each fixed size is one more
+// measurably faster (bench_psd; docs/experiments-log.md, "Conic solver: tried
+// and not kept"), one on stack matrices bounded at kLapackMinOrder - 1 for
+// the others. Each fixed size is one more
 // solver for the compiler to instantiate, the larger ones the costliest,
 // above all under the sanitizers.
 template <class Matrix>

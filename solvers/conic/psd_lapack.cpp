@@ -39,8 +39,8 @@ bool LapackPsdProjector::project(Eigen::Ref<Eigen::VectorXd> z, int n, int& posi
   off_diagonal_.head(n - 1) = tridiagonal_.subDiagonal();
   // Every eigenvalue lies in [-|X|_F, |X|_F]; the interval (vl, vu] of one
   // sign then holds exactly the wanted ones. One sign only, because MRRR is
-  // slow on the clustered spectra of the other side (docs/performance.md,
-  // Conic solver).
+  // slow on the clustered spectra of the other side (docs/experiments-log.md,
+  // "Conic solver: tried and not kept").
   const double bound = m.norm() + 1.0;
   const bool want_positive = 2 * positives <= n;
   const double vl = want_positive ? 0.0 : -bound;
