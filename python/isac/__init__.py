@@ -6,16 +6,18 @@
     r.jobs                  # pandas DataFrame, one row per job
     r.summary()             # the numbers of `isac summary --json`
     isac.load("out.h5").array("trajectory", 0)   # (U, N+1, 3)
+    isac.plot(r, x="crb_threshold")               # matplotlib Axes
 
-Importing the package is cheap: pandas, xarray, h5py and the engine's
-extension module (isac._core) are loaded by the functions that need them.
+Importing the package is cheap: pandas, xarray, h5py, matplotlib and the
+engine's extension module (isac._core) are loaded by the functions that
+need them.
 """
 from ._errors import EvalInputError, InputError, JobFileError, ResultsFileError, SdpaError
 from ._toml import job_toml
 
 __all__ = [
-    "load", "Results", "run", "eval", "solve_sdpa", "job_toml", "InputError", "JobFileError",
-    "ResultsFileError", "EvalInputError", "SdpaError",
+    "load", "Results", "run", "eval", "solve_sdpa", "plot", "job_toml",
+    "InputError", "JobFileError", "ResultsFileError", "EvalInputError", "SdpaError",
 ]
 
 
@@ -60,3 +62,13 @@ def solve_sdpa(problem, eps=1e-7, max_iters=100000, reduce=True):
     from ._eval import solve_sdpa as _solve
 
     return _solve(problem, eps=eps, max_iters=max_iters, reduce=reduce)
+
+
+def plot(results, x, metric="sum_rate", ax=None, logx=False, status=None, interval="bars"):
+    """A metric against one swept key, one line per algorithm (and per value
+    of the other swept keys), mean and 95 % Student-t interval; returns the
+    matplotlib Axes. See isac._plot.plot."""
+    from ._plot import plot as _plot
+
+    return _plot(results, x, metric=metric, ax=ax, logx=logx, status=status, interval=interval)
+

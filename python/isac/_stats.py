@@ -71,3 +71,13 @@ def mean_std_interval(values, t_quantile):
     squares = _sequential_sum(deviations * deviations)
     std = math.sqrt(squares / (n - 1.0))
     return mean, std, t_quantile * std / math.sqrt(n)
+
+
+def mean_ci95(values):
+    """(mean, 95 % Student-t half-width) of ``values`` as isac summary
+    computes them; the half-width is 0 for fewer than two values, so that a
+    single run draws without an error bar instead of failing."""
+    n = len(values)
+    t = student_t_quantile(0.975, n - 1) if n >= 2 else 0.0
+    mean, _, half = mean_std_interval(values, t)
+    return mean, (half if n >= 2 else 0.0)
