@@ -20,19 +20,18 @@ import os
 import sys
 from collections import defaultdict
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-
-import matplotlib
+# The isac package from PYTHONPATH, else from this checkout's build tree.
+sys.path.append(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "python"))
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
 
-import isac_results  # noqa: E402
-
-isac = isac_results.import_isac()
-
-STYLES = ["-", "--", ":", "-."]
+import isac  # noqa: E402
+from isac._plot import LEARNED, STYLES, label, order_key, save_figure  # noqa: E402
+from isac._stats import mean_ci95  # noqa: E402
 
 
 def owners(per_uav, count):
@@ -76,7 +75,7 @@ def main():
         user_uav = owners(point["users_per_uav"], len(users))
         distances[algorithm].append(mean_user_distance(traj, users, user_uav))
         learned = None
-        if algorithm in isac_results.LEARNED:
+        if algorithm in LEARNED:
             learned = learned_flights[job]
             distances[algorithm + " (learner's flight)"].append(
                 mean_user_distance(learned, users, user_uav))
@@ -89,33 +88,59 @@ def main():
     if not shown:
         sys.exit(f"{path}: no finished job of realization {realization} to plot")
 
-    fig, (ax2d, axz) = plt.subplots(1, 2, figsize=(13, 5.5),
+    fig, (ax2d, axz) = plt.subplots(1, 2, figsize=(13, 6),
                                     gridspec_kw={"width_ratios": [1.1, 1]})
-    algorithms = sorted(shown, key=isac_results.order_key)
+    algorithms = sorted(shown, key=order_key)
     _, users, user_uav, targets, target_uav, _ = shown[algorithms[0]]
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    for u in range(int(max(user_uav.max(), target_uav.max())) + 1):
+    uavs = max(int(max(user_uav.max(), target_uav.max())) + 1,
+               max(shown[a][0].shape[0] for a in algorithms))
+    for u in range(uavs):
         c = colours[u % len(colours)]
-        for nodes, mask, marker, name in ((users, user_uav == u, "o", "users"),
-                                          (targets, target_uav == u, "^", "targets")):
+        for nodes, mask, marker in ((users, user_uav == u, "o"), (targets, target_uav == u, "^")):
             mine = nodes[mask]
             ax2d.scatter(mine[:, 0], mine[:, 1], marker=marker, color=c, edgecolors="k",
-                         linewidths=0.5, s=24, label=name if u == 0 else None)
+                         linewidths=0.5, s=24)
+    any_rejected = False
     for a, algorithm in enumerate(algorithms):
         traj, rejected = shown[algorithm][0], shown[algorithm][5]
+        any_rejected |= rejected
         for u in range(traj.shape[0]):
             c = colours[u % len(colours)]
-            name = None
-            if u == 0:
-                name = isac_results.label(algorithm)
-                if algorithm in isac_results.LEARNED:
-                    name += ": learner's flight" + (" (rejected by the BCD)" if rejected else "")
             style = STYLES[a % len(STYLES)]
             width = 0.8 if rejected else 1.6
-            ax2d.plot(traj[u, :, 0], traj[u, :, 1], style, color=c, lw=width, label=name)
-            axz.plot(range(traj.shape[1]), traj[u, :, 2], style, color=c, lw=width, label=name)
+            ax2d.plot(traj[u, :, 0], traj[u, :, 1], style, color=c, lw=width)
+            axz.plot(range(traj.shape[1]), traj[u, :, 2], style, color=c, lw=width)
             if rejected:
                 ax2d.plot(traj[u, -1, 0], traj[u, -1, 1], "x", color=c)
+    # Proxy handles: colour means the UAV (with its users and targets), line
+    # style the algorithm, so each is explained once and in neutral grey
+    # where it is not the colour that carries the meaning.
+    uav_handles = [Line2D([], [], color=colours[u % len(colours)], lw=6, label=f"UAV {u + 1}")
+                   for u in range(uavs)]
+    node_handles = [Line2D([], [], linestyle="", marker=m, color="0.6", markeredgecolor="k",
+                           markeredgewidth=0.5, label=name)
+                    for m, name in (("o", "users"), ("^", "targets"))]
+    if any_rejected:
+        node_handles.append(Line2D([], [], linestyle="", marker="x", color="0.3",
+                                   label="end of a rejected flight"))
+    style_handles = []
+    for a, algorithm in enumerate(algorithms):
+        rejected = shown[algorithm][5]
+        name = label(algorithm)
+        if algorithm in LEARNED:
+            name += ": learner's flight" + (" (rejected by the BCD)" if rejected else "")
+        style_handles.append(Line2D([], [], color="0.2", linestyle=STYLES[a % len(STYLES)],
+                                    lw=0.8 if rejected else 1.6, label=name))
+    colour_legend = ax2d.legend(handles=uav_handles + node_handles, fontsize=7,
+                                title="colour: UAV, its users and targets", title_fontsize=7,
+                                loc="upper left", bbox_to_anchor=(0.0, -0.12), ncol=2)
+    ax2d.add_artist(colour_legend)
+    ax2d.legend(handles=style_handles, fontsize=7, title="line style: algorithm",
+                title_fontsize=7, loc="upper right", bbox_to_anchor=(1.0, -0.12))
+    axz.legend(handles=style_handles + uav_handles, fontsize=7,
+               title="line style: algorithm; colour: UAV", title_fontsize=7,
+               loc="upper left", bbox_to_anchor=(0.0, -0.12), ncol=2)
     axz.set_xlabel("slot n")
     axz.set_ylabel("altitude (m)")
     axz.grid(True, alpha=0.3)
@@ -123,13 +148,12 @@ def main():
     ax2d.set_ylabel("y (m)")
     ax2d.set_aspect("equal", adjustable="datalim")
     ax2d.grid(True, alpha=0.3)
-    ax2d.legend(fontsize=7, title="colour: UAV and its users/targets", title_fontsize=7)
     fig.suptitle(f"UAV trajectories, realization {realization}")
     print(f"realization drawn: {realization}")
-    isac_results.save_figure(fig, stem)
-    for algorithm in sorted(distances, key=isac_results.order_key):
+    save_figure(fig, stem)
+    for algorithm in sorted(distances, key=order_key):
         d = distances[algorithm]
-        m, ci = isac_results.mean_ci(d)
+        m, ci = mean_ci95(d)
         print(f"{algorithm}: mean UAV-to-own-user distance {m:.1f} m +- {ci:.1f} (n={len(d)})")
     print(f"{stem}.png")
 
