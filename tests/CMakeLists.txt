@@ -63,7 +63,9 @@ if(ISAC_SYSTEM_PYTHON)
   add_test(NAME "scripts: every figure script draws a small sweep"
            COMMAND ${ISAC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_plots.py
                    $<TARGET_FILE:isac> proposed a2c bfwot twobf fixed)
-  set_tests_properties("scripts: every figure script draws a small sweep" PROPERTIES LABELS scripts)
+  # The scripts draw with the isac package of this build tree.
+  set_tests_properties("scripts: every figure script draws a small sweep" PROPERTIES LABELS scripts
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
   # The isac Python package's pytest suite (tests/python), one ctest per
   # file so that its parts share the two cores with the other tests.
   if(TARGET isac_python)

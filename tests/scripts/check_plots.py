@@ -1,6 +1,7 @@
 """Runs a small sweep with `isac run` and every figure script on its results:
 each must exit 0 and write a PNG and a PDF that are real images, and the
-trajectory script must report a distance for every algorithm.
+trajectory script must report a distance for every algorithm; scripts/plot.py
+must draw a swept key and refuse one that is not swept.
 
 usage: /usr/bin/python3 tests/scripts/check_plots.py ISAC_BINARY ALGORITHM [ALGORITHM ...]"""
 import os
@@ -9,6 +10,9 @@ import sys
 import tempfile
 
 SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts")
+# The isac package from PYTHONPATH (ctest sets it), else from the build tree.
+sys.path.append(os.path.join(SCRIPTS, "..", "build", "python"))
+import isac  # noqa: E402
 
 # Small enough for seconds: few slots, few realizations, tiny networks.
 JOB = """realizations = 3
@@ -47,16 +51,26 @@ def check_figure(stem):
 def check_default_realization(results, stem):
     """Without a realization the script draws the first one whose straight
     line ends ok (realization 0 if there is none or no bfwot)."""
-    sys.path.insert(0, SCRIPTS)
-    import isac_results
-
-    with isac_results.Results(results) as r:
-        ok = sorted(row["realization"] for row in r.jobs()
-                    if row["algorithm"] == "bfwot" and row["status"] == "ok")
-    expected = ok[0] if ok else 0
+    jobs = isac.load(results).jobs
+    ok = jobs[jobs["done"] & (jobs["algorithm"] == "bfwot") & (jobs["status"] == "ok")]
+    expected = int(ok["realization"].min()) if len(ok) else 0
     out = run([sys.executable, os.path.join(SCRIPTS, "plot_trajectories.py"), results, stem])
     if f"realization drawn: {expected}" not in out:
         sys.exit(f"plot_trajectories.py should draw realization {expected}:\n{out}")
+
+
+def check_generic_plot(results, stem):
+    """scripts/plot.py draws any swept key, and refuses one that is not
+    swept with a one-line error and exit code 2."""
+    plot = os.path.join(SCRIPTS, "plot.py")
+    run([sys.executable, plot, results, stem, "--x", "p_max_dbm", "--metric", "crb_satisfaction"])
+    check_figure(stem)
+    done = subprocess.run([sys.executable, plot, results, stem, "--x", "uavs"],
+                          capture_output=True, text=True)
+    lines = done.stderr.strip().splitlines()
+    if done.returncode != 2 or len(lines) != 1 or "'uavs' is not a swept key" not in lines[0]:
+        sys.exit(f"plot.py --x uavs should fail with one line and exit code 2, got "
+                 f"{done.returncode}:\n{done.stderr}")
 
 
 def main():
@@ -85,6 +99,7 @@ def main():
         if "realization drawn: 1" not in out:
             sys.exit(f"plot_trajectories.py did not draw the realization asked for:\n{out}")
         check_default_realization(results, stem)
+        check_generic_plot(results, os.path.join(tmp, "generic"))
     print("figures written and checked for", ", ".join(algorithms))
 
 
