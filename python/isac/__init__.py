@@ -7,6 +7,7 @@
     r.summary()             # the numbers of `isac summary --json`
     isac.load("out.h5").array("trajectory", 0)   # (U, N+1, 3)
     isac.plot(r, x="crb_threshold")               # matplotlib Axes
+    isac.beamforming({"uavs": 2}, my_flight, 0)   # the engine's beams for a flight
 
 Importing the package is cheap: pandas, xarray, h5py, matplotlib and the
 engine's extension module (isac._core) are loaded by the functions that
@@ -16,7 +17,7 @@ from ._errors import EvalInputError, InputError, JobFileError, ResultsFileError,
 from ._toml import job_toml
 
 __all__ = [
-    "load", "Results", "run", "eval", "solve_sdpa", "plot", "job_toml",
+    "load", "Results", "run", "eval", "solve_sdpa", "plot", "beamforming", "job_toml",
     "InputError", "JobFileError", "ResultsFileError", "EvalInputError", "SdpaError",
 ]
 
@@ -72,3 +73,11 @@ def plot(results, x, metric="sum_rate", ax=None, logx=False, status=None, interv
 
     return _plot(results, x, metric=metric, ax=ax, logx=logx, status=status, interval=interval)
 
+
+def beamforming(params, trajectory, realization=0):
+    """bfwot's beamforming and the engine's scoring for a given trajectory
+    (U, N+1, 3) on realization ``realization`` of ``params``. See
+    isac._beamforming.beamforming."""
+    from ._beamforming import beamforming as _beamforming
+
+    return _beamforming(params, trajectory, realization)

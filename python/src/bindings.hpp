@@ -8,5 +8,6 @@ void bind_errors(pybind11::module_& m);
 void bind_run(pybind11::module_& m);
 void bind_eval(pybind11::module_& m);
 void bind_sdpa(pybind11::module_& m);
+void bind_beamforming(pybind11::module_& m);
 
 }  // namespace isac::python

@@ -13,4 +13,5 @@ PYBIND11_MODULE(_core, m) {
   isac::python::bind_run(m);
   isac::python::bind_eval(m);
   isac::python::bind_sdpa(m);
+  isac::python::bind_beamforming(m);
 }

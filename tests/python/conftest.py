@@ -25,6 +25,17 @@ crb_threshold = [1e-6, 5e-6]
 users_per_uav = [[3, 4, 5], [2, 2, 2]]
 """
 
+# A scenario small enough for a bfwot job in a fraction of a second: six
+# slots over a short straight line, a capped closed-form FP.
+SMALL = {
+    "slots": 6,
+    "horizon": 6.0,
+    "start": [0.0, 250.0, 150.0],
+    "end": [60.0, 250.0, 150.0],
+    "bf_comm_step": "closed_form",
+    "bf_max_iterations": 5,
+}
+
 
 def isac_cli(*args, check=True):
     """Runs `isac ARGS`; returns the CompletedProcess (text)."""
