@@ -155,7 +155,11 @@ def plot(results, x, metric="sum_rate", ax=None, logx=False, status=None, interv
     for row in s.to_dict("records"):
         lines.setdefault((row["algorithm"], tuple(row[k] for k in others)), []).append(row)
     algorithms = sorted({a for a, _ in lines}, key=lambda a: (order_key(a), a))
-    combos = list(dict.fromkeys(c for _, c in sorted(lines, key=lambda k: str(k[1]))))
+    combos = list(dict.fromkeys(c for _, c in lines))  # first seen: the file's point order
+    try:
+        combos.sort()
+    except TypeError:  # values that do not compare (a list beside a number) keep that order
+        pass
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     lowest, highest = math.inf, -math.inf
     for key in sorted(lines, key=lambda k: (order_key(k[0]), k[0], combos.index(k[1]))):
