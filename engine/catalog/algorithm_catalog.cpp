@@ -7,16 +7,18 @@
 namespace isac::catalog {
 namespace {
 
-// Expected seconds of a job on one core of a two-thread sweep
-// (docs/performance.md, "Cost per job"): the beamforming's share is
-// antenna_scale() of it, the rest grows as M^exponent; both with the slots
-// and the nodes served (scaled_size); a learner's share with its episodes
-// and agents.
+// Expected CPU seconds of a job on one core, as a product of power laws in
+// the slots N, the users V and targets K served, and the antennas M, over
+// the defaults (N = 50, V = 12, K = 9, M = 3), with the learners' share
+// growing as their episodes x agents. The exponents are least-squares fits
+// of bench_cost's measurements on two seeds (docs/performance.md, "Sweep
+// cost model"); `fixed` is scaled by its arithmetic.
+// `antenna_jump` is the factor for any M != 3: at M = 3 the sensing step's
+// top eigenpair has a closed form.
 struct Cost {
-  double beamforming_s;  // at the defaults
-  double rest_s;         // trajectory step, scoring, ... at the defaults
-  double rest_antenna_exponent;
-  bool learned;  // rest_s scales with rl_episodes x rl_agents
+  double seconds;  // at the defaults
+  double slots, users, targets, antenna_jump, antennas;
+  bool learned;  // scales with rl_episodes x rl_agents
 };
 
 struct Entry {
@@ -37,26 +39,13 @@ int bcd_rounds(const model::ScenarioParams& p) {
 }
 
 constexpr std::array kAlgorithms{
-    Entry{"fixed", one_entry, {0, 1.1e-3, 2, false}},
-    Entry{"bfwot", fp_iterations, {0.2, 0, 0, false}},
-    Entry{"twobf", one_entry, {0, 1.38, 0.15, true}},
-    Entry{"proposed", bcd_rounds, {0.2, 4.6, 0.5, true}},
-    Entry{"a2c", bcd_rounds, {3.0, 0.8, 0.4, true}},
-    Entry{"sca", bcd_rounds, {0.25, 0.42, 1.0, false}},
+    Entry{"fixed", one_entry, {1.1e-3, 1.0, 0.6, 0.4, 1.0, 2.0, false}},
+    Entry{"bfwot", fp_iterations, {0.10, 1.0, 0.17, 0.65, 2.3, 2.1, false}},
+    Entry{"twobf", one_entry, {1.37, 1.0, 0.22, 0.17, 1.0, 0.16, true}},
+    Entry{"proposed", bcd_rounds, {4.3, 1.0, 0.7, 0.06, 1.05, 0.85, true}},
+    Entry{"a2c", bcd_rounds, {2.3, 2.4, 0.5, 0.27, 1.7, 2.2, true}},
+    Entry{"sca", bcd_rounds, {0.64, 1.15, 0.31, 0.55, 1.26, 2.06, false}},
 };
-
-// The beamforming's cost at M antennas over that at 3: its M x M
-// eigendecompositions grow as about M^2.7, and M = 3 alone has the sensing
-// step's closed-form eigenpair (half the time).
-double antenna_scale(int antennas) {
-  return antennas == 3 ? 1.0 : 2.0 * std::pow(antennas / 3.0, 2.7);
-}
-
-// Every algorithm's work grows with the slots and the users and targets
-// served in each; the defaults (N = 50, 12 users, 9 targets) are 1.
-double scaled_size(const model::ScenarioParams& p) {
-  return (p.slots / 50.0) * ((p.total_users() + p.total_targets()) / 21.0);
-}
 
 const Entry& find(std::string_view name) {
   for (const Entry& e : kAlgorithms)
@@ -78,14 +67,17 @@ int history_capacity(std::string_view algorithm, const model::ScenarioParams& p)
 
 double expected_cost(std::string_view algorithm, const model::ScenarioParams& p) {
   const Cost& c = find(algorithm).cost;
-  const model::AlgorithmSettings defaults;
-  const double antennas = p.antennas / 3.0;
-  const double learner =
-      c.learned ? (static_cast<double>(p.algorithm.rl_episodes) / defaults.rl_episodes) *
-                      (static_cast<double>(p.algorithm.rl_agents) / defaults.rl_agents)
-                : 1.0;
-  return scaled_size(p) * (c.beamforming_s * antenna_scale(p.antennas) +
-                           c.rest_s * std::pow(antennas, c.rest_antenna_exponent) * learner);
+  const model::ScenarioParams defaults;
+  const auto ratio = [](double x, double at_default) { return x / at_default; };
+  const double learner = c.learned
+                             ? ratio(p.algorithm.rl_episodes, defaults.algorithm.rl_episodes) *
+                                   ratio(p.algorithm.rl_agents, defaults.algorithm.rl_agents)
+                             : 1.0;
+  return c.seconds * std::pow(ratio(p.slots, defaults.slots), c.slots) *
+         std::pow(ratio(p.total_users(), defaults.total_users()), c.users) *
+         std::pow(ratio(p.total_targets(), defaults.total_targets()), c.targets) *
+         (p.antennas == defaults.antennas ? 1.0 : c.antenna_jump) *
+         std::pow(ratio(p.antennas, defaults.antennas), c.antennas) * learner;
 }
 
 }  // namespace isac::catalog

@@ -21,10 +21,10 @@ std::vector<std::string> algorithm_names();
 // std::invalid_argument for an unknown name.
 int history_capacity(std::string_view algorithm, const model::ScenarioParams& p);
 
-// Expected wall seconds of one job on one core of a two-thread sweep, only
-// to balance shards of a sweep across machines (sweep/shard_split.hpp): a
-// wrong estimate costs balance, never correctness. Throws
-// std::invalid_argument for an unknown name.
+// Expected CPU seconds of one job on one core: what balances the shards of a
+// sweep (sweep/shard_split.hpp), weights the progress line's ETA and makes
+// `isac validate`'s time. A wrong estimate costs balance and a wrong ETA,
+// never correctness. Throws std::invalid_argument for an unknown name.
 double expected_cost(std::string_view algorithm, const model::ScenarioParams& p);
 
 }  // namespace isac::catalog

@@ -10,8 +10,10 @@
 // beamforming, the trajectory step's named phases (DDPG "updates" and
 // "environment", sca's "merit" and "projection"; "other step" is the rest of
 // the step: tracking the beams, building the environment, A2C) and scoring,
-// BCD rounds, and the mean sum rate with the gain over `bfwot` when the job
-// file has it. Compare two settings by two job files in the same run:
+// BCD rounds, the mean sum rate with the gain over `bfwot` when the job
+// file has it, and the sweep cost model's expected seconds for the point
+// (catalog::expected_cost, what `isac validate` and the ETA use) with the
+// measured CPU over it. Compare two settings by two job files in the same run:
 // docs/performance.md.
 #include <time.h>
 
@@ -26,6 +28,7 @@
 #include "engine/algorithms/learned_bcd.hpp"
 #include "engine/algorithms/registry.hpp"
 #include "engine/algorithms/sca.hpp"
+#include "engine/catalog/algorithm_catalog.hpp"
 #include "experiments/bench/job_range.hpp"
 
 using namespace isac;
@@ -64,6 +67,8 @@ int main(int argc, char** argv) {
   const int first = range.first, jobs = range.jobs;
   std::printf("%s: seed %llu, realizations %d..%d, one thread; seconds of CPU per job\n", argv[1],
               static_cast<unsigned long long>(plan.seed), first, first + jobs - 1);
+  // The whole job file's CPU against the cost model's, per algorithm.
+  std::map<std::string, std::pair<double, double>> sweep_cpu_model;
   for (std::size_t pt = 0; pt < plan.points.size(); ++pt) {
     const model::ScenarioParams& p = plan.points[pt].params;
     std::printf("\npoint %zu", pt);
@@ -71,8 +76,9 @@ int main(int argc, char** argv) {
     for (const std::string& key : plan.swept_keys)
       if (point.contains(key)) std::printf(" %s = %s", key.c_str(), point[key].dump().c_str());
     std::printf("\n");
-    std::printf("%-9s %7s %7s %7s %7s %7s %7s %7s %7s %6s %9s %8s\n", "algorithm", "cpu", "beams",
-                "updates", "env", "merit", "project", "other", "score", "rounds", "rate", "gain %");
+    std::printf("%-9s %7s %7s %7s %7s %7s %7s %7s %7s %6s %9s %8s %7s %6s\n", "algorithm", "cpu",
+                "beams", "updates", "env", "merit", "project", "other", "score", "rounds", "rate",
+                "gain %", "model", "cpu/m");
     std::map<int, double> bfwot_rate;  // by realization
     // bfwot first, so that every other algorithm's gain over it is known.
     std::vector<std::string> order = plan.algorithms;
@@ -110,10 +116,26 @@ int main(int argc, char** argv) {
       std::printf("%-9s %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %6.2f %9.2f", name.c_str(),
                   t.cpu / n, t.beams / n, t.updates / n, t.env / n, t.merit / n, t.projection / n,
                   t.other / n, t.score / n, t.rounds / n, t.rate / n);
-      if (!bfwot_rate.empty() && name != "bfwot") std::printf(" %+8.2f", 100 * t.gain / n);
-      std::printf("\n");
+      if (!bfwot_rate.empty() && name != "bfwot")
+        std::printf(" %+8.2f", 100 * t.gain / n);
+      else
+        std::printf(" %8s", "");
+      const double model = catalog::expected_cost(name, p);
+      std::printf(" %7.3f %6.2f\n", model, t.cpu / n / model);
+      sweep_cpu_model[name].first += t.cpu;
+      sweep_cpu_model[name].second += n * model;
       std::fflush(stdout);
     }
   }
+  std::printf("\nall points: CPU seconds against the cost model's\n%-9s %9s %9s %6s\n", "algorithm",
+              "cpu", "model", "cpu/m");
+  double cpu = 0, model = 0;
+  for (const std::string& name : plan.algorithms) {
+    const auto [c, m] = sweep_cpu_model[name];
+    std::printf("%-9s %9.2f %9.2f %6.2f\n", name.c_str(), c, m, c / m);
+    cpu += c;
+    model += m;
+  }
+  std::printf("%-9s %9.2f %9.2f %6.2f\n", "all", cpu, model, cpu / model);
   return 0;
 }
