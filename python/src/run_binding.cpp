@@ -4,18 +4,22 @@
 // can only be raised by the main thread holding the GIL. On one, the
 // engine's stop flag ends the sweep between jobs, exactly as SIGINT does to
 // the command line, and the KeyboardInterrupt is re-raised once the file is
-// closed with every finished job in it.
-#include <unistd.h>
-
+// closed with every finished job in it. The engine's messages (progress,
+// warnings, the closing line) are collected and written to Python's
+// sys.stderr by the main thread, so that a notebook shows them: its
+// sys.stderr is the kernel's stream, not file descriptor 2.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
-#include <iostream>
 #include <mutex>
 #include <optional>
+#include <ostream>
+#include <sstream>
+#include <streambuf>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include <pybind11/stl.h>
 
@@ -32,9 +36,64 @@ namespace {
 // Ctrl-C feels immediate, long enough to cost nothing.
 constexpr std::chrono::milliseconds kSignalPoll{50};
 
+// What the sweep's threads write, held until the main thread takes it.
+class MessageBuffer final : public std::streambuf {
+ public:
+  std::string take() {
+    const std::lock_guard lock(mutex_);
+    return std::exchange(text_, {});
+  }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (c == traits_type::eof()) return traits_type::not_eof(c);
+    const std::lock_guard lock(mutex_);
+    text_.push_back(traits_type::to_char_type(c));
+    return c;
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    const std::lock_guard lock(mutex_);
+    text_.append(s, static_cast<std::size_t>(n));
+    return n;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::string text_;
+};
+
+// A stream that refuses the text loses it: the sweep must go on (and its
+// thread be joined) whatever sys.stderr does.
+void write_to_python_stderr(const std::string& text) {
+  if (text.empty()) return;
+  try {
+    const py::object err = py::module_::import("sys").attr("stderr");
+    if (err.is_none()) return;
+    err.attr("write")(text);
+    err.attr("flush")();
+  } catch (const py::error_already_set&) {
+  }
+}
+
+// A terminal, or a Jupyter kernel (whose front end redraws a line on '\r'),
+// gets the progress line redrawn in place; anything else a line every few
+// seconds.
+bool redraws_in_place() {
+  const py::object err = py::module_::import("sys").attr("stderr");
+  if (err.is_none()) return false;
+  if (py::module_::import("sys").attr("modules").contains("ipykernel")) return true;
+  try {
+    return err.attr("isatty")().cast<bool>();
+  } catch (const py::error_already_set&) {
+    return false;
+  }
+}
+
 run::RunReport run_polling_signals(const run::RunRequest& request, bool progress) {
   std::atomic<bool> stop{false};
-  const run::RunHooks hooks{&std::cerr, progress && isatty(STDERR_FILENO) != 0, &stop};
+  MessageBuffer buffer;
+  std::ostream messages(&buffer);
+  const run::RunHooks hooks{&messages, progress && redraws_in_place(), &stop};
   std::mutex mutex;
   std::condition_variable finished_cv;
   bool finished = false;
@@ -60,6 +119,7 @@ run::RunReport run_polling_signals(const run::RunRequest& request, bool progress
       std::unique_lock lock(mutex);
       done = finished_cv.wait_for(lock, kSignalPoll, [&] { return finished; });
     }
+    write_to_python_stderr(buffer.take());
     if (done) break;
     if (PyErr_CheckSignals() != 0) {
       // Keep the first exception (KeyboardInterrupt, or whatever a handler
@@ -73,6 +133,7 @@ run::RunReport run_polling_signals(const run::RunRequest& request, bool progress
     const py::gil_scoped_release release;
     worker.join();
   }
+  write_to_python_stderr(buffer.take());
   if (signal_error) throw *signal_error;
   if (error) std::rethrow_exception(error);
   return report;

@@ -112,3 +112,28 @@ def test_keyboard_interrupt_keeps_the_results_and_resume_completes_them(tmp_path
     assert r.jobs["done"].all()
     assert r.provenance["runs"][1]["jobs_run"] == 3000 - done
     same_results(whole, out)
+
+
+def test_messages_go_to_python_stderr_as_in_a_notebook(tmp_path, capfd):
+    # A notebook shows sys.stderr, not file descriptor 2: capsys's stand-in
+    # for it must receive the progress and the closing line, fd 2 nothing.
+    sys_stderr = []
+
+    class Stream:
+        def write(self, text):
+            sys_stderr.append(text)
+
+        def flush(self):
+            pass
+
+    saved, sys.stderr = sys.stderr, Stream()
+    try:
+        isac.run(JOB, tmp_path / "a.h5")
+        shown = "".join(sys_stderr)
+        sys_stderr.clear()
+        isac.run(JOB, tmp_path / "b.h5", progress=False)
+    finally:
+        sys.stderr = saved
+    assert "jobs/s" in shown and "all 16 jobs in" in shown
+    assert "jobs/s" not in "".join(sys_stderr)
+    assert capfd.readouterr().err == ""
