@@ -62,17 +62,21 @@ class MessageBuffer final : public std::streambuf {
   std::string text_;
 };
 
-// A stream that refuses the text loses it: the sweep must go on (and its
-// thread be joined) whatever sys.stderr does.
-void write_to_python_stderr(const std::string& text) {
-  if (text.empty()) return;
+// Writes text to sys.stderr. Ctrl-C may arrive while Python runs the
+// stream's write (its handler raises there): that KeyboardInterrupt is
+// returned, to be treated as a signal is. A stream that fails otherwise
+// (closed, say) loses the text and does not stop the sweep.
+std::optional<py::error_already_set> write_to_python_stderr(const std::string& text) {
+  if (text.empty()) return std::nullopt;
   try {
     const py::object err = py::module_::import("sys").attr("stderr");
-    if (err.is_none()) return;
+    if (err.is_none()) return std::nullopt;
     err.attr("write")(text);
     err.attr("flush")();
-  } catch (const py::error_already_set&) {
+  } catch (py::error_already_set& e) {
+    if (e.matches(PyExc_KeyboardInterrupt)) return std::move(e);
   }
+  return std::nullopt;
 }
 
 // A terminal, or a Jupyter kernel (whose front end redraws a line on '\r'),
@@ -119,12 +123,13 @@ run::RunReport run_polling_signals(const run::RunRequest& request, bool progress
       std::unique_lock lock(mutex);
       done = finished_cv.wait_for(lock, kSignalPoll, [&] { return finished; });
     }
-    write_to_python_stderr(buffer.take());
+    std::optional<py::error_already_set> raised = write_to_python_stderr(buffer.take());
     if (done) break;
-    if (PyErr_CheckSignals() != 0) {
+    if (!raised && PyErr_CheckSignals() != 0) raised.emplace();
+    if (raised) {
       // Keep the first exception (KeyboardInterrupt, or whatever a handler
-      // raised) and let the sweep stop and close its file first.
-      if (!signal_error) signal_error.emplace();
+      // or the stream raised) and let the sweep stop and close its file first.
+      if (!signal_error) signal_error = std::move(raised);
       PyErr_Clear();
       stop = true;
     }
@@ -133,7 +138,8 @@ run::RunReport run_polling_signals(const run::RunRequest& request, bool progress
     const py::gil_scoped_release release;
     worker.join();
   }
-  write_to_python_stderr(buffer.take());
+  std::optional<py::error_already_set> raised = write_to_python_stderr(buffer.take());
+  if (!signal_error) signal_error = std::move(raised);
   if (signal_error) throw *signal_error;
   if (error) std::rethrow_exception(error);
   return report;

@@ -4,7 +4,6 @@ uninterrupted run."""
 import _thread
 import subprocess
 import sys
-import threading
 import time
 
 import numpy as np
@@ -90,6 +89,27 @@ def test_an_existing_output_and_contradicting_flags_are_refused(tmp_path):
 LONG = {"realizations": 3000, "seed": 11, "slots": 20, "horizon": 20, "end": [300, 250, 150]}
 
 
+class InterruptOnProgress:
+    """A terminal-like sys.stderr that presses Ctrl-C at the first progress
+    line, so that the sweep is stopped with jobs done and jobs left whatever
+    the machine's load (a timer could fire before the first job or after
+    the last)."""
+
+    def __init__(self):
+        self.pressed = False
+
+    def write(self, text):
+        if "jobs/s" in text and not self.pressed:
+            self.pressed = True
+            _thread.interrupt_main()
+
+    def flush(self):
+        pass
+
+    def isatty(self):
+        return True
+
+
 def test_keyboard_interrupt_keeps_the_results_and_resume_completes_them(tmp_path):
     job = tmp_path / "long.toml"
     job.write_text(isac.job_toml(LONG))
@@ -97,12 +117,13 @@ def test_keyboard_interrupt_keeps_the_results_and_resume_completes_them(tmp_path
     isac_cli("run", job, "-o", whole, "--quiet", "--threads", "2")
 
     out = tmp_path / "out.h5"
-    timer = threading.Timer(0.6, _thread.interrupt_main)
     started = time.monotonic()
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        isac.run(job, out, threads=2, progress=False)
-    timer.join()
+    saved, sys.stderr = sys.stderr, InterruptOnProgress()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            isac.run(job, out, threads=2)
+    finally:
+        sys.stderr = saved
     stopped = isac.load(out)
     done = int(stopped.jobs["done"].sum())
     assert 0 < done < 3000, f"{done} jobs done after {time.monotonic() - started:.1f} s"
@@ -137,3 +158,19 @@ def test_messages_go_to_python_stderr_as_in_a_notebook(tmp_path, capfd):
     assert "jobs/s" in shown and "all 16 jobs in" in shown
     assert "jobs/s" not in "".join(sys_stderr)
     assert capfd.readouterr().err == ""
+
+
+def test_a_failing_stderr_loses_the_messages_not_the_sweep(tmp_path):
+    class Closed:
+        def write(self, text):
+            raise ValueError("I/O operation on closed file")
+
+        def flush(self):
+            pass
+
+    saved, sys.stderr = sys.stderr, Closed()
+    try:
+        r = isac.run(JOB, tmp_path / "a.h5")
+    finally:
+        sys.stderr = saved
+    assert r.jobs["done"].all()
