@@ -247,7 +247,10 @@ std::vector<ParamKey> table() {
       {.name = "rl_agents",
        .field = &nested<&P::algorithm, &A::rl_agents>,
        .range = closed(1, 64),
-       .meaning = "independent learners of one trajectory step; the best greedy flight is kept"},
+       .meaning = "copies of the environment a trajectory step trains in lock-step, each for "
+                  "`rl_episodes` episodes: `proposed` and `twobf` train an independent DDPG "
+                  "learner on each and keep the best greedy flight, `a2c` one learner on all of "
+                  "them (its synchronous actors)"},
       {.name = "cluster_centres",
        .field = &member<&P::cluster_centres>,
        .unit = "m",

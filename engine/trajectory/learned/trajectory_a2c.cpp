@@ -8,17 +8,17 @@
 namespace isac::trajectory {
 namespace {
 
-// Synchronous A2C on a handful of copies of the environment; the values
+// Synchronous A2C on rl_agents copies of the environment (one learner, its
+// actors in lock-step, where DDPG trains a learner per copy); the values
 // follow rl/'s validated Pendulum settings where the problem allows
 // (docs/model.md §6.6).
-constexpr int kEnvironments = 4;
 constexpr int kRolloutSteps = 10;
 
 rl::A2cConfig a2c_config(const LearnerSettings& s) {
   rl::A2cConfig c;
   c.policy_hidden = {s.hidden, s.hidden};
   c.value_hidden = {s.hidden, s.hidden};
-  c.environments = kEnvironments;
+  c.environments = s.agents;
   c.rollout_steps = kRolloutSteps;
   c.gamma = 0.99;
   c.gae_lambda = 0.95;
@@ -40,12 +40,12 @@ LearnedTrajectory learn_trajectory_a2c(const UavEnvironment& env, std::uint64_t 
     throw std::invalid_argument(
         "trajectory step: episodes, evaluations and agents must be positive");
   std::vector<std::unique_ptr<rl::Environment>> envs;
-  for (int e = 0; e < kEnvironments; ++e) envs.push_back(std::make_unique<UavEnvironment>(env));
+  for (int e = 0; e < s.agents; ++e) envs.push_back(std::make_unique<UavEnvironment>(env));
   UavEnvironment eval_env(env);
   GreedyRecord record(eval_env);
   rl::A2cTrainSettings t;
   t.steps = static_cast<long>(s.agents) * s.episodes * env.episode_length();
-  const long rollout = static_cast<long>(kEnvironments) * kRolloutSteps;
+  const long rollout = static_cast<long>(s.agents) * kRolloutSteps;
   t.eval_every = std::max(rollout, t.steps / s.evaluations);
   t.eval_episodes = 1;
   t.seed = seed;

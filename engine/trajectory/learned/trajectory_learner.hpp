@@ -20,9 +20,10 @@ namespace isac::trajectory {
 struct LearnerSettings {
   int episodes = model::AlgorithmSettings{}.rl_episodes;  // training episodes of N steps each
   int hidden = model::AlgorithmSettings{}.rl_hidden;      // width of both hidden layers
-  int agents = model::AlgorithmSettings{}.rl_agents;      // independent learners per step
-  int replay_size = model::kPaperReplaySize;              // DDPG replay buffer
-  int batch_size = model::kPaperBatchSize;                // DDPG minibatch
+  int agents =
+      model::AlgorithmSettings{}.rl_agents;   // environment copies per step (DDPG: a learner each)
+  int replay_size = model::kPaperReplaySize;  // DDPG replay buffer
+  int batch_size = model::kPaperBatchSize;    // DDPG minibatch
   int warmup_episodes = 1;      // DDPG: the demonstration or random actions, no updates
   int imitation_steps = 200;    // DDPG: behaviour cloning of a demonstration after warm-up
   int evaluations = 20;         // greedy episodes spread over training; the best is kept
@@ -80,8 +81,8 @@ LearnedTrajectory learn_trajectory_ddpg(const UavEnvironment& env, std::uint64_t
                                         const LearnerSettings& s, LearnerTiming* timing = nullptr);
 
 // A2C (Gaussian policy, value baseline) with the budget of the DDPG step:
-// agents x episodes x N environment steps, spread over copies of env in
-// lock-step.
+// s.agents copies of env, each flown s.episodes episodes of N steps, in
+// lock-step as the synchronous actors of one learner.
 LearnedTrajectory learn_trajectory_a2c(const UavEnvironment& env, std::uint64_t seed,
                                        const LearnerSettings& s);
 
