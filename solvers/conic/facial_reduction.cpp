@@ -418,6 +418,37 @@ class Reduction {
 
 }  // namespace
 
+Eigen::VectorXd FacialReduction::original_x(const Eigen::VectorXd& reduced_x) const {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(
+      static_cast<Eigen::Index>(kept_constraints.size() + dropped_constraints.size()));
+  for (std::size_t i = 0; i < kept_constraints.size(); ++i)
+    x[kept_constraints[i] - 1] = reduced_x[static_cast<Eigen::Index>(i)];
+  return x;
+}
+
+std::vector<Eigen::MatrixXd> FacialReduction::original_dual(
+    const SdpaProblem& original, const std::vector<Eigen::MatrixXd>& reduced) const {
+  std::vector<Eigen::MatrixXd> y;
+  y.reserve(original.blocks.size());
+  for (const int size : original.blocks)
+    y.push_back(size < 0 ? Eigen::MatrixXd::Zero(-size, 1) : Eigen::MatrixXd::Zero(size, size));
+  for (std::size_t j = 0; j < kept_blocks.size(); ++j) {
+    const int b = kept_blocks[j];
+    const Sparse& v = bases[b];
+    if (original.blocks[b] > 0) {
+      const Eigen::MatrixXd vw = v * reduced[j];
+      y[b] = vw * v.transpose();
+    } else {
+      // A diagonal block's faces keep some of its coordinates (V selects
+      // them), so its diagonal is all of V diag(w) V'.
+      for (int k = 0; k < v.outerSize(); ++k)
+        for (Sparse::InnerIterator it(v, k); it; ++it)
+          y[b](it.row(), 0) += it.value() * it.value() * reduced[j](k, 0);
+    }
+  }
+  return y;
+}
+
 FacialReduction reduce_faces(const SdpaProblem& problem, const FaceOptions& options) {
   if (options.combined_passes == 0 && !has_single_certificate(problem)) return unchanged(problem);
   Reduction reduction(problem);

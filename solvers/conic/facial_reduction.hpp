@@ -23,6 +23,7 @@
 // optimum only in the limit x_k -> infinity, when at all.
 #include <vector>
 
+#include <Eigen/Core>
 #include <Eigen/SparseCore>
 
 #include "solvers/conic/sdpa_format.hpp"
@@ -45,6 +46,21 @@ struct FacialReduction {
   int combined_certificates = 0;
 
   bool changed() const { return !dropped_constraints.empty() || combined_certificates > 0; }
+
+  // (P)'s x of the original problem from that of the reduced one. The
+  // dropped x_k, which have no finite optimal value in general, are 0, so
+  // that sum F_i x_i - F_0 is semidefinite on the faces (V' . V) but not
+  // necessarily on the whole blocks.
+  Eigen::VectorXd original_x(const Eigen::VectorXd& reduced_x) const;
+  // (D)'s Y_b = V_b W_b V_b' of the original blocks from the reduced
+  // blocks' W, in the layout of sdpa_dual (sdpa_format.hpp); 0 on the
+  // eliminated blocks. `original` is the problem reduce_faces was given.
+  // It is feasible for the original (D) to the accuracy of W for the
+  // reduced one, up to the rounding the faces were found with (V'F_kV = 0
+  // to 1e-12 of F_k for single certificates; combined certificates accept
+  // V'F_kV below 1e-5 of F_k as 0).
+  std::vector<Eigen::MatrixXd> original_dual(const SdpaProblem& original,
+                                             const std::vector<Eigen::MatrixXd>& reduced) const;
 };
 
 struct FaceOptions {

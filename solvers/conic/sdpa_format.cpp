@@ -306,31 +306,53 @@ std::vector<bool> hermitian_blocks(const SdpaProblem& sdpa) {
   return ok;
 }
 
-ConicProblem to_conic(const SdpaProblem& sdpa, bool detect_hermitian) {
-  ConicProblem prob;
-  const std::vector<bool> hermitian =
-      detect_hermitian ? hermitian_blocks(sdpa) : std::vector<bool>(sdpa.blocks.size(), false);
-  std::vector<int> offset(sdpa.blocks.size());
+namespace {
+
+// Where to_conic puts each block: its first row, and the cone.
+struct ConicLayout {
+  std::vector<bool> hermitian;
+  std::vector<int> offset;
   int rows = 0;
+  ConeSpec cone;
+};
+
+ConicLayout conic_layout(const SdpaProblem& sdpa, bool detect_hermitian) {
+  ConicLayout layout;
+  layout.hermitian =
+      detect_hermitian ? hermitian_blocks(sdpa) : std::vector<bool>(sdpa.blocks.size(), false);
+  layout.offset.resize(sdpa.blocks.size());
+  int& rows = layout.rows;
   for (std::size_t k = 0; k < sdpa.blocks.size(); ++k)
     if (sdpa.blocks[k] < 0) {
-      offset[k] = rows;
+      layout.offset[k] = rows;
       rows += -sdpa.blocks[k];
     }
-  prob.cone.nonneg = rows;
+  layout.cone.nonneg = rows;
   for (std::size_t k = 0; k < sdpa.blocks.size(); ++k)
-    if (sdpa.blocks[k] > 0 && !hermitian[k]) {
-      offset[k] = rows;
+    if (sdpa.blocks[k] > 0 && !layout.hermitian[k]) {
+      layout.offset[k] = rows;
       rows += static_cast<int>(psd_rows(sdpa.blocks[k]));  // bounded by check_problem_size
-      prob.cone.psd.push_back(sdpa.blocks[k]);
+      layout.cone.psd.push_back(sdpa.blocks[k]);
     }
   for (std::size_t k = 0; k < sdpa.blocks.size(); ++k)
-    if (hermitian[k]) {
+    if (layout.hermitian[k]) {
       const int n = sdpa.blocks[k] / 2;
-      offset[k] = rows;
+      layout.offset[k] = rows;
       rows += n * n;
-      prob.cone.hpsd.push_back(n);
+      layout.cone.hpsd.push_back(n);
     }
+  return layout;
+}
+
+}  // namespace
+
+ConicProblem to_conic(const SdpaProblem& sdpa, bool detect_hermitian) {
+  ConicProblem prob;
+  const ConicLayout layout = conic_layout(sdpa, detect_hermitian);
+  const std::vector<bool>& hermitian = layout.hermitian;
+  const std::vector<int>& offset = layout.offset;
+  const int rows = layout.rows;
+  prob.cone = layout.cone;
   prob.b = Eigen::VectorXd::Zero(rows);
   prob.c = sdpa.c;
   std::vector<Eigen::Triplet<double>> triplets;
@@ -366,6 +388,60 @@ ConicProblem to_conic(const SdpaProblem& sdpa, bool detect_hermitian) {
   prob.a.setFromTriplets(triplets.begin(), triplets.end());
   prob.a.makeCompressed();
   return prob;
+}
+
+std::vector<Eigen::MatrixXd> sdpa_dual(const SdpaProblem& sdpa, const Eigen::VectorXd& y,
+                                       bool detect_hermitian) {
+  const ConicLayout layout = conic_layout(sdpa, detect_hermitian);
+  if (y.size() != layout.rows)
+    throw std::invalid_argument("sdpa_dual: y has " + std::to_string(y.size()) +
+                                " rows, the cone program " + std::to_string(layout.rows));
+  std::vector<Eigen::MatrixXd> blocks;
+  blocks.reserve(sdpa.blocks.size());
+  for (std::size_t k = 0; k < sdpa.blocks.size(); ++k) {
+    const int size = sdpa.blocks[k];
+    const int first = layout.offset[k];
+    if (size < 0) {
+      blocks.emplace_back(y.segment(first, -size));
+    } else if (!layout.hermitian[k]) {
+      Eigen::MatrixXd block(size, size);
+      svec_to_matrix(y.segment(first, psd_rows(size)), size, block);
+      blocks.push_back(std::move(block));
+    } else {
+      // tr(emb(H) emb(G)) = 2 Re tr(HG) for the real embedding emb(A + iB) =
+      // [[A, -B], [B, A]], so half the embedding of the Hermitian dual has
+      // the Hermitian block's inner products with every F_i.
+      const int n = size / 2;
+      Eigen::MatrixXcd h(n, n);
+      vector_to_hermitian(y.segment(first, n * n), n, h);
+      Eigen::MatrixXd block(size, size);
+      block << h.real(), -h.imag(), h.imag(), h.real();
+      blocks.push_back(0.5 * block);
+    }
+  }
+  return blocks;
+}
+
+std::vector<Eigen::MatrixXd> sdpa_slack(const SdpaProblem& sdpa, const Eigen::VectorXd& x) {
+  if (x.size() != sdpa.m)
+    throw std::invalid_argument("sdpa_slack: x has " + std::to_string(x.size()) +
+                                " entries, the problem " + std::to_string(sdpa.m) + " matrices");
+  std::vector<Eigen::MatrixXd> blocks;
+  blocks.reserve(sdpa.blocks.size());
+  for (const int size : sdpa.blocks)
+    blocks.push_back(size < 0 ? Eigen::MatrixXd::Zero(-size, 1)
+                              : Eigen::MatrixXd::Zero(size, size));
+  for (const SdpaEntry& e : sdpa.entries) {
+    const double v = e.matrix == 0 ? -e.value : x[e.matrix - 1] * e.value;
+    Eigen::MatrixXd& block = blocks[e.block];
+    if (sdpa.blocks[e.block] < 0) {
+      block(e.row, 0) += v;
+    } else {
+      block(e.row, e.col) += v;
+      if (e.row != e.col) block(e.col, e.row) += v;
+    }
+  }
+  return blocks;
 }
 
 SdpaProblem to_sdpa(const ConicProblem& prob) {

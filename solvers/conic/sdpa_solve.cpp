@@ -23,10 +23,29 @@ Summary with_totals(Summary last, int iterations, double setup_ms, double solve_
   return last;
 }
 
+// The solution of `solved` (the problem after the presolve's faces, the
+// innermost last) in the terms of the problem the faces were cut from.
+SdpaSolution original_solution(const SdpaProblem& problem, const SdpaProblem& solved,
+                               const ConicSolution& point,
+                               const std::vector<const FacialReduction*>& faces) {
+  SdpaSolution out;
+  out.x = point.x;
+  out.dual = sdpa_dual(solved, point.y);
+  for (auto face = faces.rbegin(); face != faces.rend(); ++face) {
+    const FacialReduction& r = **face;
+    if (!r.changed()) continue;
+    out.x = r.original_x(out.x);
+    const SdpaProblem& before = face + 1 == faces.rend() ? problem : (*(face + 1))->reduced;
+    out.dual = r.original_dual(before, out.dual);
+  }
+  out.slack = sdpa_slack(problem, out.x);
+  return out;
+}
+
 }  // namespace
 
 SdpaSolve solve_sdpa(const SdpaProblem& problem, const Settings& settings, bool reduce,
-                     const FaceOptions& options) {
+                     const FaceOptions& options, bool with_solution) {
   SdpaSolve result;
   const auto start = Clock::now();
   FaceOptions single_only = options;
@@ -47,6 +66,8 @@ SdpaSolve solve_sdpa(const SdpaProblem& problem, const Settings& settings, bool 
   if (!search || first_try.status == Status::solved || first_try.status == Status::infeasible ||
       first_try.status == Status::unbounded) {
     result.summary = with_totals(first_try, 0, presolve_ms, 0.0);
+    if (with_solution)
+      result.solution = original_solution(problem, reduced, solver.solution(), {&first});
     return result;
   }
 
@@ -66,12 +87,17 @@ SdpaSolve solve_sdpa(const SdpaProblem& problem, const Settings& settings, bool 
     fresh.setup(to_conic(second.reduced), rest);
     result.summary =
         with_totals(fresh.solve(), first_try.iterations, spent_setup, first_try.solve_ms);
+    if (with_solution)
+      result.solution =
+          original_solution(problem, second.reduced, fresh.solution(), {&first, &second});
   } else {
     // The same problem: go on from where the first attempt stopped.
     solver.update_settings(rest);
     const ConicSolution last = solver.solution();
     result.summary =
         with_totals(solver.solve(last), first_try.iterations, spent_setup, first_try.solve_ms);
+    if (with_solution)
+      result.solution = original_solution(problem, reduced, solver.solution(), {&first});
   }
   return result;
 }
