@@ -17,7 +17,8 @@ from ._errors import EvalInputError, InputError, JobFileError, ResultsFileError,
 from ._toml import job_toml
 
 __all__ = [
-    "load", "Results", "run", "eval", "solve_sdpa", "plot", "beamforming", "job_toml",
+    "load", "Results", "run", "eval", "solve_sdpa", "solve_sdp", "plot", "beamforming",
+    "job_toml",
     "InputError", "JobFileError", "ResultsFileError", "EvalInputError", "SdpaError",
 ]
 
@@ -63,6 +64,15 @@ def solve_sdpa(problem, eps=1e-7, max_iters=100000, reduce=True):
     from ._eval import solve_sdpa as _solve
 
     return _solve(problem, eps=eps, max_iters=max_iters, reduce=reduce)
+
+
+def solve_sdp(c, F, blocks=None, eps=1e-7, max_iters=100000, reduce=True):
+    """Solves an SDPA problem given as arrays (c, and F_0..F_m per block:
+    numpy or scipy.sparse) as solve_sdpa solves its file. See
+    isac._eval.solve_sdp."""
+    from ._eval import solve_sdp as _solve
+
+    return _solve(c, F, blocks=blocks, eps=eps, max_iters=max_iters, reduce=reduce)
 
 
 def plot(results, x, metric="sum_rate", ax=None, logx=False, status=None, interval="bars"):

@@ -23,8 +23,8 @@ def test_import_loads_no_heavy_module_and_is_fast():
 def test_the_package_names_its_entry_points():
     import isac
 
-    for name in ("load", "run", "eval", "solve_sdpa", "plot", "beamforming", "job_toml", "Results",
-                 "JobFileError"):
+    for name in ("load", "run", "eval", "solve_sdpa", "solve_sdp", "plot", "beamforming",
+                 "job_toml", "Results", "JobFileError"):
         assert hasattr(isac, name), name
     assert issubclass(isac.JobFileError, ValueError)
     assert issubclass(isac.ResultsFileError, isac.InputError)
