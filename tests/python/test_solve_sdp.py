@@ -88,6 +88,21 @@ def test_smallest_eigenvalue_in_closed_form():
     assert sparse["x"] == pytest.approx(got["x"], abs=1e-9)
 
 
+def test_a_complex_hermitian_block_comes_back_real():
+    # The real embedding [[A, -B], [B, A]] of a Hermitian C = A + iB: the
+    # solver takes the block as a Hermitian one of half the order; the
+    # optimum is still -lambda_min(C), each eigenvalue of C twice in the
+    # embedding, so only the optimality conditions pin Y down.
+    rng = np.random.default_rng(11)
+    H = rng.standard_normal((3, 3)) + 1j * rng.standard_normal((3, 3))
+    H = H + H.conj().T
+    C = np.block([[H.real, -H.imag], [H.imag, H.real]])
+    got = isac.solve_sdp([1.0], [[-C], [np.eye(6)]], eps=1e-9)
+    assert got["status"] == "solved"
+    assert got["objective"] == pytest.approx(-np.linalg.eigvalsh(H)[0], abs=1e-6)
+    check_optimality(np.ones(1), [[-C], [np.eye(6)]], [6], got, 1e-6)
+
+
 def test_lp_with_diagonal_blocks():
     # min 2 x1 + 3 x2 s.t. x >= 0, x1 + x2 >= 1: x = (1, 0); its dual
     # y1 + y3 = 2, y2 + y3 = 3, max y3 has Y = (0, 1 | 2).

@@ -113,6 +113,58 @@ TEST_CASE("Hermitian detection accepts rounding and rejects broken structure", "
   CHECK(hermitian_blocks(p) == std::vector<bool>{false, false});
 }
 
+TEST_CASE("the dual in SDPA's blocks has the cone program's inner products", "[sdpa]") {
+  // A Hermitian embedding (order 4), a real PSD block and a diagonal one.
+  SdpaProblem p;
+  p.m = 2;
+  p.blocks = {4, 2, -2};
+  p.c = Eigen::Vector2d(1.0, -1.0);
+  for (int matrix = 0; matrix <= 2; ++matrix) {
+    const double a00 = 1.0 + matrix, a01 = 0.5 - matrix, a11 = 2.0, b01 = 0.25 * (matrix + 1);
+    p.entries.insert(p.entries.end(), {{matrix, 0, 0, 0, a00},
+                                       {matrix, 0, 0, 1, a01},
+                                       {matrix, 0, 1, 1, a11},
+                                       {matrix, 0, 2, 2, a00},
+                                       {matrix, 0, 2, 3, a01},
+                                       {matrix, 0, 3, 3, a11},
+                                       {matrix, 0, 0, 3, -b01},
+                                       {matrix, 0, 1, 2, b01},
+                                       {matrix, 1, 0, 1, 0.3 * matrix - 0.1},
+                                       {matrix, 1, 1, 1, 1.0},
+                                       {matrix, 2, matrix % 2, matrix % 2, 2.0 - matrix}});
+  }
+  REQUIRE(hermitian_blocks(p) == std::vector<bool>{true, false, false});
+  // tr(F_i Y) over the blocks, from the upper-triangle entries.
+  auto traces = [&](const std::vector<Eigen::MatrixXd>& y) {
+    Eigen::VectorXd t = Eigen::VectorXd::Zero(p.m + 1);
+    for (const SdpaEntry& e : p.entries) {
+      const Eigen::MatrixXd& block = y[e.block];
+      t[e.matrix] += p.blocks[e.block] < 0 ? e.value * block(e.row, 0)
+                     : e.row == e.col      ? e.value * block(e.row, e.col)
+                                           : 2.0 * e.value * block(e.row, e.col);
+    }
+    return t;
+  };
+  for (const bool detect : {true, false}) {
+    const ConicProblem c = to_conic(p, detect);
+    const Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(c.constraints(), -1.0, 2.0);
+    const std::vector<Eigen::MatrixXd> dual = sdpa_dual(p, y, detect);
+    REQUIRE(dual.size() == 3);
+    CHECK(dual[2].cols() == 1);
+    for (int b = 0; b < 2; ++b) CHECK((dual[b] - dual[b].transpose()).norm() < 1e-15);
+    const Eigen::VectorXd t = traces(dual);
+    CHECK(t[0] == Approx(-c.b.dot(y)));
+    for (int i = 1; i <= p.m; ++i) CHECK(t[i] == Approx(-c.a.col(i - 1).dot(y)));
+  }
+  CHECK_THROWS_AS(sdpa_dual(p, Eigen::VectorXd::Zero(3)), std::invalid_argument);
+  // At x = (1, 2) the diagonal block is diag(0, 1 * 1) - diag(2, 0) (F_2's entry is 0).
+  const std::vector<Eigen::MatrixXd> slack = sdpa_slack(p, Eigen::Vector2d(1.0, 2.0));
+  CHECK(slack[2](0, 0) == -2.0);
+  CHECK(slack[2](1, 0) == Approx(1.0));
+  CHECK(slack[1](0, 1) == slack[1](1, 0));
+  CHECK(slack[1](0, 1) == Approx(0.2 + 2.0 * 0.5 + 0.1));
+}
+
 TEST_CASE("SDPA reader refuses a line with the wrong count of tokens", "[sdpa]") {
   // 3 blocks declared, 2 sizes given: the c line must not be taken as the third.
   CHECK_THROWS_WITH(parse("1\n3\n2 2\n1\n0 1 1 1 1\n"),
