@@ -1,6 +1,7 @@
 """isac.eval, isac.solve_sdpa and isac.solve_sdp: `isac eval` and `isac sdp`
 in-process, on the same C++ code paths as the command line."""
 import json
+import operator
 import os
 
 # How in-memory inputs are named in messages.
@@ -149,7 +150,10 @@ def _block_sizes(F, blocks):
 
     nblocks = len(F[0])
     if blocks is not None:
-        sizes = [int(n) for n in blocks]
+        try:
+            sizes = [operator.index(n) for n in blocks]
+        except TypeError:
+            sizes = []
         if len(sizes) != nblocks or any(n == 0 for n in sizes):
             raise ValueError(f"blocks: expected {nblocks} nonzero block sizes (negative for "
                              f"a diagonal block), got {list(blocks)}")

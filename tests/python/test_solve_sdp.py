@@ -181,6 +181,7 @@ def test_solve_sdpa_returns_the_solution_with_the_summary():
     ([1.0], [[np.eye(2)], [np.ones((2, 2))]], [-2], r"F\[1\]\[0\]: off-diagonal entries"),
     ([1.0], [[None], [None]], None, r"every matrix of block 0 is None"),
     ([1.0], [[np.eye(2)], [np.eye(2)]], [2, 3], r"blocks: expected 1 nonzero"),
+    ([1.0], [[np.eye(2)], [np.eye(2)]], [2.5], r"blocks: expected 1 nonzero"),
     ([1.0], [[np.eye(2)], [np.zeros((2, 2, 2))]], None, r"F\[1\]\[0\]: expected a 1-D"),
     ([1.0], [[np.eye(2)], [[["a", "b"], ["c", "d"]]]], None, r"F\[1\]\[0\]: not a matrix"),
 ])
