@@ -48,8 +48,9 @@ struct FacialReduction {
   bool changed() const { return !dropped_constraints.empty() || combined_certificates > 0; }
 
   // (P)'s x of the original problem from that of the reduced one. The
-  // dropped x_k, which have no finite optimal value in general, are 0, so
-  // that sum F_i x_i - F_0 is semidefinite on the faces (V' . V) but not
+  // dropped x_k have no finite optimal value in general (the optimum is
+  // approached as x_k grows without bound) and are returned as 0; sum F_i
+  // x_i - F_0 is then semidefinite on the faces (V' . V) but not
   // necessarily on the whole blocks.
   Eigen::VectorXd original_x(const Eigen::VectorXd& reduced_x) const;
   // (D)'s Y_b = V_b W_b V_b' of the original blocks from the reduced

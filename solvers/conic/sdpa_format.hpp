@@ -53,8 +53,9 @@ ConicProblem to_conic(const SdpaProblem& sdpa, bool detect_hermitian = true);
 // matrix per block, for a diagonal block the n x 1 column of its diagonal,
 // for the others the symmetric n x n matrix. sdpa_dual gives (D)'s Y from
 // the cone program's dual y: tr(F_i Y) = -(A'y)_i and tr(F_0 Y) = -b'y, also
-// for the blocks solved as Hermitian ones. sdpa_slack gives sum F_i x_i - F_0 for (P)'s x. Both
-// throw std::invalid_argument when the vector's size does not fit the problem.
+// for the blocks solved as Hermitian ones. sdpa_slack gives sum F_i x_i -
+// F_0 for (P)'s x. Both throw std::invalid_argument when the vector's size
+// does not fit the problem.
 std::vector<Eigen::MatrixXd> sdpa_dual(const SdpaProblem& sdpa, const Eigen::VectorXd& y,
                                        bool detect_hermitian = true);
 std::vector<Eigen::MatrixXd> sdpa_slack(const SdpaProblem& sdpa, const Eigen::VectorXd& x);
