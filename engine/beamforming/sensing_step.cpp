@@ -6,6 +6,7 @@
 
 #include "engine/beamforming/monotone_root.hpp"
 #include "engine/beamforming/top_eigenpair.hpp"
+#include "engine/beamforming/warm_top_eigenpair.hpp"
 
 namespace isac::beamforming {
 
@@ -63,6 +64,8 @@ class UavSensing {
         targets_.push_back(k);
         rotated_.push_back(v.adjoint() * Matrix(sp.fisher[k]) * v);
       }
+    warm_.resize(targets_.size());
+    has_warm_.assign(targets_.size(), 0);
     base_ = eig_.eigenvalues().cwiseMax(0.0) + RealVector::Constant(sp.antennas, sw.price[uav]);
     // A floor keeps C positive definite when W is singular (few users with
     // signal): among the minimizers it then picks the least power.
@@ -73,7 +76,7 @@ class UavSensing {
 
   // Power of target index j's beam for multiplier mu; the beam itself, in
   // the antenna basis, when `beam` is given.
-  double power(std::size_t j, double mu, model::CMatrix* beam = nullptr) const {
+  double power(std::size_t j, double mu, model::CMatrix* beam = nullptr) {
     const RealVector inv_root = (base_ + RealVector::Constant(base_.size(), mu))
                                     .cwiseMax(floor_)
                                     .cwiseSqrt()
@@ -81,11 +84,15 @@ class UavSensing {
     const Matrix m = inv_root.asDiagonal() * rotated_[j] * inv_root.asDiagonal();
     double lambda = 0;
     Vector y;
-    if (!top_pair(m, lambda, y)) {
+    if (!top_pair(j, m, lambda, y)) {
       const Eigen::SelfAdjointEigenSolver<Matrix> top(m);
       const int n = sp_.antennas;
       lambda = top.eigenvalues()[n - 1];
       y = top.eigenvectors().col(n - 1);
+      if constexpr (N != 3) {
+        warm_[j] = y;
+        has_warm_[j] = true;
+      }
     }
     // x = C^-1/2 y in the eigenbasis; V is unitary, so its norm is the beam's.
     const Vector x = inv_root.cwiseProduct(y);
@@ -97,8 +104,9 @@ class UavSensing {
     return need * x.squaredNorm() / lambda;
   }
 
-  // The closed form where it applies (order 3), else false.
-  static bool top_pair(const Matrix& m, double& lambda, Vector& y) {
+  // The closed form at order 3; above it, the last trial's pair of target
+  // j refined to this m. False: decompose m in full.
+  bool top_pair(std::size_t j, const Matrix& m, double& lambda, Vector& y) {
     if constexpr (N == 3) {
       TopEigenpair pair;
       if (!top_eigenpair3(m, pair)) return false;
@@ -106,12 +114,25 @@ class UavSensing {
       y = pair.vector;
       return true;
     } else {
-      (void)m, (void)lambda, (void)y;
-      return false;
+      if (has_warm_[j]) {
+        y = warm_[j];
+      } else {
+        // A first trial starts from the column of m with the largest
+        // diagonal entry, a few power steps closer to the top.
+        Eigen::Index i = 0;
+        m.diagonal().real().maxCoeff(&i);
+        y = m.col(i);
+        for (int step = 0; step < 3; ++step) y = m * y / y.norm();
+        y /= y.norm();
+      }
+      if (!refine_top_eigenpair(m, y, lambda)) return false;
+      has_warm_[j] = true;
+      warm_[j] = y;
+      return true;
     }
   }
 
-  double total_power(double mu) const {
+  double total_power(double mu) {
     double total = 0;
     for (std::size_t j = 0; j < targets_.size(); ++j) total += power(j, mu);
     return total;
@@ -122,6 +143,10 @@ class UavSensing {
   Eigen::SelfAdjointEigenSolver<Matrix> eig_;
   std::vector<int> targets_;
   std::vector<Matrix> rotated_;  // V' Q_k V per target
+  // The search's trials are a deterministic sequence, so starting each from
+  // the last one's vector keeps the step a function of its inputs.
+  std::vector<Vector> warm_;
+  std::vector<char> has_warm_;
   RealVector base_;
   double floor_ = 0;
 };
@@ -131,7 +156,7 @@ void sensing_step_uavs(const SlotProblem& sp, const SensingWeights& sw,
                        std::vector<model::CMatrix>& out) {
   for (int u = 0; u < sp.uavs; ++u) {
     if (sp.frozen[u]) continue;
-    const UavSensing<N> uav(sp, sw, u);
+    UavSensing<N> uav(sp, sw, u);
     if (uav.targets().empty()) continue;
     double least = 0;
     for (int k : uav.targets()) least += sp.need[k];
@@ -161,6 +186,15 @@ std::vector<model::CMatrix> sensing_step_closed_form(const SlotProblem& sp,
       break;
     case 4:
       sensing_step_uavs<4>(sp, sw, out);
+      break;
+    case 5:
+      sensing_step_uavs<5>(sp, sw, out);
+      break;
+    case 6:
+      sensing_step_uavs<6>(sp, sw, out);
+      break;
+    case 8:
+      sensing_step_uavs<8>(sp, sw, out);
       break;
     default:
       sensing_step_uavs<Eigen::Dynamic>(sp, sw, out);

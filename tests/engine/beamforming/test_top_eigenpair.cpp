@@ -1,5 +1,6 @@
-// The closed-form top eigenpair of 3 x 3 Hermitian matrices against Eigen's
-// solver: random spectra, widely spread and nearly degenerate ones.
+// The closed-form top eigenpair of 3 x 3 Hermitian matrices, and the
+// refinement from a nearby vector at order 6, against Eigen's solver: random
+// spectra, widely spread and nearly degenerate ones.
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -7,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "engine/beamforming/top_eigenpair.hpp"
+#include "engine/beamforming/warm_top_eigenpair.hpp"
 
 using namespace isac::beamforming;
 
@@ -63,4 +65,60 @@ TEST_CASE("top_eigenpair3 refuses a multiple of the identity", "[beamforming]") 
   TopEigenpair pair;
   CHECK_FALSE(top_eigenpair3(2.5 * Eigen::Matrix3cd::Identity(), pair));
   CHECK_FALSE(top_eigenpair3(Eigen::Matrix3cd::Zero(), pair));
+}
+
+namespace {
+
+using Matrix6 = Eigen::Matrix<std::complex<double>, 6, 6>;
+using Vector6 = Eigen::Matrix<std::complex<double>, 6, 1>;
+
+Matrix6 with_spectrum6(std::mt19937_64& rng, const Eigen::Matrix<double, 6, 1>& values) {
+  std::normal_distribution<double> n;
+  Matrix6 g;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) g(i, j) = {n(rng), n(rng)};
+  const Eigen::HouseholderQR<Matrix6> qr(g);
+  const Matrix6 u = qr.householderQ();
+  return u * values.cast<std::complex<double>>().asDiagonal() * u.adjoint();
+}
+
+}  // namespace
+
+TEST_CASE("refine_top_eigenpair finds the top pair from nearby and far starts", "[beamforming]") {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::normal_distribution<double> n;
+  int refined = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Eigen::Matrix<double, 6, 1> values;
+    for (int i = 0; i < 6; ++i) values[i] = unit(rng);
+    if (trial % 4 == 1) values *= std::pow(10.0, 8 * unit(rng));  // scales 1e-8 .. 1e8
+    if (trial % 4 == 2) values = values.cwiseAbs();                // semidefinite
+    const Matrix6 a = with_spectrum6(rng, values);
+    const Eigen::SelfAdjointEigenSolver<Matrix6> eig(a);
+    const auto& ev = eig.eigenvalues();
+    const double scale = ev.cwiseAbs().maxCoeff(), gap = ev[5] - ev[4];
+    // Starts: the top vector perturbed by 1e-6 .. 1, or exactly the second
+    // eigenvector (whose own quotient has residual 0 and must not be taken).
+    Vector6 start;
+    if (trial % 5 == 4) {
+      start = eig.eigenvectors().col(4);
+    } else {
+      Vector6 noise;
+      for (int i = 0; i < 6; ++i) noise[i] = {n(rng), n(rng)};
+      start = eig.eigenvectors().col(5) + std::pow(10.0, -6 * (trial % 5) / 4.0) * noise;
+      start.normalize();
+    }
+    double value = 0;
+    if (!refine_top_eigenpair(a, start, value)) continue;
+    if (trial % 5 != 4) ++refined;
+    CHECK(std::abs(value - ev[5]) <= 1e-6 * scale + 1e-12 * scale);
+    if (gap > 1e-5 * scale) {
+      CHECK(std::abs(value - ev[5]) <= 1e-12 * scale);
+      CHECK((a * start - value * start).norm() <= 1e-13 * scale);
+      CHECK(1 - std::abs(eig.eigenvectors().col(5).dot(start)) <= 1e-10 * scale / gap);
+    }
+  }
+  // Of the 1600 starts near the top vector (the rest may be refused).
+  CHECK(refined > 1560);
 }
