@@ -81,10 +81,11 @@ bool refine_top_eigenpair(const Matrix& a, Vector& vector, double& value) {
     shifted.diagonal().array() += shift;
     return hermitian_cholesky(shifted);
   };
-  double rho = (vector.adjoint() * a * vector)(0, 0).real();
   double sigma = std::numeric_limits<double>::infinity();  // the last shift proved above
   for (int step = 0;; ++step) {
-    const double residual = (a * vector - rho * vector).norm();
+    const Vector image = a * vector;
+    const double rho = vector.dot(image).real();
+    const double residual = (image - rho * vector).norm();
     if (!std::isfinite(residual)) return false;
     if (residual <= kResidual * std::abs(rho)) {
       // The top one: nothing lies above rho by more than 1e-6 of the scale
@@ -108,7 +109,6 @@ bool refine_top_eigenpair(const Matrix& a, Vector& vector, double& value) {
     const double length = next.norm();
     if (!(length > 0) || !std::isfinite(length)) return false;
     vector = next / length;
-    rho = (vector.adjoint() * a * vector)(0, 0).real();
   }
 }
 
