@@ -77,6 +77,8 @@ void run_sdp(const SdpOptions& options) {
         {"gap", number(s.gap)},
         {"reduced_constraints", run.reduced_constraints},
         {"combined_certificates", run.combined_certificates},
+        {"phase", conic::to_string(s.phase)},
+        {"interior_point_iterations", s.interior_point_iterations},
     };
     std::cout << out.dump() << "\n";
   } else {
@@ -84,7 +86,7 @@ void run_sdp(const SdpOptions& options) {
     if (run.reduced_constraints + run.combined_certificates > 0)
       std::cout << " (facial reduction: " << run.reduced_constraints << " constraints dropped, "
                 << run.combined_certificates << " combined certificates)";
-    std::cout << "\n";
+    std::cout << " [" << conic::to_string(s.phase) << "]\n";
   }
 }
 

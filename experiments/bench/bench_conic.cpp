@@ -354,11 +354,12 @@ void bench_sdplib(const std::vector<std::string>& names, double eps, double limi
     const Summary& s = run.summary;
     const double objective = 0.5 * (s.primal_objective + s.dual_objective);
     std::printf(
-        "  %-9s %-10s obj %.10g  csdp %.10g  rel %.1e  iters %6d  ours %9.1f ms  csdp %8.1f ms"
-        "  (presolve: %d dropped, %d combined)\n",
+        "  %-9s %-10s obj %.10g  csdp %.10g  rel %.1e  iters %6d (%d ipm)  ours %9.1f ms"
+        "  csdp %8.1f ms  %-14s (presolve: %d dropped, %d combined)\n",
         name.c_str(), to_string(s.status).c_str(), objective, ref.objective,
-        relative(objective, ref.objective), s.iterations, s.setup_ms + s.solve_ms, ref.ms,
-        run.reduced_constraints, run.combined_certificates);
+        relative(objective, ref.objective), s.iterations, s.interior_point_iterations,
+        s.setup_ms + s.solve_ms, ref.ms, to_string(s.phase).c_str(), run.reduced_constraints,
+        run.combined_certificates);
     std::fflush(stdout);
   }
 }

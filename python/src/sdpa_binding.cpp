@@ -67,6 +67,8 @@ py::dict solve(const conic::SdpaProblem& problem, double eps, int max_iters, boo
   out["gap"] = s.gap;
   out["reduced_constraints"] = run.reduced_constraints;
   out["combined_certificates"] = run.combined_certificates;
+  out["phase"] = conic::to_string(s.phase);
+  out["interior_point_iterations"] = s.interior_point_iterations;
   out["x"] = run.solution.x;
   out["Y"] = blocks(problem, run.solution.dual);
   out["Z"] = blocks(problem, run.solution.slack);

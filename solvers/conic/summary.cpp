@@ -22,6 +22,10 @@ std::string to_string(Status status) {
   return "unknown";
 }
 
+std::string to_string(Phase phase) {
+  return phase == Phase::interior_point ? "interior point" : "splitting";
+}
+
 std::string Summary::brief() const {
   char line[320];
   std::snprintf(line, sizeof line,

@@ -15,6 +15,13 @@ enum class Status {
 
 std::string to_string(Status status);
 
+// Which method produced the result: the first-order splitting (solver.hpp)
+// or the interior-point phase solve_sdpa hands hard SDPA problems to
+// (interior_point.hpp).
+enum class Phase { splitting, interior_point };
+
+std::string to_string(Phase phase);
+
 struct Summary {
   Status status = Status::unsolved;
   int iterations = 0;
@@ -29,6 +36,8 @@ struct Summary {
   int accelerations_rejected = 0;
   int refinement_steps = 0;  // Newton steps on the residual map (one sparse LU each)
   double final_scale = 0.0;
+  Phase phase = Phase::splitting;
+  int interior_point_iterations = 0;  // of `iterations`, those of the interior-point phase
 
   // One line: status, iterations, residuals, gap, times.
   std::string brief() const;

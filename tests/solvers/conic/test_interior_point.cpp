@@ -1,0 +1,86 @@
+// The interior-point phase: a problem with a closed-form optimum, and the
+// SDPLIB problems the splitting does not finish, through solve_sdpa as
+// `isac sdp` runs them (the first attempt, then the interior point).
+#include <cmath>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
+
+#include "solvers/conic/interior_point.hpp"
+#include "solvers/conic/sdpa_solve.hpp"
+
+using namespace isac::conic;
+
+namespace {
+
+// min x_1 + x_2 s.t. x_1 I - A >= 0 (a PSD block) and x_2 >= 1, x_1 >= 1
+// (an LP block): the optimum is lambda_max(A) + 1, with (D)'s Y = v v' on
+// the PSD block (v the top eigenvector) and 1 on x_2's row of the LP block.
+SdpaProblem largest_eigenvalue_problem() {
+  SdpaProblem p;
+  p.m = 2;
+  p.blocks = {3, -2};
+  p.c = Eigen::Vector2d(1.0, 1.0);
+  const double a[3][3] = {{2.0, 1.0, 0.0}, {1.0, 3.0, 1.0}, {0.0, 1.0, 4.0}};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = r; c < 3; ++c)
+      if (a[r][c] != 0.0) p.entries.push_back({0, 0, r, c, a[r][c]});
+    p.entries.push_back({1, 0, r, r, 1.0});
+  }
+  p.entries.push_back({1, 1, 0, 0, 1.0});
+  p.entries.push_back({0, 1, 0, 0, 1.0});
+  p.entries.push_back({2, 1, 1, 1, 1.0});
+  p.entries.push_back({0, 1, 1, 1, 1.0});
+  return p;
+}
+
+double relative(double value, double reference) {
+  return std::abs(value - reference) / std::max(1.0, std::abs(reference));
+}
+
+Summary solve_file(const std::string& name) {
+  Settings settings;
+  settings.eps_abs = settings.eps_rel = 1e-7;
+  settings.time_limit_s = 60.0;
+  const SdpaProblem problem = read_sdpa(std::string(ISAC_DATA_DIR) + "/sdplib/" + name + ".dat-s");
+  const Summary s = solve_sdpa(problem, settings).summary;
+  INFO(name << ": " << s.brief());
+  CHECK(s.phase == Phase::interior_point);
+  CHECK(s.interior_point_iterations > 0);
+  CHECK(s.interior_point_iterations < s.iterations);  // after the first attempt
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("the interior point reaches a closed-form optimum and its dual", "[interior_point]") {
+  Eigen::Matrix3d a;
+  a << 2.0, 1.0, 0.0, 1.0, 3.0, 1.0, 0.0, 1.0, 4.0;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(a);
+  const double top = eigen.eigenvalues()(2);
+  const Eigen::Vector3d v = eigen.eigenvectors().col(2);
+
+  Settings settings;
+  settings.eps_rel = 1e-9;
+  const InteriorPointResult r = solve_interior_point(largest_eigenvalue_problem(), settings);
+  INFO(r.summary.brief());
+  CHECK(r.summary.status == Status::solved);
+  CHECK(r.summary.phase == Phase::interior_point);
+  CHECK(r.summary.iterations < 30);
+  CHECK(relative(r.summary.primal_objective, top + 1.0) < 1e-8);
+  CHECK(relative(r.summary.dual_objective, top + 1.0) < 1e-8);
+  CHECK(r.x(0) == Approx(top).epsilon(1e-8));
+  CHECK(r.x(1) == Approx(1.0).epsilon(1e-8));
+  REQUIRE(r.y.size() == 2);
+  CHECK((r.y[0] - v * v.transpose()).cwiseAbs().maxCoeff() < 1e-7);
+  CHECK(std::abs(r.y[1](0, 0)) < 1e-7);
+  CHECK(r.y[1](1, 0) == Approx(1.0).epsilon(1e-7));
+}
+
+TEST_CASE("control1 reaches the published optimum in the interior-point phase",
+          "[interior_point][sdplib]") {
+  const Summary s = solve_file("control1");
+  CHECK(s.status == Status::solved);
+  CHECK(relative(0.5 * (s.primal_objective + s.dual_objective), 17.784626684746556) < 1e-6);
+}
