@@ -30,6 +30,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -342,6 +343,22 @@ void bench_batch(int count, double eps) {
   (void)first;
 }
 
+// SDPLIB's published optima (data/sdplib/README.md, the SDPLIB table column;
+// some have only 1-5 significant digits).
+double sdplib_table_optimum(const std::string& name) {
+  static const std::map<std::string, double> table = {
+      {"arch0", 5.66517e-01},     {"control1", 1.778463e+01}, {"control2", 8.300000e+00},
+      {"control3", 1.363327e+01}, {"gpp100", -4.49435e+01},   {"gpp124-1", -7.3431e+00},
+      {"hinf1", 2.0326e+00},      {"hinf12", 2e-1},           {"hinf2", 1.0967e+01},
+      {"mcp100", 2.261574e+02},   {"mcp124-1", 1.419905e+02}, {"mcp250-1", 3.172643e+02},
+      {"qap5", -4.360e+02},       {"qap6", -3.8144e+02},      {"ss30", 2.02395e+01},
+      {"theta1", 2.300000e+01},   {"theta2", 3.287917e+01},   {"truss1", -8.999996e+00},
+      {"truss2", -1.233804e+02},  {"truss3", -9.109996e+00},  {"truss4", -9.009996e+00},
+      {"truss5", -1.326357e+02}};
+  const auto at = table.find(name);
+  return at == table.end() ? NAN : at->second;
+}
+
 void bench_sdplib(const std::vector<std::string>& names, double eps, double limit_s) {
   std::printf("SDPLIB, eps %.0e, time limit %.0f s\n", eps, limit_s);
   for (const std::string& name : names) {
@@ -354,12 +371,12 @@ void bench_sdplib(const std::vector<std::string>& names, double eps, double limi
     const Summary& s = run.summary;
     const double objective = 0.5 * (s.primal_objective + s.dual_objective);
     std::printf(
-        "  %-9s %-10s obj %.10g  csdp %.10g  rel %.1e  iters %6d (%d ipm)  ours %9.1f ms"
-        "  csdp %8.1f ms  %-14s (presolve: %d dropped, %d combined)\n",
+        "  %-9s %-10s obj %.10g  csdp %.10g  rel %.1e  table rel %.1e  iters %6d (%d ipm)"
+        "  ours %9.1f ms  csdp %8.1f ms  %-14s (presolve: %d dropped, %d combined)\n",
         name.c_str(), to_string(s.status).c_str(), objective, ref.objective,
-        relative(objective, ref.objective), s.iterations, s.interior_point_iterations,
-        s.setup_ms + s.solve_ms, ref.ms, to_string(s.phase).c_str(), run.reduced_constraints,
-        run.combined_certificates);
+        relative(objective, ref.objective), relative(objective, sdplib_table_optimum(name)),
+        s.iterations, s.interior_point_iterations, s.setup_ms + s.solve_ms, ref.ms,
+        to_string(s.phase).c_str(), run.reduced_constraints, run.combined_certificates);
     std::fflush(stdout);
   }
 }

@@ -4,7 +4,11 @@
 // combined certificates (an auxiliary SDP, about as costly as a few hundred
 // iterations of the problem itself) only when the solve has not converged
 // after FaceOptions::first_attempt_iterations, so that well-posed problems,
-// which converge early, never pay for it.
+// which converge early, never pay for it. After that search, a problem
+// without Hermitian blocks goes to the interior-point phase
+// (interior_point.hpp); only if that does not solve it does the splitting
+// take the rest of the budget, and its result stands (Summary::phase says
+// which one produced the result).
 #include "solvers/conic/facial_reduction.hpp"
 #include "solvers/conic/settings.hpp"
 #include "solvers/conic/summary.hpp"

@@ -39,17 +39,33 @@ double relative(double value, double reference) {
   return std::abs(value - reference) / std::max(1.0, std::abs(reference));
 }
 
-Summary solve_file(const std::string& name) {
+SdpaProblem sdplib(const std::string& name) {
+  return read_sdpa(std::string(ISAC_DATA_DIR) + "/sdplib/" + name + ".dat-s");
+}
+
+Settings settings_at(double eps) {
   Settings settings;
-  settings.eps_abs = settings.eps_rel = 1e-7;
+  settings.eps_abs = settings.eps_rel = eps;
   settings.time_limit_s = 60.0;
-  const SdpaProblem problem = read_sdpa(std::string(ISAC_DATA_DIR) + "/sdplib/" + name + ".dat-s");
-  const Summary s = solve_sdpa(problem, settings).summary;
-  INFO(name << ": " << s.brief());
-  CHECK(s.phase == Phase::interior_point);
-  CHECK(s.interior_point_iterations > 0);
-  CHECK(s.interior_point_iterations < s.iterations);  // after the first attempt
-  return s;
+  return settings;
+}
+
+// tr(F_i Y) for the SDPA blocks of sdpa_dual's layout.
+Eigen::VectorXd traces(const SdpaProblem& p, const std::vector<Eigen::MatrixXd>& y) {
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(p.m + 1);
+  for (const SdpaEntry& e : p.entries) {
+    const double v = p.blocks[e.block] < 0 ? y[e.block](e.row, 0)
+                     : e.row == e.col      ? y[e.block](e.row, e.row)
+                                           : 2.0 * y[e.block](e.row, e.col);
+    out(e.matrix) += e.value * v;
+  }
+  return out;
+}
+
+double lowest_eigenvalue(const Eigen::MatrixXd& block) {
+  if (block.cols() == 1) return block.minCoeff();
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(block, Eigen::EigenvaluesOnly)
+      .eigenvalues()(0);
 }
 
 }  // namespace
@@ -80,7 +96,34 @@ TEST_CASE("the interior point reaches a closed-form optimum and its dual", "[int
 
 TEST_CASE("control1 reaches the published optimum in the interior-point phase",
           "[interior_point][sdplib]") {
-  const Summary s = solve_file("control1");
+  const SdpaProblem problem = sdplib("control1");
+  const SdpaSolve run = solve_sdpa(problem, settings_at(1e-7), true, {}, true);
+  const Summary& s = run.summary;
+  INFO(s.brief());
   CHECK(s.status == Status::solved);
+  CHECK(s.phase == Phase::interior_point);
+  CHECK(s.interior_point_iterations > 0);
+  CHECK(s.interior_point_iterations < s.iterations);  // after the first attempt
   CHECK(relative(0.5 * (s.primal_objective + s.dual_objective), 17.784626684746556) < 1e-6);
+  // The solution vectors: (D)'s Y feasible and psd, (P)'s slack psd.
+  const Eigen::VectorXd t = traces(problem, run.solution.dual);
+  CHECK((t.tail(problem.m) - problem.c).cwiseAbs().maxCoeff() < 1e-6);
+  CHECK(relative(t(0), s.dual_objective) < 1e-9);
+  CHECK(relative(problem.c.dot(run.solution.x), s.primal_objective) < 1e-12);
+  for (std::size_t b = 0; b < problem.blocks.size(); ++b) {
+    CHECK(lowest_eigenvalue(run.solution.dual[b]) > -1e-9);
+    CHECK(lowest_eigenvalue(run.solution.slack[b]) > -1e-9);
+  }
+}
+
+TEST_CASE("where the interior point stalls the splitting's result stands",
+          "[interior_point][sdplib]") {
+  // hinf1: the interior point ends 3e-5 short in the gap; the splitting
+  // goes on and solves it.
+  const Summary s = solve_sdpa(sdplib("hinf1"), settings_at(1e-6)).summary;
+  INFO(s.brief());
+  CHECK(s.status == Status::solved);
+  CHECK(s.phase == Phase::splitting);
+  CHECK(s.interior_point_iterations > 0);
+  CHECK(relative(0.5 * (s.primal_objective + s.dual_objective), 2.032635527470286) < 1e-5);
 }
