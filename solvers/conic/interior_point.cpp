@@ -121,6 +121,7 @@ class InteriorPoint {
   Point point_;
   BlockMatrices slack_inverse_, primal_residual_;
   Eigen::VectorXd dual_residual_;  // c - tr(F_i Y)
+  double negligible_miss_ = 0.0;   // of tr(F_i dY) = c_i - tr(F_i Y), see direction
   double order_ = 0.0;             // sum of the block orders: <X, Y> = order mu on the central path
 };
 
@@ -171,7 +172,8 @@ Direction InteriorPoint::direction(const Eigen::LLT<Eigen::MatrixXd>& schur, dou
   // tr(F_i dY) = c_i - tr(F_i Y) holds only as well as M was formed and
   // solved; on the ill-conditioned problems (hinf*) the miss keeps (D)'s
   // residual from falling. Each refinement step solves for the miss with the
-  // same factor (tr(F_i dY) moves by -M dx).
+  // same factor (tr(F_i dY) moves by -M dx); a miss far below the tolerance
+  // (well-conditioned problems) is not worth the dense products of a step.
   for (int refinement = 0;; ++refinement) {
     d.slack = op_.adjoint(d.x);
     add_scaled(d.slack, 1.0, primal_residual_);
@@ -184,7 +186,9 @@ Direction InteriorPoint::direction(const Eigen::LLT<Eigen::MatrixXd>& schur, dou
       d.y[b] = symmetric(dy, diagonal);
     }
     if (refinement == kRefinementSteps) break;
-    d.x += schur.solve(op_.apply(d.y) - dual_residual_);
+    const Eigen::VectorXd miss = op_.apply(d.y) - dual_residual_;
+    if (miss.size() == 0 || miss.cwiseAbs().maxCoeff() <= negligible_miss_) break;
+    d.x += schur.solve(miss);
   }
   return d;
 }
@@ -195,6 +199,7 @@ InteriorPointResult InteriorPoint::run() {
   const double primal_scale = 1.0 + max_abs(op_.affine(Eigen::VectorXd::Zero(op_.constraints())));
   const double dual_scale = 1.0 + (op_.cost().size() ? op_.cost().cwiseAbs().maxCoeff() : 0.0);
   const double eps = settings_.eps_rel;
+  negligible_miss_ = 1e-3 * eps * dual_scale;
 
   InteriorPointResult best;
   best.summary.phase = Phase::interior_point;
@@ -227,7 +232,7 @@ InteriorPointResult InteriorPoint::run() {
       ++since_best;
     }
     if (best_measure <= eps) break;
-    // No decade in a dozen iterations: rounding has taken over.
+    // No 10 % gain in a dozen iterations: rounding has taken over.
     if (since_best > 12 || iteration >= kMaxInteriorPointIterations) break;
     if (settings_.time_limit_s > 0.0 && seconds_since(start_time) > settings_.time_limit_s) break;
 
@@ -236,6 +241,7 @@ InteriorPointResult InteriorPoint::run() {
         factor(schur_complement(op_, point_.y, slack_inverse_));
     if (schur.info() != Eigen::Success) break;
     const double mu = inner(point_.slack, point_.y) / order_;
+    if (!(mu > 0.0)) break;
 
     // Predictor: the affine-scaling direction, and how far it could go.
     const Direction affine = direction(schur, 0.0, {});
@@ -272,6 +278,13 @@ InteriorPointResult InteriorPoint::run() {
 }
 
 }  // namespace
+
+bool interior_point_affordable(const SdpaProblem& problem) {
+  constexpr int kMaxConstraints = 3000, kMaxOrder = 1000;
+  if (problem.m > kMaxConstraints) return false;
+  return std::all_of(problem.blocks.begin(), problem.blocks.end(),
+                     [](int size) { return size <= kMaxOrder; });
+}
 
 InteriorPointResult solve_interior_point(const SdpaProblem& problem, const Settings& settings) {
   return InteriorPoint(problem, settings).run();

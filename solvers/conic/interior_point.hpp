@@ -36,6 +36,12 @@ struct InteriorPointResult {
 // data's largest entry, and on the gap, scaled by 1 + |objectives|) and
 // time_limit_s (0: none); at most kMaxInteriorPointIterations iterations.
 inline constexpr int kMaxInteriorPointIterations = 150;
+// Whether an iteration's dense work fits: M takes m^2 doubles and its factor
+// m^3 / 3 operations, each PSD block of order n dense n x n products. The
+// bounds (m <= 3000, n <= 1000: about 72 MB for M, seconds per iteration)
+// keep a problem the phase cannot finish in time from taking the memory and
+// time the splitting would have used.
+bool interior_point_affordable(const SdpaProblem& problem);
 InteriorPointResult solve_interior_point(const SdpaProblem& problem, const Settings& settings);
 
 }  // namespace isac::conic

@@ -104,15 +104,15 @@ SdpaSolve solve_sdpa(const SdpaProblem& problem, const Settings& settings, bool 
   std::vector<const FacialReduction*> faces{&first};
   if (second.changed()) faces.push_back(&second);
 
-  // The interior-point phase (interior_point.hpp), for real blocks only: a
-  // problem that needs more than the first attempt is one where the
-  // splitting's iterations are many or stall, and a few dozen second-order
-  // steps do better. Solved, it is the result; otherwise the splitting goes
+  // The interior-point phase (interior_point.hpp), for real blocks of
+  // affordable size only: a problem that needs more than the first attempt
+  // is one where the splitting's iterations are many or stall, and a few
+  // dozen second-order steps do better. Solved, it is the result; otherwise the splitting goes
   // on as before with what is left of the limits, and its result stands
   // (the interior point claims neither infeasibility nor an inaccurate
   // optimum: on hinf1 it stalls where the splitting goes on to solve).
   InteriorPointResult ipm;
-  if (!has_hermitian_block(target)) {
+  if (!has_hermitian_block(target) && interior_point_affordable(target)) {
     ipm = solve_interior_point(target, rest);
     if (ipm.summary.status == Status::solved) {
       result.summary = with_totals(ipm.summary, spent_iterations, spent_setup, spent_solve);
