@@ -38,25 +38,37 @@ Eigen::MatrixXd symmetric(const Eigen::MatrixXd& a, bool diagonal) {
   return 0.5 * (a + a.transpose());
 }
 
-// The inverse of each block, or false when a block is not positive definite.
-bool invert(const SdpaOperator& op, const BlockMatrices& v, BlockMatrices& inverse) {
-  inverse.resize(v.size());
+using Factors = std::vector<Eigen::LLT<Eigen::MatrixXd>>;
+
+// The Cholesky factor of each PSD block (diagonal blocks: none needed), or
+// false when a block is not positive definite. Each iteration factors X and
+// Y once, for X^-1 and for the four step lengths.
+bool factor_blocks(const SdpaOperator& op, const BlockMatrices& v, Factors& factors) {
+  factors.resize(v.size());
   for (std::size_t b = 0; b < v.size(); ++b) {
     if (op.blocks()[b].diagonal) {
       if (v[b].size() > 0 && v[b].minCoeff() <= 0.0) return false;
-      inverse[b] = v[b].cwiseInverse();
       continue;
     }
-    const Eigen::LLT<Eigen::MatrixXd> llt(v[b]);
-    if (llt.info() != Eigen::Success) return false;
-    inverse[b] = llt.solve(Eigen::MatrixXd::Identity(v[b].rows(), v[b].cols()));
+    factors[b].compute(v[b]);
+    if (factors[b].info() != Eigen::Success) return false;
   }
   return true;
 }
 
+BlockMatrices inverse(const SdpaOperator& op, const BlockMatrices& v, const Factors& factors) {
+  BlockMatrices out(v.size());
+  for (std::size_t b = 0; b < v.size(); ++b)
+    out[b] = op.blocks()[b].diagonal ? Eigen::MatrixXd(v[b].cwiseInverse())
+                                     : Eigen::MatrixXd(factors[b].solve(
+                                           Eigen::MatrixXd::Identity(v[b].rows(), v[b].cols())));
+  return out;
+}
+
 // The largest t with v + t dv positive semidefinite (infinity when every
 // t is), from the smallest eigenvalue of L^-1 dv L^-T, v = L L'.
-double max_step(const SdpaOperator& op, const BlockMatrices& v, const BlockMatrices& dv) {
+double max_step(const SdpaOperator& op, const BlockMatrices& v, const Factors& factors,
+                const BlockMatrices& dv) {
   double step = kInfinity;
   for (std::size_t b = 0; b < v.size(); ++b) {
     if (op.blocks()[b].diagonal) {
@@ -64,10 +76,9 @@ double max_step(const SdpaOperator& op, const BlockMatrices& v, const BlockMatri
         if (dv[b](k, 0) < 0.0) step = std::min(step, -v[b](k, 0) / dv[b](k, 0));
       continue;
     }
-    const Eigen::LLT<Eigen::MatrixXd> llt(v[b]);
-    if (llt.info() != Eigen::Success) return 0.0;
-    const Eigen::MatrixXd half = llt.matrixL().solve(dv[b]);
-    const Eigen::MatrixXd w = llt.matrixL().solve(half.transpose());
+    const auto lower = factors[b].matrixL();
+    const Eigen::MatrixXd half = lower.solve(dv[b]);
+    const Eigen::MatrixXd w = lower.solve(half.transpose());
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(0.5 * (w + w.transpose()),
                                                                Eigen::EigenvaluesOnly);
     const double lowest = eigen.eigenvalues()(0);
@@ -236,7 +247,11 @@ InteriorPointResult InteriorPoint::run() {
     if (since_best > 12 || iteration >= kMaxInteriorPointIterations) break;
     if (settings_.time_limit_s > 0.0 && seconds_since(start_time) > settings_.time_limit_s) break;
 
-    if (!invert(op_, point_.slack, slack_inverse_)) break;
+    Factors slack_factors, y_factors;
+    if (!factor_blocks(op_, point_.slack, slack_factors) ||
+        !factor_blocks(op_, point_.y, y_factors))
+      break;
+    slack_inverse_ = inverse(op_, point_.slack, slack_factors);
     const Eigen::LLT<Eigen::MatrixXd> schur =
         factor(schur_complement(op_, point_.y, slack_inverse_));
     if (schur.info() != Eigen::Success) break;
@@ -246,8 +261,9 @@ InteriorPointResult InteriorPoint::run() {
     // Predictor: the affine-scaling direction, and how far it could go.
     const Direction affine = direction(schur, 0.0, {});
     const double primal_affine =
-        std::min(1.0, kStepFraction * max_step(op_, point_.slack, affine.slack));
-    const double dual_affine = std::min(1.0, kStepFraction * max_step(op_, point_.y, affine.y));
+        std::min(1.0, kStepFraction * max_step(op_, point_.slack, slack_factors, affine.slack));
+    const double dual_affine =
+        std::min(1.0, kStepFraction * max_step(op_, point_.y, y_factors, affine.y));
     BlockMatrices slack_trial = point_.slack, y_trial = point_.y;
     add_scaled(slack_trial, primal_affine, affine.slack);
     add_scaled(y_trial, dual_affine, affine.y);
@@ -260,8 +276,9 @@ InteriorPointResult InteriorPoint::run() {
       correction[b] =
           product(affine.y[b], affine.slack[b], slack_inverse_[b], op_.blocks()[b].diagonal);
     const Direction d = direction(schur, sigma * mu, correction);
-    const double primal_step = std::min(1.0, kStepFraction * max_step(op_, point_.slack, d.slack));
-    const double dual_step = std::min(1.0, kStepFraction * max_step(op_, point_.y, d.y));
+    const double primal_step =
+        std::min(1.0, kStepFraction * max_step(op_, point_.slack, slack_factors, d.slack));
+    const double dual_step = std::min(1.0, kStepFraction * max_step(op_, point_.y, y_factors, d.y));
     if (primal_step < 1e-10 && dual_step < 1e-10) break;
     point_.x += primal_step * d.x;
     add_scaled(point_.slack, primal_step, d.slack);
