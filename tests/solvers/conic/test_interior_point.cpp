@@ -116,6 +116,27 @@ TEST_CASE("control1 reaches the published optimum in the interior-point phase",
   }
 }
 
+TEST_CASE("qap6: the interior point's solution maps back through a combined certificate's face",
+          "[interior_point][sdplib]") {
+  const SdpaProblem problem = sdplib("qap6");
+  const SdpaSolve run = solve_sdpa(problem, settings_at(1e-7), true, {}, true);
+  const Summary& s = run.summary;
+  INFO(s.brief());
+  CHECK(s.status == Status::solved);
+  CHECK(s.phase == Phase::interior_point);
+  CHECK(run.combined_certificates == 1);  // solved on the block of order 26
+  REQUIRE(run.solution.dual.size() == 1);
+  REQUIRE(run.solution.dual[0].rows() == 37);
+  const Eigen::VectorXd t = traces(problem, run.solution.dual);
+  CHECK((t.tail(problem.m) - problem.c).cwiseAbs().maxCoeff() < 1e-6);
+  CHECK(relative(t(0), s.dual_objective) < 1e-8);
+  CHECK(std::abs(0.5 * (s.primal_objective + s.dual_objective) + 381.44) <= 0.005);
+  CHECK(lowest_eigenvalue(run.solution.dual[0]) > -1e-8);
+  // No check of the slack: the face restricts Y, so x solves the reduced
+  // (P), a relaxation whose slack is psd only on the face (so it is with
+  // the splitting's x too).
+}
+
 TEST_CASE("where the interior point stalls the splitting's result stands",
           "[interior_point][sdplib]") {
   // hinf1: the interior point ends 3e-5 short in the gap; the splitting
