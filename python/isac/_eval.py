@@ -45,7 +45,8 @@ def solve_sdpa(problem, eps=1e-7, max_iters=100000, reduce=True):
     objective (inf for an infeasible, -inf for an unbounded problem),
     primal_objective, dual_objective, iterations, primal_residual,
     dual_residual, gap, setup_ms, solve_ms, reduced_constraints,
-    combined_certificates, and the solution: x (numpy, size m), Y (the dual
+    combined_certificates, phase ("splitting" or "interior point"),
+    interior_point_iterations, and the solution: x (numpy, size m), Y (the dual
     matrix, one numpy array per block: the diagonal of a diagonal block, the
     symmetric matrix of the others) and Z = sum F_i x_i - F_0 (the same
     layout). Where the presolve dropped a constraint k, x_k is 0 (its

@@ -2,8 +2,8 @@
 // A primal-dual interior-point method for SDPA problems with real symmetric
 // and diagonal blocks, the second phase of solve_sdpa (sdpa_solve.hpp) for
 // the problems the first-order splitting does not finish: badly conditioned
-// ones (control*, hinf2) and ones whose iterations are many and costly
-// (arch0, ss30). Each iteration costs a dense m x m Schur complement and its
+// ones (control*) and ones whose iterations are many and costly (arch0,
+// ss30). Each iteration costs a dense m x m Schur complement and its
 // Cholesky factor, so it is no use for the large, cheap ISAC shapes.
 //
 // In SDPA's terms, with X = sum_i F_i x_i - F_0 (the slack of (P)) and Y of
@@ -26,7 +26,10 @@ struct InteriorPointResult {
   // interior-point iterations; solve_ms the whole phase. Status solved when
   // the relative residuals and gap below are within settings.eps_rel,
   // inaccurate within 100 times that, else max_iters (iteration or time
-  // limit, or no more progress). It never claims infeasibility.
+  // limit, or no more progress). It never claims infeasibility. Residuals
+  // in SDPA's terms: primal_residual the largest entry of
+  // sum F_i x_i - F_0 - X, dual_residual max |c_i - tr(F_i Y)|, gap
+  // |c'x - tr(F_0 Y)|.
   Summary summary;
   Eigen::VectorXd x;               // (P), size m: the best iterate seen
   std::vector<Eigen::MatrixXd> y;  // (D), in the layout of sdpa_dual
