@@ -62,6 +62,19 @@ Eigen::VectorXd traces(const SdpaProblem& p, const std::vector<Eigen::MatrixXd>&
   return out;
 }
 
+// solve_sdpa with the solution vectors, as `isac sdp` runs it at eps 1e-7;
+// the problem must end solved in the interior-point phase.
+SdpaSolve solve_in_interior_point(const SdpaProblem& problem) {
+  const SdpaSolve run = solve_sdpa(problem, settings_at(1e-7), true, {}, true);
+  const Summary& s = run.summary;
+  INFO(s.brief());
+  CHECK(s.status == Status::solved);
+  CHECK(s.phase == Phase::interior_point);
+  CHECK(s.interior_point_iterations > 0);
+  CHECK(s.interior_point_iterations < s.iterations);  // after the first attempt
+  return run;
+}
+
 double lowest_eigenvalue(const Eigen::MatrixXd& block) {
   if (block.cols() == 1) return block.minCoeff();
   return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(block, Eigen::EigenvaluesOnly)
@@ -97,13 +110,8 @@ TEST_CASE("the interior point reaches a closed-form optimum and its dual", "[int
 TEST_CASE("control1 reaches the published optimum in the interior-point phase",
           "[interior_point][sdplib]") {
   const SdpaProblem problem = sdplib("control1");
-  const SdpaSolve run = solve_sdpa(problem, settings_at(1e-7), true, {}, true);
+  const SdpaSolve run = solve_in_interior_point(problem);
   const Summary& s = run.summary;
-  INFO(s.brief());
-  CHECK(s.status == Status::solved);
-  CHECK(s.phase == Phase::interior_point);
-  CHECK(s.interior_point_iterations > 0);
-  CHECK(s.interior_point_iterations < s.iterations);  // after the first attempt
   CHECK(relative(0.5 * (s.primal_objective + s.dual_objective), 17.784626684746556) < 1e-6);
   // The solution vectors: (D)'s Y feasible and psd, (P)'s slack psd.
   const Eigen::VectorXd t = traces(problem, run.solution.dual);
@@ -119,11 +127,8 @@ TEST_CASE("control1 reaches the published optimum in the interior-point phase",
 TEST_CASE("qap6: the interior point's solution maps back through a combined certificate's face",
           "[interior_point][sdplib]") {
   const SdpaProblem problem = sdplib("qap6");
-  const SdpaSolve run = solve_sdpa(problem, settings_at(1e-7), true, {}, true);
+  const SdpaSolve run = solve_in_interior_point(problem);
   const Summary& s = run.summary;
-  INFO(s.brief());
-  CHECK(s.status == Status::solved);
-  CHECK(s.phase == Phase::interior_point);
   CHECK(run.combined_certificates == 1);  // solved on the block of order 26
   REQUIRE(run.solution.dual.size() == 1);
   REQUIRE(run.solution.dual[0].rows() == 37);
