@@ -14,7 +14,7 @@ namespace {
 // of bench_cost's measurements on two seeds (docs/performance.md, "Sweep
 // cost model"); `fixed` is scaled by its arithmetic.
 // `antenna_jump` is the factor for any M != 3: at M = 3 the sensing step's
-// top eigenpair has a closed form.
+// top eigenpair has a closed form, above it a refinement per trial.
 struct Cost {
   double seconds;  // at the defaults
   double slots, users, targets, antenna_jump, antennas;
@@ -40,11 +40,11 @@ int bcd_rounds(const model::ScenarioParams& p) {
 
 constexpr std::array kAlgorithms{
     Entry{"fixed", one_entry, {1.1e-3, 1.0, 0.6, 0.4, 1.0, 2.0, false}},
-    Entry{"bfwot", fp_iterations, {0.10, 1.0, 0.17, 0.65, 2.3, 2.1, false}},
+    Entry{"bfwot", fp_iterations, {0.10, 1.0, 0.17, 0.65, 1.84, 1.46, false}},
     Entry{"twobf", one_entry, {1.37, 1.0, 0.22, 0.17, 1.0, 0.16, true}},
-    Entry{"proposed", bcd_rounds, {4.3, 1.0, 0.7, 0.06, 1.05, 0.85, true}},
-    Entry{"a2c", bcd_rounds, {2.3, 2.4, 0.5, 0.27, 1.7, 2.2, true}},
-    Entry{"sca", bcd_rounds, {0.64, 1.15, 0.31, 0.55, 1.26, 2.06, false}},
+    Entry{"proposed", bcd_rounds, {4.3, 1.0, 0.7, 0.06, 1.16, 0.58, true}},
+    Entry{"a2c", bcd_rounds, {2.3, 2.4, 0.5, 0.27, 1.36, 1.54, true}},
+    Entry{"sca", bcd_rounds, {0.64, 1.15, 0.31, 0.55, 1.17, 1.44, false}},
 };
 
 const Entry& find(std::string_view name) {
