@@ -46,7 +46,13 @@ Eigen::VectorXd eigen_of(const Eigen::Ref<const Eigen::VectorXd>& z, int n,
     vector_to_hermitian(z, n, m);
   else
     svec_to_matrix(z, n, m);
-  const Eigen::SelfAdjointEigenSolver<Matrix> eig(m);
+  // Order 2 in closed form (Eigen's computeDirect), every other order by
+  // Eigen's QR iteration.
+  Eigen::SelfAdjointEigenSolver<Matrix> eig;
+  if constexpr (Matrix::RowsAtCompileTime == 2)
+    eig.computeDirect(m);
+  else
+    eig.compute(m);
   const Matrix& v = eig.eigenvectors();
   const Matrix scaled = v * eig.eigenvalues().cwiseMax(0.0).asDiagonal();
   m.noalias() = scaled * v.adjoint();
@@ -201,6 +207,20 @@ namespace {
 void congruence(const Eigen::MatrixXd& v, const Eigen::Ref<const Eigen::VectorXd>& in,
                 Eigen::Ref<Eigen::VectorXd> out, bool into, Eigen::MatrixXd (&scratch)[2]) {
   const auto n = static_cast<int>(v.rows());
+  // The beamforming's order-2 blocks: dynamic-size products of 2x2 matrices
+  // cost several times their arithmetic in dispatch.
+  if (n == 2) {
+    const Eigen::Matrix2d w = v;
+    const double off = in[1] / kSqrt2;
+    Eigen::Matrix2d x;
+    x << in[0], off, off, in[2];
+    const Eigen::Matrix2d y =
+        into ? Eigen::Matrix2d(w.transpose() * x * w) : Eigen::Matrix2d(w * x * w.transpose());
+    out[0] = y(0, 0);
+    out[1] = kSqrt2 * y(1, 0);
+    out[2] = y(1, 1);
+    return;
+  }
   Eigen::MatrixXd& x = scratch[0];
   Eigen::MatrixXd& half = scratch[1];
   x.resize(n, n);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace isac::conic {
 
@@ -168,18 +169,21 @@ void ResidualMap::decompose_derivative() {
 void ResidualMap::solve_reduced(const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_t,
                                 Eigen::VectorXd& dx, Eigen::VectorXd& d_t) {
   dx = r_x;
+  // One vector for every group's product: a temporary per group would cost
+  // an allocation per group and solve.
+  Eigen::VectorXd local;
   for (const RowGroup& g : groups_) {
-    const Eigen::VectorXd pull =
-        g.a_eigen.transpose() * g.gain.cwiseProduct(r_t.segment(g.first, g.rows));
-    for (std::size_t i = 0; i < g.coupled.size(); ++i) dx[g.coupled[i]] -= pull[i];
+    local.noalias() = g.a_eigen.transpose() * g.gain.cwiseProduct(r_t.segment(g.first, g.rows));
+    for (std::size_t i = 0; i < g.coupled.size(); ++i) dx[g.coupled[i]] -= local[i];
   }
   factor_->solve(dx);
   d_t.resize(m_);
-  Eigen::VectorXd local;
   for (const RowGroup& g : groups_) {
     gather(g, dx, local);
-    d_t.segment(g.first, g.rows) =
-        (r_t.segment(g.first, g.rows) + g.a_eigen * local).cwiseQuotient(g.slack);
+    auto part = d_t.segment(g.first, g.rows);
+    part = r_t.segment(g.first, g.rows);
+    part.noalias() += g.a_eigen * local;
+    part.array() /= g.slack.array();
   }
 }
 
@@ -265,22 +269,37 @@ bool ResidualMap::newton_direction(Eigen::VectorXd& direction) {
   return solve_scaled(r_x, r_t, -value_[n_ + m_], direction);
 }
 
+// Swaps rather than copies: the trials' evaluate() overwrites whatever the
+// current storage holds, and the blocks' sizes stay, so nothing allocates.
+// The groups and the factor are only written by decompose_derivative, which
+// the trials never reach, so they still belong to the kept point.
+void ResidualMap::swap_kept() {
+  std::swap(cone_derivative_, kept_.cone_derivative);
+  projected_.swap(kept_.projected);
+  value_.swap(kept_.value);
+  std::swap(w_, kept_.w);
+  std::swap(decomposed_, kept_.decomposed);
+  std::swap(factored_, kept_.factored);
+}
+
 bool ResidualMap::solve_scaled(const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_t, double r_tau,
                                Eigen::VectorXd& out) {
   const int dim = n_ + m_;
   const double abs_w = std::abs(w_);
-  Eigen::VectorXd dx, d_t, ddx, dd_t, local;
+  Eigen::VectorXd dx, d_t, ddx, dd_t, local, push, e_x, e_t;
   solve_reduced(r_x, r_t, dx, d_t);
   const double r_norm = std::sqrt(r_x.squaredNorm() + r_t.squaredNorm());
   for (int sweep = 0; sweep < kRefinementSweeps; ++sweep) {
-    Eigen::VectorXd e_x = r_x, e_t = r_t;
+    e_x = r_x;
+    e_t = r_t;
     for (const RowGroup& g : groups_) {
       const auto part = d_t.segment(g.first, g.rows);
-      const Eigen::VectorXd push = g.a_eigen.transpose() * g.weight.cwiseProduct(part);
+      push.noalias() = g.a_eigen.transpose() * g.weight.cwiseProduct(part);
       for (std::size_t i = 0; i < g.coupled.size(); ++i) e_x[g.coupled[i]] -= push[i];
       gather(g, dx, local);
-      e_t.segment(g.first, g.rows) +=
-          g.a_eigen * local - (1.0 - g.weight.array()).matrix().cwiseProduct(part);
+      auto residual = e_t.segment(g.first, g.rows);
+      residual.noalias() += g.a_eigen * local;
+      residual -= (1.0 - g.weight.array()).matrix().cwiseProduct(part);
     }
     if (std::sqrt(e_x.squaredNorm() + e_t.squaredNorm()) <= kSolveTolerance * r_norm) break;
     solve_reduced(e_x, e_t, ddx, dd_t);
@@ -308,6 +327,7 @@ RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, double ceil
   Eigen::VectorXd direction;
   if (!map.newton_direction(direction)) return step;
   direction[direction.size() - 1] = 0.0;
+  map.swap_kept();
   double length = 1.0;
   for (int k = 0; k <= backtracks; ++k, length *= 0.5) {
     const Eigen::VectorXd trial = z + length * direction;
@@ -319,7 +339,7 @@ RefinementStep refinement_step(ResidualMap& map, Eigen::VectorXd& z, double ceil
       return step;
     }
   }
-  map.evaluate(z);
+  map.swap_kept();
   return step;
 }
 

@@ -58,6 +58,11 @@ class ResidualMap {
   // and the eigenvalues of z, so that they need no basis change.
   bool newton_direction(Eigen::VectorXd& direction);
 
+  // Exchanges the current point with the one set aside: before trial
+  // evaluations, and again to return to the point, with its decompositions
+  // and factored Newton matrix, instead of evaluating it anew.
+  void swap_kept();
+
  private:
   // The rows of y whose derivative is one dense block (a single row for the
   // zero and nonnegative cones), the x indices A couples them to, and those
@@ -108,9 +113,18 @@ class ResidualMap {
   std::unique_ptr<LdlFactor> factor_;
   std::vector<double> reduced_values_;
   std::vector<int> diagonal_;  // positions of the diagonal in reduced_values_
+  // What evaluate() records of a point; kept_ is the one swap_kept() set
+  // aside.
+  struct Point {
+    DualConeDerivative cone_derivative;
+    Eigen::VectorXd projected, value;
+    double w = 0.0;  // z_tau
+    bool decomposed = false, factored = false;
+  };
   DualConeDerivative cone_derivative_;
   Eigen::VectorXd projected_, value_;
-  double w_ = 0.0;           // z_tau
+  double w_ = 0.0;  // z_tau
+  Point kept_;
   bool decomposed_ = false;  // the groups hold the derivative at the last point
   bool factored_ = false;
 };

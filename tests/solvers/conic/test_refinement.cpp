@@ -159,3 +159,22 @@ TEST_CASE("Newton steps from a perturbed solution converge quadratically", "[ref
   REQUIRE(map.solve_newton(solved));
   CHECK((solved - dz).norm() <= 1e-8 * dz.norm());
 }
+
+TEST_CASE("a rejected step leaves the map at its point", "[refinement]") {
+  std::mt19937 rng(21);
+  const Instance inst = random_instance(rng);
+  const ConicProblem& p = inst.problem;
+  ResidualMap map(p.a, p.b, p.c, p.cone, 16), fresh(p.a, p.b, p.c, p.cone, 16);
+  Eigen::VectorXd z = inst.z;
+  map.evaluate(z);
+  fresh.evaluate(z);
+  // No trial can fall below a ceiling of zero's neighbour.
+  const RefinementStep step = refinement_step(map, z, 1e-300, 2);
+  REQUIRE_FALSE(step.improved);
+  CHECK(z == inst.z);
+  CHECK(map.value() == fresh.value());
+  CHECK(map.projected() == fresh.projected());
+  Eigen::VectorXd kept, anew;
+  REQUIRE(map.newton_direction(kept) == fresh.newton_direction(anew));
+  CHECK((kept - anew).norm() <= 1e-12 * (1.0 + anew.norm()));
+}
