@@ -90,7 +90,9 @@ TEST_CASE("isac sdp on a file: the tiny problem's optimum, from any working dire
   const Output o = run_isac("sdp " + kTiny + " --json", "cd / &&");
   REQUIRE(o.code == 0);
   CHECK(o.out.find("\"status\":\"solved\"") != std::string::npos);
-  CHECK(o.out.find("\"objective\":1.0") != std::string::npos);
+  const std::size_t at = o.out.find("\"objective\":");
+  REQUIRE(at != std::string::npos);
+  CHECK(std::stod(o.out.substr(at + 12)) == Approx(1.0).epsilon(1e-12));
 }
 
 TEST_CASE("isac hands results-file commands and the full help to isac-results beside it") {
