@@ -20,5 +20,6 @@ isac_fuzz_target(fuzz_sdpa LIBS isac_conic)
 isac_fuzz_target(fuzz_results_file
   SOURCES ${PROJECT_SOURCE_DIR}/tests/engine/io/results_damage.cpp
   LIBS isac_io isac_sweep)
-isac_fuzz_target(fuzz_results_bytes SOURCES results_base.cpp LIBS isac_io isac_sweep)
+isac_fuzz_target(fuzz_results_bytes SOURCES results_base.cpp results_readers.cpp
+  LIBS isac_io isac_sweep)
 isac_fuzz_target(fuzz_merge SOURCES results_base.cpp LIBS isac_io isac_sweep)

@@ -25,15 +25,6 @@ const char* kJob =
     "realizations = 3\nseed = 4\nslots = [4, 5]\nhorizon = 5\nend = [60, 250, 150]\n"
     "algorithms = [\"fixed\"]\n";
 
-void write_file(const std::string& path, const params::SweepPlan& plan, std::size_t begin,
-                std::size_t end, const io::FileOrigin& origin) {
-  io::ResultsFile file = io::ResultsFile::create(path, plan, "fuzz", true, origin);
-  std::vector<io::JobRecord> records;
-  for (std::size_t i = begin; i < end; ++i) records.emplace_back(i, sweep::run_job(plan, i));
-  file.write(records);
-  file.close();
-}
-
 struct RemoveAtExit {
   fs::path dir;
   ~RemoveAtExit() {
@@ -49,18 +40,27 @@ ResultsBase make_base(const char* name) {
   fs::create_directories(b.dir);
   b.plan = sweep::parse_job_file(kJob, "fuzz.toml", catalog::algorithm_names());
   b.whole = (b.dir / "whole.h5").string();
-  write_file(b.whole, b.plan, 0, b.plan.job_count(), io::FileOrigin());
+  write_results(b.whole, b.plan, 0, b.plan.job_count(), io::FileOrigin());
   const sweep::ShardSplit split = sweep::split_shards(b.plan, 2);
   for (std::size_t k = 0; k < 2; ++k) {
     io::FileOrigin origin;
     origin.shard = {static_cast<std::int64_t>(k), 2, split.bounds[k], split.bounds[k + 1]};
     b.shards.push_back((b.dir / ("shard_" + std::to_string(k) + ".h5")).string());
-    write_file(b.shards.back(), b.plan, split.bounds[k], split.bounds[k + 1], origin);
+    write_results(b.shards.back(), b.plan, split.bounds[k], split.bounds[k + 1], origin);
   }
   return b;
 }
 
 }  // namespace
+
+void write_results(const std::string& path, const params::SweepPlan& plan, std::size_t begin,
+                   std::size_t end, const io::FileOrigin& origin) {
+  io::ResultsFile file = io::ResultsFile::create(path, plan, "fuzz", true, origin);
+  std::vector<io::JobRecord> records;
+  for (std::size_t i = begin; i < end; ++i) records.emplace_back(i, sweep::run_job(plan, i));
+  file.write(records);
+  file.close();
+}
 
 const ResultsBase& results_base(const char* name) {
   static const ResultsBase b = make_base(name);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/results_file.hpp"
 #include "engine/params/sweep_plan.hpp"
 
 namespace isac::fuzz {
@@ -18,6 +19,10 @@ struct ResultsBase {
   std::string whole;                // a finished file of `plan`
   std::vector<std::string> shards;  // its two finished shard files
 };
+
+// A finished file of jobs [begin, end) of `plan`, each run for real.
+void write_results(const std::string& path, const params::SweepPlan& plan, std::size_t begin,
+                   std::size_t end, const io::FileOrigin& origin);
 
 // Made in a scratch directory removed when the process exits.
 const ResultsBase& results_base(const char* name);

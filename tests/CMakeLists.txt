@@ -99,3 +99,21 @@ add_test(NAME "scripts: slurm/submit.sh refusals, ISAC, logs and resubmission de
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_submit.sh $<TARGET_FILE:isac>)
 set_tests_properties("scripts: slurm/submit.sh refusals, ISAC, logs and resubmission dependencies"
                      PROPERTIES LABELS scripts TIMEOUT 120)
+
+# The byte-flip sweep (bytes/byte_flip_sweep.cpp): the readers of `isac` on
+# a small results file with one byte flipped, in a child per offset. The
+# suite runs every byte of HDF5's structures and every 16th byte of the
+# rows; the "bytes" label, every offset, is a stage of its own in .ci/run
+# (ctest --preset bytes), which the release and asan presets leave out.
+add_executable(test_byte_flips bytes/byte_flip_sweep.cpp bytes/raw_ranges.cpp
+               ${PROJECT_SOURCE_DIR}/fuzz/results_base.cpp
+               ${PROJECT_SOURCE_DIR}/fuzz/results_readers.cpp)
+target_include_directories(test_byte_flips PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_byte_flips PRIVATE isac_io isac_sweep)
+add_test(NAME "bytes: a flipped byte at every structure offset and every 16th row byte"
+         COMMAND test_byte_flips --stride 16)
+set_tests_properties("bytes: a flipped byte at every structure offset and every 16th row byte"
+                     PROPERTIES LABELS io TIMEOUT 600)
+add_test(NAME "bytes: a flipped byte at every offset" COMMAND test_byte_flips)
+set_tests_properties("bytes: a flipped byte at every offset"
+                     PROPERTIES LABELS bytes TIMEOUT 1800 RUN_SERIAL TRUE)

@@ -131,7 +131,8 @@ std::string describe_gaps(const std::vector<Gap>& gaps) {
 // The job table and array sizes this build expands the job file to must be
 // the ones stored in every shard, or the rows would land in the wrong places.
 void check_expansion(const params::SweepPlan& plan, const ShardHeader& shard) {
-  const ResultsReader stored(shard.path);
+  // check_shards had every shard pass the isolated check.
+  const ResultsReader stored(shard.path, ReaderTrust::checked);
   const ResultsManifest& m = stored.manifest();
   const ResultsManifest planned = manifest_from_plan(plan, m.engine_version);
   std::string differs;

@@ -7,6 +7,7 @@
 
 #include "engine/io/hdf5_datasets.hpp"
 #include "engine/io/hdf5_structure.hpp"
+#include "engine/io/results_check.hpp"
 #include "engine/io/results_error.hpp"
 #include "engine/io/results_layout.hpp"
 #include "engine/io/results_validation.hpp"
@@ -49,8 +50,9 @@ bool shape_fits(const std::vector<std::int64_t>& shape, std::int64_t size) {
 
 }  // namespace
 
-ResultsReader::ResultsReader(const std::string& path) : path_(path) {
+ResultsReader::ResultsReader(const std::string& path, ReaderTrust trust) : path_(path) {
   silence_hdf5_errors();
+  if (trust == ReaderTrust::isolated) check_results_isolated(path_);
   file_ = open_results_for_reading(path_);
   manifest_ = read_manifest(file_.get(), path_);
   check_layout();

@@ -30,11 +30,17 @@ struct FlatArray {
 // ResultsFileError if it is missing, a directory or not HDF5.
 FileHandle open_results_for_reading(const std::string& path);
 
+// How a reader trusts its file. `isolated`: the checks run first in a
+// child process (results_check.hpp), so that a file on which libhdf5 itself
+// crashes is refused, not fatal. `checked`: the caller has just had the same
+// file pass that check (or is that child).
+enum class ReaderTrust { isolated, checked };
+
 class ResultsReader {
  public:
   // Throws ResultsFileError if the file is missing, not HDF5, not ours, or
   // damaged (results_validation.hpp: every dataset's shape is checked here).
-  explicit ResultsReader(const std::string& path);
+  explicit ResultsReader(const std::string& path, ReaderTrust trust = ReaderTrust::isolated);
 
   const std::string& path() const { return path_; }
   const ResultsManifest& manifest() const { return manifest_; }
