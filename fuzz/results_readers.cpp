@@ -25,7 +25,7 @@ std::string bytes_of(const std::string& path) {
 }  // namespace
 
 ReadOutcome read_and_resume(const std::string& path, const params::SweepPlan& plan) {
-  bool refused = false;
+  ReadOutcome outcome;
   expect_bad_input_only([&] {
     try {
       const io::ResultsReader reader(path);
@@ -34,8 +34,8 @@ ReadOutcome read_and_resume(const std::string& path, const params::SweepPlan& pl
       std::ostringstream csv;
       io::write_results_csv(reader, csv);
       for (std::size_t i = 0; i < reader.job_count(); ++i) reader.job(i);
-    } catch (const std::invalid_argument&) {
-      refused = true;
+    } catch (const std::invalid_argument& e) {
+      outcome = {true, e.what()};
       throw;
     }
   });
@@ -49,12 +49,13 @@ ReadOutcome read_and_resume(const std::string& path, const params::SweepPlan& pl
       std::abort();
     }
     expect_bad_input_only([&] { throw; });
-    return ReadOutcome::refused;
+    if (!outcome.refused) outcome = {true, e.what()};
+    return outcome;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "not a bad-input error (the CLI would exit 1): %s\n", e.what());
     std::abort();
   }
-  return refused ? ReadOutcome::refused : ReadOutcome::read;
+  return outcome;
 }
 
 }  // namespace isac::fuzz

@@ -11,9 +11,11 @@
 
 namespace isac::fuzz {
 
-enum class ReadOutcome { read, refused };
+struct ReadOutcome {
+  bool refused = false;
+  std::string message;  // the first refusal's
+};
 
-// `read` if every step succeeded, `refused` if one refused the file.
 ReadOutcome read_and_resume(const std::string& path, const params::SweepPlan& plan);
 
 }  // namespace isac::fuzz

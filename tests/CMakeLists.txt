@@ -101,19 +101,19 @@ set_tests_properties("scripts: slurm/submit.sh refusals, ISAC, logs and resubmis
                      PROPERTIES LABELS scripts TIMEOUT 120)
 
 # The byte-flip sweep (bytes/byte_flip_sweep.cpp): the readers of `isac` on
-# a small results file with one byte flipped, in a child per offset. The
-# suite runs every byte of HDF5's structures and every 16th byte of the
-# rows; the "bytes" label, every offset, is a stage of its own in .ci/run
-# (ctest --preset bytes), which the release and asan presets leave out.
+# a small results file (200 KB) with one byte flipped, in a child per
+# offset, about 0.1 s of CPU each. The suite flips every 997th offset (about
+# 200); the "bytes" label, every 13th (about 15 000, some 13 minutes on 2
+# cores), is a stage of its own in .ci/run (ctest --preset bytes), which the
+# release and asan presets leave out. Every offset: `test_byte_flips` with
+# no arguments (about 3 hours on 2 cores).
 add_executable(test_byte_flips bytes/byte_flip_sweep.cpp bytes/raw_ranges.cpp
                ${PROJECT_SOURCE_DIR}/fuzz/results_base.cpp
                ${PROJECT_SOURCE_DIR}/fuzz/results_readers.cpp)
 target_include_directories(test_byte_flips PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_byte_flips PRIVATE isac_io isac_sweep)
-add_test(NAME "bytes: a flipped byte at every structure offset and every 16th row byte"
-         COMMAND test_byte_flips --stride 16)
-set_tests_properties("bytes: a flipped byte at every structure offset and every 16th row byte"
-                     PROPERTIES LABELS io TIMEOUT 600)
-add_test(NAME "bytes: a flipped byte at every offset" COMMAND test_byte_flips)
-set_tests_properties("bytes: a flipped byte at every offset"
-                     PROPERTIES LABELS bytes TIMEOUT 1800 RUN_SERIAL TRUE)
+add_test(NAME "bytes: a byte flipped at every 997th offset" COMMAND test_byte_flips --sample 997)
+set_tests_properties("bytes: a byte flipped at every 997th offset" PROPERTIES LABELS io TIMEOUT 600)
+add_test(NAME "bytes: a byte flipped at every 13th offset" COMMAND test_byte_flips --sample 13)
+set_tests_properties("bytes: a byte flipped at every 13th offset"
+                     PROPERTIES LABELS bytes TIMEOUT 3000 RUN_SERIAL TRUE)

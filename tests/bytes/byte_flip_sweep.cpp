@@ -46,6 +46,9 @@ const char* kJob =
 
 constexpr int kRead = 0;
 constexpr int kRefused = 3;
+// Refused because the isolated check's child died or ran out of a limit: a
+// file on which libhdf5 itself would have crashed this process.
+constexpr int kRefusedByChild = 4;
 
 struct Options {
   std::size_t stride = 1;
@@ -67,7 +70,8 @@ Options parse(int argc, char** argv) {
     } else if (flag == "--dir") {
       o.dir = argv[i + 1];
     } else {
-      std::fprintf(stderr, "usage: test_byte_flips [--stride K] [--sample S] [--jobs J] [--dir DIR]\n");
+      std::fprintf(stderr,
+                   "usage: test_byte_flips [--stride K] [--sample S] [--jobs J] [--dir DIR]\n");
       std::exit(64);
     }
   }
@@ -113,13 +117,16 @@ void remove_copy(const fs::path& copy) {
   std::ofstream(copy, std::ios::binary | std::ios::trunc) << bytes;
   const fuzz::ReadOutcome outcome = fuzz::read_and_resume(copy.string(), plan);
   remove_copy(copy);
+  const bool by_child = outcome.message.find(": is damaged: reading it ") != std::string::npos;
+  if (by_child) std::printf("  offset %zu: %s\n", offset, outcome.message.c_str());
   std::fflush(nullptr);
-  _exit(outcome == fuzz::ReadOutcome::read ? kRead : kRefused);
+  _exit(!outcome.refused ? kRead : by_child ? kRefusedByChild : kRefused);
 }
 
 struct Tally {
   std::size_t read = 0;
   std::size_t refused = 0;
+  std::size_t by_child = 0;
   std::vector<std::string> failures;
 };
 
@@ -128,6 +135,9 @@ void record(Tally& tally, std::size_t offset, int status) {
     ++tally.read;
   } else if (WIFEXITED(status) && WEXITSTATUS(status) == kRefused) {
     ++tally.refused;
+  } else if (WIFEXITED(status) && WEXITSTATUS(status) == kRefusedByChild) {
+    ++tally.refused;
+    ++tally.by_child;
   } else if (WIFSIGNALED(status)) {
     tally.failures.push_back("offset " + std::to_string(offset) + ": killed by signal " +
                              std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) +
@@ -149,8 +159,12 @@ int main(int argc, char** argv) {
   const fs::path base_path = dir / "base.h5";
   fuzz::write_results(base_path.string(), plan, 0, plan.job_count(), io::FileOrigin());
   const std::string base = bytes_of(base_path);
-  const std::vector<std::size_t> offsets =
-      offsets_to_flip(base.size(), o.stride, o.sample, bytes::raw_data_ranges(base_path.string()));
+  const std::vector<bytes::ByteRange> rows = bytes::raw_data_ranges(base_path.string());
+  std::uint64_t row_bytes = 0;
+  for (const bytes::ByteRange& r : rows) row_bytes += r.end - r.begin;
+  std::printf("byte flips: a %zu-byte file, %llu bytes of it rows (raw data)\n", base.size(),
+              static_cast<unsigned long long>(row_bytes));
+  const std::vector<std::size_t> offsets = offsets_to_flip(base.size(), o.stride, o.sample, rows);
 
   const auto start = std::chrono::steady_clock::now();
   Tally tally;
@@ -181,10 +195,12 @@ int main(int argc, char** argv) {
   fs::remove_all(dir, ignored);
 
   std::printf(
-      "byte flips: %zu of %zu offsets (rows every %zu), %zu read, %zu refused, %zu failed, in "
-      "%.1f s (%.2f ms per offset per child, %d at a time)\n",
-      offsets.size(), base.size(), o.stride, tally.read, tally.refused, tally.failures.size(),
-      seconds, 1e3 * seconds * o.jobs / static_cast<double>(offsets.size()), o.jobs);
+      "byte flips: %zu of %zu offsets (rows every %zu, then every %zu-th), %zu read, %zu refused "
+      "(%zu by the isolated check's child dying), %zu failed, in %.1f s (%.2f ms per offset per "
+      "child, %d at a time)\n",
+      offsets.size(), base.size(), o.stride, o.sample, tally.read, tally.refused, tally.by_child,
+      tally.failures.size(), seconds, 1e3 * seconds * o.jobs / static_cast<double>(offsets.size()),
+      o.jobs);
   for (const std::string& f : tally.failures) std::printf("  %s\n", f.c_str());
   return tally.failures.empty() ? 0 : 1;
 }
