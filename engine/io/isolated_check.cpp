@@ -82,24 +82,23 @@ void write_all(int fd, const char* data, std::size_t size) {
   if (null >= 0) {
     for (int fd = 0; fd <= 2; ++fd) dup2(null, fd);
   }
-  char verdict = kPassed;
-  const char* message = "";
+  // Written inside each handler: what() dies with the exception.
+  const auto report = [verdict_fd](char verdict, const char* message) {
+    write_all(verdict_fd, &verdict, 1);
+    write_all(verdict_fd, message, std::strlen(message));
+  };
   try {
     check();
+    report(kPassed, "");
   } catch (const std::bad_alloc&) {
-    verdict = kOutOfMemory;
+    report(kOutOfMemory, "");
   } catch (const std::invalid_argument& e) {
-    verdict = kRefused;
-    message = e.what();
+    report(kRefused, e.what());
   } catch (const std::exception& e) {
-    verdict = kFailed;
-    message = e.what();
+    report(kFailed, e.what());
   } catch (...) {
-    verdict = kFailed;
-    message = "an exception that is not a std::exception";
+    report(kFailed, "an exception that is not a std::exception");
   }
-  write_all(verdict_fd, &verdict, 1);
-  write_all(verdict_fd, message, std::strlen(message));
   _exit(0);
 }
 
