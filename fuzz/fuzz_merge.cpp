@@ -3,6 +3,10 @@
 // applied to a copy of it. The shards are then checked and merged: every
 // step must succeed (and the merged file read back) or throw
 // std::invalid_argument with one line, with no merged file left behind.
+// check_shards runs each shard's checks in a child first
+// (engine/io/results_check.hpp): a shard on which libhdf5 crashes is a
+// refusal there, and a crash in this process after that check passed is a
+// finding.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>

@@ -14,10 +14,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:?usage: scripts/fuzz.sh SECONDS [TARGET...]}
 shift
 targets=("$@")
-# results_bytes and merge are run by name only: they still find crashes
-# inside libhdf5 on damaged files within minutes (fuzz/README.md, "Open
-# findings"), so they would fail any run at random.
-[ ${#targets[@]} -eq 0 ] && targets=(job_file eval_json sdpa results_file)
+[ ${#targets[@]} -eq 0 ] && targets=(job_file eval_json sdpa results_file results_bytes merge)
 
 scripts/install-deps.sh --fuzz
 cmake --preset fuzz >/dev/null
