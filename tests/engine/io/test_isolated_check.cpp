@@ -68,9 +68,11 @@ TEST_CASE("a check that asks for too much memory is refused, not fatal", "[io][i
     std::vector<char> huge(std::size_t{1} << 36);
     huge[0] = 1;
   });
-  // Under AddressSanitizer, its allocator aborts instead of throwing.
-  REQUIRE_THAT(message, Catch::StartsWith("f.h5: is damaged: ") &&
-                            (Catch::Contains("MiB") || Catch::Contains("signal")));
+  // Under AddressSanitizer, its allocator reports and exits instead of
+  // throwing: a child without a verdict.
+  REQUIRE_THAT(message, Catch::StartsWith("f.h5: is damaged: reading it ") &&
+                            (Catch::Contains("MiB") || Catch::Contains("signal") ||
+                             Catch::Contains("without a verdict")));
 }
 
 TEST_CASE("a check past its CPU or wall time is refused", "[io][isolated]") {
