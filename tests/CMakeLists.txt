@@ -106,7 +106,7 @@ set_tests_properties("scripts: slurm/submit.sh refusals, ISAC, logs and resubmis
 # 200); the "bytes" label, every 17th (about 11 800, some 10 minutes on 2
 # cores), is a stage of its own in .ci/run (ctest --preset bytes), which the
 # release and asan presets leave out. Every offset: `test_byte_flips` with
-# no arguments (about 3 hours on 2 cores).
+# no arguments (about 2.5 hours on 2 cores).
 add_executable(test_byte_flips bytes/byte_flip_sweep.cpp bytes/raw_ranges.cpp
                ${PROJECT_SOURCE_DIR}/fuzz/results_base.cpp
                ${PROJECT_SOURCE_DIR}/fuzz/results_readers.cpp)
