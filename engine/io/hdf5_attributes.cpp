@@ -2,6 +2,7 @@
 
 #include "engine/io/hdf5_handle.hpp"
 #include "engine/io/hdf5_types.hpp"
+#include "engine/io/utf8_text.hpp"
 
 namespace isac::io {
 
@@ -68,7 +69,7 @@ std::string read_string_attribute(hid_t object, const std::string& name, const s
   check_hdf5(H5Aread(attribute.get(), type.get(), &text), file, "reading attribute '" + name + "'");
   std::string value = text != nullptr ? text : "";
   H5free_memory(text);
-  return value;
+  return require_utf8(value, "attribute '" + name + "'", file);
 }
 
 std::uint64_t read_uint64_attribute(hid_t object, const std::string& name,

@@ -5,6 +5,7 @@
 
 #include "engine/io/hdf5_structure.hpp"
 #include "engine/io/row_chunks.hpp"
+#include "engine/io/utf8_text.hpp"
 
 namespace isac::io {
 
@@ -245,6 +246,7 @@ std::vector<std::string> read_string_list(hid_t file_id, const std::string& path
   values.reserve(texts.size());
   for (const char* t : texts) values.emplace_back(t != nullptr ? t : "");
   H5Dvlen_reclaim(type.get(), space.get(), dxpl.get(), texts.data());
+  for (const std::string& v : values) require_utf8(v, path, file);
   return values;
 }
 
@@ -275,7 +277,7 @@ std::string read_string_scalar(hid_t file_id, const std::string& path, const std
              "reading " + path);
   std::string value = text != nullptr ? text : "";
   plain_free(text, nullptr);
-  return value;
+  return require_utf8(value, path, file);
 }
 
 bool is_string_dataset(hid_t file_id, const std::string& path, const std::string& file) {
