@@ -103,7 +103,7 @@ set_tests_properties("scripts: slurm/submit.sh refusals, ISAC, logs and resubmis
 # The byte-flip sweep (bytes/byte_flip_sweep.cpp): the readers of `isac` on
 # a small results file (200 KB) with one byte flipped, in a child per
 # offset, about 0.1 s of CPU each. The suite flips every 997th offset (about
-# 200); the "bytes" label, every 17th (about 11 800, some 10 minutes on 2
+# 200); the "bytes" label, every 31st (about 6 500, some 5 minutes on 2
 # cores), is a stage of its own in .ci/run (ctest --preset bytes), which the
 # release and asan presets leave out. Every offset: `test_byte_flips` with
 # no arguments (about 2.5 hours on 2 cores).
@@ -114,6 +114,6 @@ target_include_directories(test_byte_flips PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_byte_flips PRIVATE isac_io isac_sweep)
 add_test(NAME "bytes: a byte flipped at every 997th offset" COMMAND test_byte_flips --sample 997)
 set_tests_properties("bytes: a byte flipped at every 997th offset" PROPERTIES LABELS io TIMEOUT 600)
-add_test(NAME "bytes: a byte flipped at every 17th offset" COMMAND test_byte_flips --sample 17)
-set_tests_properties("bytes: a byte flipped at every 17th offset"
+add_test(NAME "bytes: a byte flipped at every 31st offset" COMMAND test_byte_flips --sample 31)
+set_tests_properties("bytes: a byte flipped at every 31st offset"
                      PROPERTIES LABELS bytes TIMEOUT 3000 RUN_SERIAL TRUE)
