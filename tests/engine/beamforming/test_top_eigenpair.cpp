@@ -93,7 +93,7 @@ TEST_CASE("refine_top_eigenpair finds the top pair from nearby and far starts", 
     Eigen::Matrix<double, 6, 1> values;
     for (int i = 0; i < 6; ++i) values[i] = unit(rng);
     if (trial % 4 == 1) values *= std::pow(10.0, 8 * unit(rng));  // scales 1e-8 .. 1e8
-    if (trial % 4 == 2) values = values.cwiseAbs();                // semidefinite
+    if (trial % 4 == 2) values = values.cwiseAbs();               // semidefinite
     const Matrix6 a = with_spectrum6(rng, values);
     const Eigen::SelfAdjointEigenSolver<Matrix6> eig(a);
     const auto& ev = eig.eigenvalues();
