@@ -48,13 +48,16 @@ namespace {
 // eigenbasis V, where C is diagonal: the multiplier search evaluates the
 // power many times, and there each evaluation is one small eigen problem of
 // D^-1/2 (V' Q_k V) D^-1/2. N is the antenna count when it is a small
-// compile-time order (fixed-size Eigen types, no allocation), else Dynamic.
-template <int N>
+// compile-time order (fixed-size Eigen types, no allocation), else Dynamic:
+// with storage for MaxN on the stack up to order 8 (one instantiation for
+// orders 5-8 keeps the compile time of a fixed size each), on the heap
+// beyond.
+template <int N, int MaxN = N>
 class UavSensing {
  public:
-  using Matrix = Eigen::Matrix<std::complex<double>, N, N>;
-  using Vector = Eigen::Matrix<std::complex<double>, N, 1>;
-  using RealVector = Eigen::Matrix<double, N, 1>;
+  using Matrix = Eigen::Matrix<std::complex<double>, N, N, 0, MaxN, MaxN>;
+  using Vector = Eigen::Matrix<std::complex<double>, N, 1, 0, MaxN, 1>;
+  using RealVector = Eigen::Matrix<double, N, 1, 0, MaxN, 1>;
 
   UavSensing(const SlotProblem& sp, const SensingWeights& sw, int uav)
       : sp_(sp), eig_(Matrix(sw.cost[uav])) {
@@ -151,12 +154,12 @@ class UavSensing {
   double floor_ = 0;
 };
 
-template <int N>
+template <int N, int MaxN = N>
 void sensing_step_uavs(const SlotProblem& sp, const SensingWeights& sw,
                        std::vector<model::CMatrix>& out) {
   for (int u = 0; u < sp.uavs; ++u) {
     if (sp.frozen[u]) continue;
-    UavSensing<N> uav(sp, sw, u);
+    UavSensing<N, MaxN> uav(sp, sw, u);
     if (uav.targets().empty()) continue;
     double least = 0;
     for (int k : uav.targets()) least += sp.need[k];
@@ -188,13 +191,10 @@ std::vector<model::CMatrix> sensing_step_closed_form(const SlotProblem& sp,
       sensing_step_uavs<4>(sp, sw, out);
       break;
     case 5:
-      sensing_step_uavs<5>(sp, sw, out);
-      break;
     case 6:
-      sensing_step_uavs<6>(sp, sw, out);
-      break;
+    case 7:
     case 8:
-      sensing_step_uavs<8>(sp, sw, out);
+      sensing_step_uavs<Eigen::Dynamic, 8>(sp, sw, out);
       break;
     default:
       sensing_step_uavs<Eigen::Dynamic>(sp, sw, out);
