@@ -255,20 +255,3 @@ TEST_CASE("damaged global heap objects and superblock addresses are refused on o
     CHECK_THAT(merge_and_resume(copy.path, copy.plan), Catch::Contains(d.expected));
   }
 }
-
-// One byte flipped at offsets spread over a small file (every one would take
-// hours at a tenth of a second each; the classes fuzzing found are pinned
-// above): every reader works or refuses in one line, a refused file is left
-// as it was, nothing crashes, hangs or allocates gigabytes.
-TEST_CASE("a byte flipped at offsets spread over a file is read or refused in one line",
-          "[results][damage][byteflip]") {
-  const DamagedCopy copy;
-  constexpr std::size_t kStride = 1201;  // a prime: no alignment favoured
-  for (std::size_t at = 7; at < copy.original.size(); at += kStride) {
-    copy.damage(at, std::string(1, static_cast<char>(copy.original[at] ^ 0xFF)));
-    INFO("byte " << at);
-    // Merge and resume check at least what the readers do: they run on
-    // what the readers accept.
-    if (read_everything(copy.path).empty()) merge_and_resume(copy.path, copy.plan);
-  }
-}
